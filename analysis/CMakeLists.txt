@@ -1,0 +1,8 @@
+# gw_analysis: homogenization, Christoffel, signal tools (FFTW), dispersion, lattice dynamics.
+# Never includes deal.II (design.md §2). One source file per main type; keep the list explicit.
+add_library(gw_analysis STATIC
+  analysis_version.cpp
+)
+add_library(gw::analysis ALIAS gw_analysis)
+target_include_directories(gw_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gw_analysis PUBLIC gw_common Eigen3::Eigen PRIVATE PkgConfig::FFTW3 gw_flags)

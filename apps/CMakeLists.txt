@@ -1,0 +1,1 @@
+# Thin mains: parse the command line and the scene, call the library, write files.

@@ -1,0 +1,11 @@
+# gw_common: the small pieces every room may use (errors, Vec3, HDF5 wrapper, scene reader, provenance).
+add_library(gw_common STATIC
+  h5_file.cpp
+  scene.cpp
+  provenance.cpp
+)
+add_library(gw::common ALIAS gw_common)
+target_include_directories(gw_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(gw_common PRIVATE GW_GIT_DESCRIBE="${GW_GIT_DESCRIBE}"
+                                             GW_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gw_common PRIVATE gw_hdf5 tomlplusplus::tomlplusplus PUBLIC gw_flags)

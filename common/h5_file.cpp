@@ -1,0 +1,223 @@
+#include "common/h5_file.h"
+
+#include <hdf5.h>
+
+#include "common/errors.h"
+
+namespace gw::h5 {
+namespace {
+
+/// Silences HDF5's own error stack printing; we throw our own messages instead.
+struct QuietErrors {
+  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const QuietErrors quiet_errors;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw IoError("HDF5 file '" + path + "': " + what);
+}
+
+template <class T>
+hid_t native_type();
+template <>
+hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
+template <>
+hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+template <>
+hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+
+void write_string_attr(hid_t obj, const std::string& name, const std::string& value, const std::string& path) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hid_t attr = H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const char empty = '\0';
+  herr_t st = attr < 0 ? -1 : H5Awrite(attr, type, value.empty() ? &empty : value.data());
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  if (st < 0) fail(path, "cannot write attribute '" + name + "'");
+}
+
+template <class T>
+void write_impl(hid_t file, const std::string& path, const std::string& name, const std::vector<T>& data,
+                const std::vector<std::size_t>& dims, const std::string& units) {
+  std::size_t n = 1;
+  std::vector<hsize_t> hd(dims.begin(), dims.end());
+  for (auto d : dims) n *= d;
+  if (n != data.size()) fail(path, "dataset '" + name + "': shape does not match data size");
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(file, name.c_str(), H5P_DEFAULT);
+  hid_t space = H5Screate_simple(static_cast<int>(hd.size()), hd.data(), nullptr);
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t ds = H5Dcreate2(file, name.c_str(), native_type<T>(), space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  H5Pclose(lcpl);
+  if (ds < 0) {
+    H5Sclose(space);
+    fail(path, "cannot create dataset '" + name + "'");
+  }
+  herr_t st = n ? H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) : 0;
+  write_string_attr(ds, "units", units, path);
+  H5Dclose(ds);
+  H5Sclose(space);
+  if (st < 0) fail(path, "cannot write dataset '" + name + "'");
+}
+
+template <class T>
+std::vector<T> read_impl(hid_t file, const std::string& path, const std::string& name,
+                         std::vector<std::size_t>* dims) {
+  hid_t ds = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  if (ds < 0) fail(path, "missing dataset '" + name + "'");
+  hid_t space = H5Dget_space(ds);
+  int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> hd(rank > 0 ? rank : 0);
+  if (rank > 0) H5Sget_simple_extent_dims(space, hd.data(), nullptr);
+  std::size_t n = 1;
+  for (auto d : hd) n *= d;
+  std::vector<T> out(n);
+  herr_t st = n ? H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
+  H5Sclose(space);
+  H5Dclose(ds);
+  if (st < 0) fail(path, "cannot read dataset '" + name + "'");
+  if (dims) dims->assign(hd.begin(), hd.end());
+  return out;
+}
+
+hid_t open_object(hid_t file, const std::string& path, const std::string& object) {
+  hid_t obj = H5Oopen(file, object.c_str(), H5P_DEFAULT);
+  if (obj < 0) fail(path, "missing object '" + object + "'");
+  return obj;
+}
+
+}  // namespace
+
+File::File(const std::string& path, Mode mode) : path_(path) {
+  if (mode == Mode::kCreate) {
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  } else {
+    id_ = H5Fopen(path.c_str(), mode == Mode::kRead ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+  }
+  if (id_ < 0) fail(path, mode == Mode::kCreate ? "cannot create" : "cannot open (missing or not HDF5)");
+}
+
+File::~File() {
+  if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+}
+
+void File::write(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& dims,
+                 const std::string& units) {
+  write_impl(id_, path_, name, data, dims, units);
+}
+void File::write(const std::string& name, const std::vector<std::int64_t>& data,
+                 const std::vector<std::size_t>& dims, const std::string& units) {
+  write_impl(id_, path_, name, data, dims, units);
+}
+void File::write(const std::string& name, const std::vector<std::uint8_t>& data,
+                 const std::vector<std::size_t>& dims, const std::string& units) {
+  write_impl(id_, path_, name, data, dims, units);
+}
+
+void File::ensure_parent_groups(const std::string& name) {
+  std::size_t pos = 0;
+  while ((pos = name.find('/', pos + 1)) != std::string::npos) {
+    std::string g = name.substr(0, pos);
+    if (H5Lexists(id_, g.c_str(), H5P_DEFAULT) <= 0) {
+      hid_t gid = H5Gcreate2(id_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      if (gid < 0) fail(path_, "cannot create group '" + g + "'");
+      H5Gclose(gid);
+    }
+  }
+}
+
+void File::set_attr(const std::string& object, const std::string& name, const std::string& value) {
+  if (object != "/" && !exists(object)) {
+    ensure_parent_groups(object + "/");
+  }
+  hid_t obj = open_object(id_, path_, object);
+  write_string_attr(obj, name, value, path_);
+  H5Oclose(obj);
+}
+
+void File::set_attr(const std::string& object, const std::string& name, double value) {
+  set_attr(object, name, std::vector<double>{value});
+}
+
+void File::set_attr(const std::string& object, const std::string& name, const std::vector<double>& value) {
+  if (object != "/" && !exists(object)) ensure_parent_groups(object + "/");
+  hid_t obj = open_object(id_, path_, object);
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  hsize_t n = value.size();
+  hid_t space = H5Screate_simple(1, &n, nullptr);
+  hid_t attr = H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t st = attr < 0 ? -1 : H5Awrite(attr, H5T_NATIVE_DOUBLE, value.data());
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Oclose(obj);
+  if (st < 0) fail(path_, "cannot write attribute '" + name + "' on '" + object + "'");
+}
+
+bool File::exists(const std::string& name) const {
+  if (name == "/") return true;
+  std::size_t pos = 0;
+  while ((pos = name.find('/', pos + 1)) != std::string::npos) {
+    if (H5Lexists(id_, name.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
+  }
+  return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<double> File::read_double(const std::string& name, std::vector<std::size_t>* dims) const {
+  return read_impl<double>(id_, path_, name, dims);
+}
+
+std::vector<std::int64_t> File::read_int(const std::string& name, std::vector<std::size_t>* dims) const {
+  return read_impl<std::int64_t>(id_, path_, name, dims);
+}
+
+std::string File::get_attr_string(const std::string& object, const std::string& name) const {
+  hid_t obj = open_object(id_, path_, object);
+  hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
+  if (attr < 0) {
+    H5Oclose(obj);
+    fail(path_, "missing attribute '" + name + "' on '" + object + "'");
+  }
+  hid_t type = H5Aget_type(attr);
+  std::string out(H5Tget_size(type), '\0');
+  hid_t mem = H5Tcopy(H5T_C_S1);
+  H5Tset_size(mem, out.size());
+  herr_t st = H5Aread(attr, mem, out.data());
+  H5Tclose(mem);
+  H5Tclose(type);
+  H5Aclose(attr);
+  H5Oclose(obj);
+  if (st < 0) fail(path_, "cannot read attribute '" + name + "'");
+  while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+std::vector<double> File::get_attr_doubles(const std::string& object, const std::string& name) const {
+  hid_t obj = open_object(id_, path_, object);
+  hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
+  if (attr < 0) {
+    H5Oclose(obj);
+    fail(path_, "missing attribute '" + name + "' on '" + object + "'");
+  }
+  hid_t space = H5Aget_space(attr);
+  hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<double> out(n > 0 ? n : 0);
+  herr_t st = out.empty() ? 0 : H5Aread(attr, H5T_NATIVE_DOUBLE, out.data());
+  H5Sclose(space);
+  H5Aclose(attr);
+  H5Oclose(obj);
+  if (st < 0) fail(path_, "cannot read attribute '" + name + "'");
+  return out;
+}
+
+double File::get_attr_double(const std::string& object, const std::string& name) const {
+  auto v = get_attr_doubles(object, name);
+  if (v.empty()) fail(path_, "empty attribute '" + name + "'");
+  return v[0];
+}
+
+}  // namespace gw::h5

@@ -1,0 +1,18 @@
+# gw_continuum: the deal.II elastodynamics solver; the only code that includes deal.II headers.
+add_library(gw_continuum STATIC
+  continuum_version.cpp
+)
+add_library(gw::continuum ALIAS gw_continuum)
+target_include_directories(gw_continuum PUBLIC ${PROJECT_SOURCE_DIR})
+# deal.II's imported target carries its include directories as SYSTEM, so its headers do not trip
+# -Werror; DEAL_II_SETUP_TARGET would add them as ordinary includes.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_link_libraries(gw_continuum PUBLIC deal_II.g)
+else()
+  target_link_libraries(gw_continuum PUBLIC deal_II)
+endif()
+# deal.II's include directories (its own, MPI, Trilinos, ...) as SYSTEM for the same reason.
+target_include_directories(gw_continuum SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
+separate_arguments(GW_DEAL_II_FLAGS UNIX_COMMAND "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
+target_compile_options(gw_continuum PUBLIC ${GW_DEAL_II_FLAGS})
+target_link_libraries(gw_continuum PUBLIC gw_common PRIVATE gw_flags)

@@ -1,0 +1,1 @@
+namespace gw::dem { const char* engine_name() { return "grainwave-dem"; } }

@@ -1,0 +1,144 @@
+// dem_run: runs one DEM scene and writes run.h5 (docs/hdf5_schema.md).
+//   dem_run SCENE.toml -o run.h5 [--set key=value ...] [--summary FILE.json] [--progress|--quiet]
+// Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up (the output written so far is kept).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+#include "common/provenance.h"
+#include "common/scene.h"
+#include "dem/contact_params.h"
+#include "dem/engine.h"
+#include "dem/run_driver.h"
+#include "dem/run_writer.h"
+#include "dem/stability.h"
+
+namespace {
+
+struct Options {
+  std::string scene, output = "run.h5", summary;
+  std::vector<std::string> sets;
+  bool progress = false, quiet = false, allow_unstable = false;
+};
+
+void print_progress(std::int64_t k, std::int64_t n, double t, double dt, double elapsed) {
+  const double eta = k > 0 ? elapsed * double(n - k) / double(k) : 0.0;
+  std::fprintf(stderr, "\r  step %lld/%lld  t = %.4e s  %5.1f%%  ETA %.1f s   ", static_cast<long long>(k),
+               static_cast<long long>(n), t + 0 * dt, 100.0 * double(k) / double(n), eta);
+  if (k == n) std::fputc('\n', stderr);
+}
+
+int run(const Options& o) {
+  gw::Scene scene = gw::Scene::from_file(o.scene, o.sets);
+  gw::dem::System sys;
+  gw::dem::RunSettings rs;
+  gw::dem::setup_from_scene(scene, sys, rs);
+  if (o.allow_unstable) rs.allow_unstable_dt = true;
+
+  const double m_ref = *std::min_element(sys.particles.mass.begin(), sys.particles.mass.end());
+  const double t_c = gw::dem::contact_time(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
+  const double r = gw::dem::restitution(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
+  {
+    gw::dem::Engine prepare(sys, rs.dt);  // builds the contact network that the estimate reads
+  }
+  const gw::dem::StabilityReport st = gw::dem::estimate_stability(sys);
+  if (!o.quiet)
+    std::printf("scene %s: %zu particles, t_c = %.4e s, r = %.4f, omega_max = %.4e rad/s (translations %.4e, "
+                "rotations %.4e), stable dt < %.4e s, dt = %.4e s (t_c/%.1f)\n",
+                rs.name.c_str(), sys.particles.size(), t_c, r, st.omega_max, st.omega_translation,
+                st.omega_rotation, st.dt_critical, rs.dt, t_c / rs.dt);
+  if (rs.dt > st.dt_critical && !rs.allow_unstable_dt) {
+    char msg[400];
+    std::snprintf(msg, sizeof msg,
+                  "dt = %.4e s is above the stability limit 2/omega_max = %.4e s (omega_max = %.4e rad/s: "
+                  "translations %.4e, rotations %.4e; t_c = %.4e s); set time.allow_unstable_dt = true or pass "
+                  "--allow-unstable-dt to insist",
+                  rs.dt, st.dt_critical, st.omega_max, st.omega_translation, st.omega_rotation, t_c);
+    throw gw::InputError(o.scene, "time.dt", msg);
+  }
+
+  const bool show = !o.quiet && (o.progress || isatty(STDERR_FILENO));
+  const auto t_start = std::chrono::steady_clock::now();
+  gw::dem::RunRecord rec;
+  auto progress = [&](std::int64_t k, std::int64_t n) {
+    print_progress(k, n, sys.time, rs.dt, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+  };
+  const gw::dem::RunResult res = gw::dem::run_simulation(sys, rs, rec, show ? gw::dem::ProgressFn(progress) : nullptr);
+
+  const std::string tmp = o.output + ".tmp" + std::to_string(getpid());
+  {
+    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
+    std::string sets;
+    for (const auto& s : o.sets) sets += s + "\n";
+    gw::write_provenance(f, "dem_run", o.scene, scene.text(), sets);
+    gw::dem::write_run(f, sys, rs, rec, res, t_c, r);
+  }
+  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
+
+  const double ns = res.steps_done ? 1e9 * res.wall_seconds / (double(res.steps_done) * double(sys.particles.size())) : 0;
+  nlohmann::json j = {{"scene", rs.name}, {"t_c", t_c}, {"restitution", r}, {"dt", rs.dt},
+                      {"dt_critical", st.dt_critical}, {"omega_max", st.omega_max},
+                      {"omega_translation", st.omega_translation}, {"omega_rotation", st.omega_rotation},
+                      {"n_particles", sys.particles.size()}, {"n_contacts", sys.counters.n_contacts},
+                      {"n_wall_contacts", sys.counters.n_wall_contacts}, {"n_steps", res.steps_done},
+                      {"wall_seconds", res.wall_seconds}, {"ns_per_particle_step", ns},
+                      {"n_neighbour_builds", res.n_rebuilds},
+                      {"contacts_opened", res.n_contacts_initial - res.n_contacts_min},
+                      {"contacts_max_sliding", res.n_sliding_max}, {"energy_initial", res.energy_initial},
+                      {"energy_final", res.energy_final}, {"completed", !res.blew_up}, {"output", o.output}};
+  if (!o.summary.empty()) {
+    std::ofstream js(o.summary);
+    if (!js) throw gw::IoError("cannot write summary " + o.summary);
+    js << j.dump(2) << "\n";
+  }
+  if (!o.quiet) {
+    std::printf("%lld steps in %.3f s: %.1f ns per particle-step; contacts %zu (particle) + %zu (wall); "
+                "neighbour builds %zu\n",
+                static_cast<long long>(res.steps_done), res.wall_seconds, ns, sys.counters.n_contacts,
+                sys.counters.n_wall_contacts, res.n_rebuilds);
+    std::printf("linear response: %zu contacts opened (fewest during the run vs initial), at most %zu at the "
+                "Coulomb limit; energy %.6e -> %.6e J\nwrote %s\n",
+                res.n_contacts_initial - res.n_contacts_min, res.n_sliding_max, res.energy_initial,
+                res.energy_final, o.output.c_str());
+  }
+  if (res.blew_up) {
+    std::fprintf(stderr, "dem_run: %s; the output up to that step was kept in %s\n", res.message.c_str(),
+                 o.output.c_str());
+    return gw::kExitNumerical;
+  }
+  return gw::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dem_run: discrete element simulation of one grainwave scene"};
+  Options o;
+  app.add_option("scene", o.scene, "scene file (TOML, see docs/scene_keys.md)")->required();
+  app.add_option("-o,--output", o.output, "output HDF5 file (written atomically)");
+  app.add_option("--set", o.sets, "override a scene key: key=value (TOML value), repeatable");
+  app.add_option("--summary", o.summary, "write the summary as JSON to this file");
+  app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
+  app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+  app.add_flag("--allow-unstable-dt", o.allow_unstable, "run even if dt exceeds the stability limit");
+  app.set_version_flag("--version", std::string("dem_run ") + gw::version_string() + " (" + gw::git_describe() + ")");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const gw::InputError& e) {
+    std::fprintf(stderr, "dem_run: error: %s\n", e.what());
+    return gw::kExitInput;
+  } catch (const gw::IoError& e) {
+    std::fprintf(stderr, "dem_run: I/O error: %s\n", e.what());
+    return gw::kExitIo;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem_run: error: %s\n", e.what());
+    return gw::kExitOther;
+  }
+}

@@ -1,1 +1,0 @@
-namespace gw::dem { const char* engine_name() { return "grainwave-dem"; } }

@@ -1,0 +1,152 @@
+#include "dem/diagnostics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/contact_law.h"
+
+namespace gw::dem {
+namespace {
+
+/// Visits every closed contact with its force on i (f = f_n n + f_t) and the contact geometry.
+/// Tangential forces come from the stored springs: f_t = −k_t ξ − γ_t v_t capped at μ f_n (dt = 0).
+template <class PairFn, class WallFn>
+void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
+  const Particles& P = s.particles;
+  const bool fr = s.frictional() && P.has_rotation();
+  const auto& start = s.list.row_start();
+  for (std::uint32_t i = 0; i < P.size(); ++i)
+    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
+      const std::uint32_t j = s.list.partner()[e];
+      const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+      const double r = norm(l), sum = P.radius[i] + P.radius[j];
+      if (r >= sum) continue;
+      const Vec3 n = (1.0 / r) * l;
+      const double delta = sum - r;
+      const Vec3 dv = P.velocity[i] - P.velocity[j];
+      const double fn = normal_force(s.params, delta, -dot(dv, n));
+      TangentialResult tr{{}, {}, false};
+      if (fr) {
+        const double ai = P.radius[i] - 0.5 * delta, aj = P.radius[j] - 0.5 * delta;
+        const Vec3 vc = dv - cross(ai * P.omega[i] + aj * P.omega[j], n);
+        tr = tangential_force(s.params, n, vc - dot(vc, n) * n, fn, s.pair_spring[e], 0.0);
+      }
+      on_pair(i, j, e, l, n, delta, fn, tr);
+    }
+  for (std::uint32_t w = 0; w < s.walls.size(); ++w) {
+    const Wall& wall = s.walls[w];
+    Vec3 n{};
+    n[wall.axis] = wall.inward();
+    for (std::uint32_t i : s.wall_candidates[w]) {
+      const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
+      if (delta <= 0) continue;
+      Vec3 dv = P.velocity[i];
+      dv[wall.axis] -= wall.velocity;
+      const double fn = normal_force(s.params, delta, -dot(dv, n));
+      TangentialResult tr{{}, {}, false};
+      if (fr) {
+        const Vec3 vc = dv - cross((P.radius[i] - 0.5 * delta) * P.omega[i], n);
+        tr = tangential_force(s.params, n, vc - dot(vc, n) * n, fn, s.wall_spring[w][i], 0.0);
+      }
+      on_wall(i, w, n, delta, fn, tr);
+    }
+  }
+}
+
+void add_outer(std::array<double, 6>& s, const Vec3& f, const Vec3& l, double w) {
+  // Voigt xx,yy,zz,yz,xz,xy of the symmetric part of f ⊗ l.
+  s[0] += w * f.x * l.x;
+  s[1] += w * f.y * l.y;
+  s[2] += w * f.z * l.z;
+  s[3] += w * 0.5 * (f.y * l.z + f.z * l.y);
+  s[4] += w * 0.5 * (f.x * l.z + f.z * l.x);
+  s[5] += w * 0.5 * (f.x * l.y + f.y * l.x);
+}
+
+}  // namespace
+
+Energies compute_energies(const System& s) {
+  Energies e;
+  const Particles& P = s.particles;
+  for (std::size_t i = 0; i < P.size(); ++i) e.kinetic += 0.5 * P.mass[i] * norm2(P.velocity[i]);
+  if (P.has_rotation())
+    for (std::size_t i = 0; i < P.size(); ++i) e.rotational += 0.5 * norm2(P.omega[i]) / P.inv_inertia[i];
+  const double kn = s.params.k_n, kt = s.params.k_t;
+  auto pair = [&](auto, auto, std::uint32_t e_idx, const Vec3&, const Vec3&, double delta, double,
+                  const TangentialResult&) {
+    e.elastic_normal += 0.5 * kn * delta * delta;
+    if (!s.pair_spring.empty()) e.elastic_tangential += 0.5 * kt * norm2(s.pair_spring[e_idx]);
+  };
+  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3&, double delta, double, const TangentialResult&) {
+    e.elastic_normal += 0.5 * kn * delta * delta;
+    if (!s.wall_spring.empty()) e.elastic_tangential += 0.5 * kt * norm2(s.wall_spring[w][i]);
+  };
+  for_each_contact(s, pair, wall);
+  return e;
+}
+
+int Slabs::find(double c) const {
+  if (edges.empty() || c < edges.front() || c >= edges.back()) return -1;
+  return static_cast<int>(std::upper_bound(edges.begin(), edges.end(), c) - edges.begin()) - 1;
+}
+
+SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0) {
+  const Particles& P = s.particles;
+  const std::size_t n_s = slabs.size();
+  SlabAverages out;
+  out.stress.assign(n_s, {0, 0, 0, 0, 0, 0});
+  out.displacement.assign(n_s, {});
+  out.velocity.assign(n_s, {});
+  out.angular_velocity.assign(n_s, {});
+  std::vector<int> slab_of(P.size());
+  std::vector<double> count(n_s, 0.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    slab_of[i] = slabs.find(s.box.wrap(P.position[i])[slabs.axis]);
+    if (slab_of[i] < 0) continue;
+    const auto k = static_cast<std::size_t>(slab_of[i]);
+    count[k] += 1;
+    out.displacement[k] += s.box.minimum_image(P.position[i] - position0[i]);
+    out.velocity[k] += P.velocity[i];
+    if (P.has_rotation()) out.angular_velocity[k] += P.omega[i];
+  }
+  for (std::size_t k = 0; k < n_s; ++k)
+    if (count[k] > 0) {
+      out.displacement[k] *= 1.0 / count[k];
+      out.velocity[k] *= 1.0 / count[k];
+      out.angular_velocity[k] *= 1.0 / count[k];
+    }
+  std::vector<double> inv_vol(n_s);
+  for (std::size_t k = 0; k < n_s; ++k) inv_vol[k] = 1.0 / (slabs.thickness(k) * slabs.cross_section);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (slab_of[i] < 0) continue;
+    const Vec3 vp = P.velocity[i] - out.velocity[slab_of[i]];
+    add_outer(out.stress[slab_of[i]], P.mass[i] * vp, vp, inv_vol[slab_of[i]]);
+  }
+  auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t, const Vec3&, const Vec3& n, double delta,
+                  double fn, const TangentialResult& tr) {
+    const Vec3 f = fn * n + tr.force;  // force on i
+    if (slab_of[i] >= 0) add_outer(out.stress[slab_of[i]], f, (P.radius[i] - 0.5 * delta) * n, inv_vol[slab_of[i]]);
+    if (slab_of[j] >= 0) add_outer(out.stress[slab_of[j]], f, (P.radius[j] - 0.5 * delta) * n, inv_vol[slab_of[j]]);
+  };
+  auto wall = [&](std::uint32_t i, std::uint32_t, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
+    if (slab_of[i] >= 0) add_outer(out.stress[slab_of[i]], fn * n + tr.force, (P.radius[i] - 0.5 * delta) * n, inv_vol[slab_of[i]]);
+  };
+  for_each_contact(s, pair, wall);
+  return out;
+}
+
+Fabric extract_fabric(const System& s) {
+  Fabric fab;
+  auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t, const Vec3& l, const Vec3& n, double delta,
+                  double fn, const TangentialResult& tr) {
+    const bool sliding = s.frictional() && norm(tr.force) >= s.params.mu * fn * (1.0 - 1e-12) && fn > 0;
+    fab.contacts.push_back({i, j, l, n, tr.force, delta, fn, sliding});
+  };
+  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult&) {
+    fab.wall_contacts.push_back({i, w, n, delta, fn});
+  };
+  for_each_contact(s, pair, wall);
+  return fab;
+}
+
+}  // namespace gw::dem

@@ -1,0 +1,71 @@
+#pragma once
+/// \file diagnostics.h
+/// Read-only measurements of a System: energies, slab-averaged stress and kinematics, the contact
+/// fabric. None of these touches contact history (design.md §3).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dem/system.h"
+
+namespace gw::dem {
+
+/// Energies of the current state [J].
+struct Energies {
+  double kinetic = 0;             ///< Σ ½ m v²
+  double rotational = 0;          ///< Σ ½ I ω²
+  double elastic_normal = 0;      ///< Σ ½ k_n δ² (pairs and walls)
+  double elastic_tangential = 0;  ///< Σ ½ k_t |ξ|² (pairs and walls)
+  double total() const { return kinetic + rotational + elastic_normal + elastic_tangential; }
+};
+Energies compute_energies(const System& s);
+
+/// Slabs normal to `axis` for averaging: slab k covers [edges[k], edges[k+1]).
+struct Slabs {
+  int axis = 2;
+  std::vector<double> edges;  ///< n_slabs + 1 increasing positions [m]
+  double cross_section = 0;   ///< area normal to the axis [m²]
+  std::size_t size() const { return edges.empty() ? 0 : edges.size() - 1; }
+  double centre(std::size_t k) const { return 0.5 * (edges[k] + edges[k + 1]); }
+  double thickness(std::size_t k) const { return edges[k + 1] - edges[k]; }
+  /// Slab of a coordinate, or -1 outside.
+  int find(double coordinate) const;
+};
+
+/// Slab averages at one instant.
+struct SlabAverages {
+  std::vector<std::array<double, 6>> stress;   ///< Voigt xx,yy,zz,yz,xz,xy, compression positive [Pa]
+  std::vector<Vec3> displacement;              ///< mean of minimum_image(x − x0) [m]
+  std::vector<Vec3> velocity;                  ///< [m/s]
+  std::vector<Vec3> angular_velocity;          ///< [rad/s] (zero in non-rotating scenes)
+};
+
+/// Stress per slab after Luding (2004), "Micro-macro transition for anisotropic, frictional granular
+/// packings", Int. J. Solids Struct. 41:5821, Eq. (8): σ = (1/V) Σ_{p∈V} w_p [ m_p v'_p ⊗ v'_p +
+/// Σ_c f^c ⊗ (x_p − x^c) ], with compression positive, the contact point x^c mid-overlap, v' the velocity
+/// fluctuation about the slab mean, and w_p = 1 for the slab holding the particle's centre (each particle's
+/// share is given wholly to one slab, exact for layered packings whose slabs are the layers).
+/// `position0` gives the reference for displacements. Contact forces are evaluated from the stored springs.
+SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0);
+
+/// One particle–particle contact of the fabric (see docs/hdf5_schema.md, /fabric).
+struct FabricContact {
+  std::uint32_t i, j;
+  Vec3 branch, normal, f_t;
+  double overlap, f_n;
+  bool sliding;
+};
+/// One particle–wall contact.
+struct FabricWallContact {
+  std::uint32_t particle, wall;
+  Vec3 normal;
+  double overlap, f_n;
+};
+/// The current contact network with forces (read-only evaluation).
+struct Fabric {
+  std::vector<FabricContact> contacts;
+  std::vector<FabricWallContact> wall_contacts;
+};
+Fabric extract_fabric(const System& s);
+
+}  // namespace gw::dem

@@ -1,0 +1,229 @@
+#include "dem/engine.h"
+
+#include <cmath>
+
+#include "dem/contact_law.h"
+
+namespace gw::dem {
+namespace {
+
+/// Particle–particle contacts over the half list (Newton's third law applied per pair).
+template <bool kFriction, bool kWriteHistory>
+void pair_forces(System& s, double dt, StepCounters& c) {
+  Particles& P = s.particles;
+  const ContactParams& p = s.params;
+  const auto& start = s.list.row_start();
+  const auto& partner = s.list.partner();
+  const auto& code = s.list.shift_code();
+  const Vec3* x = P.position.data();
+  const Vec3* v = P.velocity.data();
+  const double* a = P.radius.data();
+  Vec3* f = P.force.data();
+  [[maybe_unused]] const Vec3* w = kFriction ? P.omega.data() : nullptr;
+  [[maybe_unused]] Vec3* t = kFriction ? P.torque.data() : nullptr;
+  [[maybe_unused]] Vec3* spring = kFriction ? s.pair_spring.data() : nullptr;
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi = x[i], vi = v[i];
+    Vec3 fi{}, ti{};
+    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
+      const std::uint32_t j = partner[e];
+      const Vec3 l = xi - x[j] + s.list.shift(code[e]);  // branch vector x_i − x_j
+      const double r2 = norm2(l), sum = a[i] + a[j];
+      if (r2 >= sum * sum) {
+        if constexpr (kFriction && kWriteHistory) spring[e] = Vec3{};  // an open contact forgets its spring
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      const Vec3 nrm = (1.0 / r) * l;                 // unit normal from j to i
+      const double delta = sum - r;                   // overlap δ
+      const Vec3 dv = vi - v[j];
+      const double vn = dot(dv, nrm);                 // δ̇ = −(v_i − v_j)·n
+      const double fn = normal_force(p, delta, -vn);
+      ++c.n_contacts;
+      if (fn < 0) ++c.n_tension;
+      Vec3 fc = fn * nrm;
+      if constexpr (kFriction) {
+        const double arm_i = a[i] - 0.5 * delta, arm_j = a[j] - 0.5 * delta;  // contact point mid-overlap
+        // Relative velocity of i w.r.t. j at the contact point: v_i − v_j − (arm_i ω_i + arm_j ω_j) × n.
+        const Vec3 vc = dv - cross(arm_i * w[i] + arm_j * w[j], nrm);
+        const Vec3 vt = vc - dot(vc, nrm) * nrm;
+        const TangentialResult tr = tangential_force(p, nrm, vt, fn, spring[e], dt);
+        if constexpr (kWriteHistory) spring[e] = tr.spring;
+        c.n_sliding += tr.sliding;
+        fc += tr.force;
+        const Vec3 nxf = cross(nrm, tr.force);
+        ti -= arm_i * nxf;       // (−arm_i n) × f_t
+        t[j] -= arm_j * nxf;     // (arm_j n) × (−f_t)
+      }
+      fi += fc;
+      f[j] -= fc;
+    }
+    f[i] += fi;
+    if constexpr (kFriction) t[i] += ti;
+  }
+}
+
+/// Particle–wall contacts: the wall is a partner of infinite mass with the same contact law.
+template <bool kFriction, bool kWriteHistory>
+void wall_forces(System& s, double dt, StepCounters& c) {
+  Particles& P = s.particles;
+  const ContactParams& p = s.params;
+  for (std::size_t wi = 0; wi < s.walls.size(); ++wi) {
+    Wall& wall = s.walls[wi];
+    const int ax = wall.axis;
+    const double in = wall.inward();
+    Vec3 nrm{};
+    nrm[ax] = in;  // unit normal from the wall into the particle
+    double f_wall = 0;
+    for (std::uint32_t i : s.wall_candidates[wi]) {
+      const double dist = (P.position[i][ax] - wall.position) * in;
+      const double delta = P.radius[i] - dist;
+      if (delta <= 0) {
+        if constexpr (kFriction && kWriteHistory) s.wall_spring[wi][i] = Vec3{};
+        continue;
+      }
+      Vec3 dv = P.velocity[i];
+      dv[ax] -= wall.velocity;
+      const double vn = dot(dv, nrm);
+      const double fn = normal_force(p, delta, -vn);
+      ++c.n_wall_contacts;
+      if (fn < 0) ++c.n_tension;
+      Vec3 fc = fn * nrm;
+      if constexpr (kFriction) {
+        const double arm = P.radius[i] - 0.5 * delta;
+        const Vec3 vc = dv - cross(arm * P.omega[i], nrm);
+        const Vec3 vt = vc - dot(vc, nrm) * nrm;
+        const TangentialResult tr = tangential_force(p, nrm, vt, fn, s.wall_spring[wi][i], dt);
+        if constexpr (kWriteHistory) s.wall_spring[wi][i] = tr.spring;
+        c.n_sliding += tr.sliding;
+        fc += tr.force;
+        P.torque[i] -= arm * cross(nrm, tr.force);
+      }
+      P.force[i] += fc;
+      f_wall -= fc[ax];
+    }
+    wall.force = f_wall;
+  }
+}
+
+template <bool kFriction, bool kWalls, bool kWriteHistory>
+void compute_forces(System& s, double dt) {
+  Particles& P = s.particles;
+  for (auto& f : P.force) f = Vec3{};
+  if constexpr (kFriction)
+    for (auto& t : P.torque) t = Vec3{};
+  StepCounters c;
+  pair_forces<kFriction, kWriteHistory>(s, dt, c);
+  if constexpr (kWalls) wall_forces<kFriction, kWriteHistory>(s, dt, c);
+  s.counters = c;
+}
+
+/// Particles within reach (a_i + skin) of each wall, rebuilt with the neighbour list.
+void build_wall_candidates(System& s) {
+  s.wall_candidates.assign(s.walls.size(), {});
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    Wall& wall = s.walls[w];
+    for (std::uint32_t i = 0; i < s.particles.size(); ++i) {
+      const double dist = (s.particles.position[i][wall.axis] - wall.position) * wall.inward();
+      if (dist < s.particles.radius[i] + s.list.skin()) s.wall_candidates[w].push_back(i);
+    }
+    wall.travel_since_build = 0;
+  }
+}
+
+void rebuild(System& s, bool frictional) {
+  for (auto& x : s.particles.position) x = s.box.wrap(x);
+  s.list.build(s.particles.position, s.particles.radius, s.box, frictional ? &s.pair_spring : nullptr);
+  build_wall_candidates(s);
+}
+
+/// Wall motion for the drift from t to t + dt; returns nothing, accumulates the wall work.
+void move_walls(System& s, double dt) {
+  for (Wall& w : s.walls) {
+    const double old = w.position;
+    w.position_before = old;
+    if (w.kind == Wall::Kind::kMoving) {
+      w.position = w.position0 + w.inward() * w.trajectory->value(s.time + dt);
+      w.velocity = w.inward() * w.trajectory->derivative(s.time + 0.5 * dt);  // mid-step, like the particles
+    } else if (w.kind == Wall::Kind::kStress) {
+      w.position += dt * w.velocity;
+    }
+    w.travel_since_build += std::abs(w.position - old);
+    // Work on the particles: the axial force on them is −w.force (midpoint rule with the old force; the
+    // second half is added after the force evaluation).
+    s.wall_work += -0.5 * w.force * (w.position - old);
+  }
+}
+
+/// Half kick of a stress-controlled wall: M ẍ = F + inward σ_t A − γ_w ẋ.
+void kick_stress_walls(System& s, double half_dt) {
+  for (Wall& w : s.walls) {
+    if (w.kind != Wall::Kind::kStress) continue;
+    const double f_total = w.force + w.inward() * w.target_stress * w.area - w.damping * w.velocity;
+    w.velocity += half_dt * f_total / w.mass;
+  }
+}
+
+template <bool kFriction>
+void kick(Particles& P, double half_dt) {
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) P.velocity[i] += (half_dt * P.inv_mass[i]) * P.force[i];
+  if constexpr (kFriction)
+    for (std::size_t i = 0; i < n; ++i) P.omega[i] += (half_dt * P.inv_inertia[i]) * P.torque[i];
+}
+
+template <bool kFriction, bool kWalls>
+void step_impl(System& s, double dt) {
+  Particles& P = s.particles;
+  const double h = 0.5 * dt;
+  kick<kFriction>(P, h);
+  if constexpr (kWalls) kick_stress_walls(s, h);
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) P.position[i] += dt * P.velocity[i];
+  if constexpr (kFriction)
+    for (std::size_t i = 0; i < n; ++i) P.rotation[i] += dt * P.omega[i];
+  double wall_travel = 0;
+  if constexpr (kWalls) {
+    move_walls(s, dt);
+    for (const Wall& w : s.walls) wall_travel = std::max(wall_travel, w.travel_since_build);
+  }
+  if (s.list.needs_rebuild(P.position, wall_travel)) rebuild(s, kFriction);
+  compute_forces<kFriction, kWalls, true>(s, dt);
+  if constexpr (kWalls)
+    for (const Wall& w : s.walls) s.wall_work += -0.5 * w.force * (w.position - w.position_before);
+  kick<kFriction>(P, h);
+  if constexpr (kWalls) kick_stress_walls(s, h);
+  s.time += dt;
+  ++s.step;
+}
+
+}  // namespace
+
+Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
+  System& s = system;
+  const bool fr = s.frictional(), wl = s.has_walls();
+  s.particles.enable_rotation(fr);
+  s.pair_spring.clear();
+  s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
+  rebuild(s, fr);
+  if (fr) s.pair_spring.assign(s.list.n_pairs(), Vec3{});
+  // The one dispatch point: scene physics -> one of the supported kernels.
+  if (fr && wl) step_fn_ = step_impl<true, true>, kernel_name_ = "frictional+walls";
+  else if (fr) step_fn_ = step_impl<true, false>, kernel_name_ = "frictional+periodic";
+  else if (wl) step_fn_ = step_impl<false, true>, kernel_name_ = "frictionless+walls";
+  else step_fn_ = step_impl<false, false>, kernel_name_ = "frictionless+periodic";
+  evaluate_forces_readonly(s, 0.0);  // F(0) from ξ(0): no spring increment at t = 0
+}
+
+StepCounters evaluate_forces_readonly(System& s, double dt) {
+  const bool fr = s.frictional() && s.particles.has_rotation();
+  const bool wl = s.has_walls();
+  if (fr && wl) compute_forces<true, true, false>(s, dt);
+  else if (fr) compute_forces<true, false, false>(s, dt);
+  else if (wl) compute_forces<false, true, false>(s, dt);
+  else compute_forces<false, false, false>(s, dt);
+  return s.counters;
+}
+
+}  // namespace gw::dem

@@ -1,0 +1,44 @@
+#pragma once
+/// \file engine.h
+/// The time integrator: velocity Verlet (kick–drift–kick), second order and symplectic for conservative
+/// forces (Verlet 1967; Swope et al. 1982). The combination of contact laws and boundaries is decided
+/// once, here, from the scene (design.md §3): a frictionless scene allocates no springs and integrates
+/// no rotations, a scene without walls has no wall loop.
+#include <string>
+
+#include "dem/system.h"
+
+namespace gw::dem {
+
+/// Advances a System by fixed time steps.
+class Engine {
+public:
+  /// Prepares `system` (wraps positions, builds the neighbour list, allocates history and rotations as the
+  /// scene needs them) and evaluates the forces at t = system.time. `dt` [s].
+  Engine(System& system, double dt);
+
+  /// One time step of length dt.
+  void step() { step_fn_(*system_, dt_); }
+  /// `n` steps.
+  void run(std::int64_t n) {
+    for (std::int64_t k = 0; k < n; ++k) step_fn_(*system_, dt_);
+  }
+  double dt() const { return dt_; }
+  System& system() { return *system_; }
+  /// The name of the kernel chosen at the dispatch point ("frictional+walls", ...).
+  const std::string& kernel_name() const { return kernel_name_; }
+
+private:
+  using StepFn = void (*)(System&, double);
+  System* system_;
+  double dt_;
+  StepFn step_fn_;
+  std::string kernel_name_;
+};
+
+/// Recomputes forces and torques for the current positions and velocities without advancing time
+/// and without changing any contact history (used by probes and tests). With dt = 0 the tangential
+/// force is −k_t ξ − γ_t v_t from the stored springs. Returns the counters.
+StepCounters evaluate_forces_readonly(System& system, double dt);
+
+}  // namespace gw::dem

@@ -1,0 +1,52 @@
+#pragma once
+/// \file neighbour_list.h
+/// Cell list + Verlet half list with a skin (design.md §3). Pairs (i, j > i) are stored row by row
+/// (CSR), each row sorted by j, with the periodic image shift of j fixed at build time, so the force
+/// loop needs no minimum-image rounding. Per-pair history (the tangential spring) is stored parallel
+/// to the pair arrays and carried over rebuilds by merging the sorted rows.
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.h"
+#include "dem/box.h"
+
+namespace gw::dem {
+
+/// A Verlet half list over a set of spheres.
+class NeighbourList {
+public:
+  /// `skin` [m] is added to a_i + a_j for the list cutoff.
+  explicit NeighbourList(double skin = 0) : skin_(skin) {}
+
+  /// Builds the list for `x` (already wrapped into the box) and radii `a`. When `history` is given it
+  /// holds one value per pair of the old list and is remapped in place to the new pairs (zero for new ones).
+  void build(const std::vector<Vec3>& x, const std::vector<double>& a, const Box& box,
+             std::vector<Vec3>* history = nullptr);
+
+  /// True when some particle moved more than skin/2 since the last build (plus `extra` [m], e.g. a wall's travel).
+  bool needs_rebuild(const std::vector<Vec3>& x, double extra = 0) const;
+
+  std::size_t n_pairs() const { return j_.size(); }
+  std::size_t n_builds() const { return n_builds_; }
+  double skin() const { return skin_; }
+  const std::vector<std::uint32_t>& row_start() const { return row_start_; }  ///< size N+1
+  const std::vector<std::uint32_t>& partner() const { return j_; }           ///< j of each pair
+  const std::vector<std::uint8_t>& shift_code() const { return shift_; }      ///< image code of each pair
+  /// The image shift (added to x_i − x_j) for a code.
+  const Vec3& shift(std::uint8_t code) const { return shifts_[code]; }
+
+private:
+  double skin_;
+  std::vector<std::uint32_t> row_start_, j_;
+  std::vector<std::uint8_t> shift_;
+  std::vector<Vec3> reference_;  // positions at the last build
+  Vec3 shifts_[27];
+  std::size_t n_builds_ = 0;
+};
+
+/// All pairs i < j with |x_i − x_j| < a_i + a_j + cutoff_extra (minimum image), by brute force (for tests).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const std::vector<Vec3>& x,
+                                                                       const std::vector<double>& a,
+                                                                       const Box& box, double cutoff_extra);
+
+}  // namespace gw::dem

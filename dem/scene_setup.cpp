@@ -1,0 +1,179 @@
+#include "dem/scene_setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/pulse.h"
+#include "dem/contact_params.h"
+#include "dem/regular_packing.h"
+
+namespace gw::dem {
+namespace {
+
+const Range kPos = Range::positive();
+const Range kNonNeg = Range::non_negative();
+
+/// [material]: (k_n, k_t | k_t_ratio, gamma_n, gamma_t, mu) or (t_c, restitution, k_t_ratio, mu).
+ContactParams read_contact(Scene& sc, double reference_mass) {
+  ContactParams p;
+  const bool by_time = sc.has("material.t_c");
+  const auto k_n = sc.find_double("material.k_n", kPos, "N/m");
+  const auto t_c = sc.find_double("material.t_c", kPos, "s");
+  const auto r = sc.find_double("material.restitution", {0.0, 1.0, true, false}, "1");
+  const auto g_n = sc.find_double("material.gamma_n", kNonNeg, "kg/s");
+  if (by_time && (k_n || g_n)) sc.fail("material.t_c", "give either (k_n, gamma_n) or (t_c, restitution), not both");
+  if (by_time) {
+    if (!r) sc.fail("material.restitution", "required with material.t_c (a number in (0, 1])");
+    stiffness_from_time(*t_c, *r, 0.5 * reference_mass, &p.k_n, &p.gamma_n);
+  } else {
+    if (!k_n) sc.fail("material.k_n", "required key is missing (N/m, > 0), or give material.t_c and restitution");
+    if (r) sc.fail("material.restitution", "only allowed together with material.t_c");
+    p.k_n = *k_n;
+    p.gamma_n = g_n.value_or(0.0);
+  }
+  const auto k_t = sc.find_double("material.k_t", kNonNeg, "N/m");
+  const auto ratio = sc.find_double("material.k_t_ratio", Range::closed(0.0, 10.0), "1");
+  if (k_t && ratio) sc.fail("material.k_t", "give either k_t or k_t_ratio, not both");
+  p.k_t = k_t ? *k_t : ratio.value_or(0.2) * p.k_n;
+  p.gamma_t = sc.get_double("material.gamma_t", 0.0, kNonNeg, "kg/s");
+  p.mu = sc.get_double("material.mu", 0.0, Range::closed(0.0, 100.0), "1");
+  const std::string tension = sc.get_string("material.dashpot_tension", "allow", {"allow", "clip"});
+  p.tension = tension == "clip" ? DashpotTension::kClip : DashpotTension::kAllow;
+  if (p.mu > 0 && p.k_t == 0) sc.fail("material.mu", "friction needs a tangential spring: k_t or k_t_ratio > 0");
+  return p;
+}
+
+/// [packing] type = "list": explicit spheres (for small experiments and tests).
+void read_list_packing(Scene& sc, System& s) {
+  const std::size_t n = sc.array_size("packing.particles");
+  if (n == 0) sc.fail("packing.particles", "a list packing needs at least one [[packing.particles]] entry");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string k = "packing.particles[" + std::to_string(i) + "]";
+    const auto x = sc.get_double_list(k + ".position", {}, Range{}, "m");
+    if (x.size() != 3) sc.fail(k + ".position", "expected [x, y, z] in m");
+    s.particles.add({x[0], x[1], x[2]}, sc.require_double(k + ".radius", kPos, "m"), s.density);
+    const auto v = sc.get_double_list(k + ".velocity", {0, 0, 0}, Range{}, "m/s");
+    if (v.size() != 3) sc.fail(k + ".velocity", "expected [vx, vy, vz] in m/s");
+    s.particles.velocity.back() = {v[0], v[1], v[2]};
+  }
+  const auto lo = sc.get_double_list("packing.box_lo", {}, Range{}, "m");
+  const auto hi = sc.get_double_list("packing.box_hi", {}, Range{}, "m");
+  if (lo.size() != 3) sc.fail("packing.box_lo", "required for a list packing: [x, y, z] in m");
+  if (hi.size() != 3) sc.fail("packing.box_hi", "required for a list packing: [x, y, z] in m");
+  s.box.lo = {lo[0], lo[1], lo[2]};
+  s.box.hi = {hi[0], hi[1], hi[2]};
+  for (int a = 0; a < 3; ++a)
+    if (!(s.box.hi[a] > s.box.lo[a])) sc.fail("packing.box_hi", "box_hi must exceed box_lo on every axis");
+  static const char* names[3] = {"boundary.x", "boundary.y", "boundary.z"};
+  for (int a = 0; a < 3; ++a) s.box.periodic[a] = sc.get_string(names[a], "periodic", {"periodic", "open"}) == "periodic";
+}
+
+/// [walls.<name>]: kind and motion of the regular packing's "bottom" and "top" walls.
+void read_walls(Scene& sc, System& s) {
+  for (Wall& w : s.walls) {
+    const std::string k = "walls." + w.name;
+    const std::string kind = sc.get_string(k + ".kind", "fixed", {"fixed", "moving", "stress"});
+    if (kind == "moving") {
+      w.kind = Wall::Kind::kMoving;
+      w.trajectory = Pulse::from_scene(sc, k + ".motion", "m");
+    } else if (kind == "stress") {
+      w.kind = Wall::Kind::kStress;
+      w.target_stress = sc.require_double(k + ".stress", kNonNeg, "Pa");
+      w.mass = sc.require_double(k + ".mass", kPos, "kg");
+      w.damping = sc.get_double(k + ".damping", 0.0, kNonNeg, "kg/s");
+    }
+  }
+}
+
+void check_particles(Scene& sc, const System& s, double skin) {
+  const Particles& P = s.particles;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!(P.radius[i] > 0)) sc.fail("packing.radius", "radii must be > 0");
+    if (!(P.mass[i] > 0)) sc.fail("material.density", "masses must be > 0");
+  }
+  const double a_max = *std::max_element(P.radius.begin(), P.radius.end());
+  for (int a = 0; a < 3; ++a) {
+    const double need = s.box.periodic[a] ? 2.0 * (2.0 * a_max + skin) : 2.0 * a_max;
+    if (s.box.length(a) <= need)
+      sc.fail("packing", std::string("box length along ") + "xyz"[a] + " (" + std::to_string(s.box.length(a)) +
+                             " m) must exceed " + std::to_string(need) + " m (" +
+                             (s.box.periodic[a] ? "twice the neighbour cutoff on a periodic axis)" : "a particle diameter)"));
+  }
+}
+
+void check_overlaps(Scene& sc, System& s, double max_fraction) {
+  NeighbourList probe(0.0);
+  for (auto& x : s.particles.position) x = s.box.wrap(x);
+  probe.build(s.particles.position, s.particles.radius, s.box);
+  const auto& P = s.particles;
+  for (std::uint32_t i = 0; i < P.size(); ++i)
+    for (std::uint32_t e = probe.row_start()[i]; e < probe.row_start()[i + 1]; ++e) {
+      const std::uint32_t j = probe.partner()[e];
+      const double r = norm(P.position[i] - P.position[j] + probe.shift(probe.shift_code()[e]));
+      const double delta = P.radius[i] + P.radius[j] - r;
+      if (delta > max_fraction * std::min(P.radius[i], P.radius[j]))
+        sc.fail("packing", "particles " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
+                               std::to_string(delta / std::min(P.radius[i], P.radius[j])) +
+                               " radii, more than packing.max_initial_overlap = " + std::to_string(max_fraction));
+    }
+}
+
+}  // namespace
+
+void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
+  rs.name = sc.get_string("scene.name", "unnamed");
+  sc.declare("scene.description");
+  s.density = sc.require_double("material.density", kPos, "kg/m^3");
+  const std::string type = sc.get_string("packing.type", "regular", {"regular", "list"});
+  const double a_ref = type == "regular" ? sc.require_double("packing.radius", kPos, "m") : 0.0;
+  double ref_mass = s.density * (4.0 / 3.0) * M_PI * a_ref * a_ref * a_ref;
+  if (type == "list") {
+    read_list_packing(sc, s);
+    ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
+  }
+  s.params = read_contact(sc, ref_mass);
+  if (type == "regular") {
+    RegularPackingSpec spec;
+    spec.radius = a_ref;
+    spec.density = s.density;
+    spec.n_x = static_cast<int>(sc.get_int("packing.n_x", 10, 3, 100000));
+    spec.n_y = static_cast<int>(sc.get_int("packing.n_y", 10, 3, 100000));
+    spec.n_layers = static_cast<int>(sc.get_int("packing.n_layers", 60, 2, 1000000));
+    spec.pressure = sc.get_double("packing.pressure", 0.0, kNonNeg, "Pa");
+    const std::string bz = sc.get_string("boundary.z", "walls", {"walls", "periodic"});
+    spec.periodic_z = bz == "periodic";
+    if (spec.periodic_z && spec.n_layers % 2) sc.fail("packing.n_layers", "must be even with periodic z (ABAB stacking)");
+    build_regular_packing(spec, s.params.k_n, s);
+    read_walls(sc, s);
+    rs.pressure = spec.pressure;
+    const double h = (2.0 * spec.radius - regular_packing_overlap(spec.radius, s.params.k_n, spec.pressure)) /
+                     std::sqrt(2.0);  // layer height d/√2
+    rs.slabs.axis = 2;
+    rs.slabs.cross_section = s.box.length(0) * s.box.length(1);
+    for (int l = 0; l <= spec.n_layers; ++l) rs.slabs.edges.push_back(s.particles.position[0].z + (l - 0.5) * h);
+  }
+  const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
+  const double skin = sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m");
+  s.list = NeighbourList(skin);
+  check_particles(sc, s, skin);
+  check_overlaps(sc, s, sc.get_double("packing.max_initial_overlap", 0.05, Range::closed(0.0, 1.0), "radii"));
+
+  const double m_ij = 0.5 * ref_mass;
+  const double t_c = contact_time(s.params.k_n, s.params.gamma_n, m_ij);
+  if (!std::isfinite(t_c)) sc.fail("material.gamma_n", "the contact is overdamped (gamma_n^2 >= 4 k_n m_ij): no t_c");
+  rs.dt = sc.get_double("time.dt", t_c / 50.0, kPos, "s");
+  const auto duration = sc.find_double("time.duration", kPos, "s");
+  const auto n_steps = sc.has("time.n_steps") ? std::optional<long long>(sc.require_int("time.n_steps", 0, 1LL << 40))
+                                              : std::nullopt;
+  if (duration && n_steps) sc.fail("time.n_steps", "give either time.duration or time.n_steps, not both");
+  if (!duration && !n_steps) sc.fail("time.duration", "required key is missing (s, > 0), or give time.n_steps");
+  rs.n_steps = n_steps ? *n_steps : static_cast<std::int64_t>(std::llround(*duration / rs.dt));
+  rs.allow_unstable_dt = sc.get_bool("time.allow_unstable_dt", false);
+  rs.energy_every = sc.get_int("output.energy_every", 100, 0, 1LL << 40);
+  rs.probe_every = sc.get_int("output.probe_every", 0, 0, 1LL << 40);
+  rs.check_every = sc.get_int("checks.every", 100, 1, 1LL << 40);
+  rs.blowup_factor = sc.get_double("checks.blowup_factor", 100.0, {1.0, 1e300, true, false}, "1");
+  sc.check_unknown_keys();
+}
+
+}  // namespace gw::dem

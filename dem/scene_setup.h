@@ -1,0 +1,34 @@
+#pragma once
+/// \file scene_setup.h
+/// Turns a scene file into a ready System and the run settings, validating every key (docs/scene_keys.md).
+/// This is the only place where scene strings become physics choices.
+#include <cstdint>
+#include <string>
+
+#include "common/scene.h"
+#include "dem/diagnostics.h"
+#include "dem/system.h"
+
+namespace gw::dem {
+
+/// Run settings that are not part of the evolving state.
+struct RunSettings {
+  std::string name;                 ///< scene name
+  double dt = 0;                    ///< [s]
+  std::int64_t n_steps = 0;
+  bool allow_unstable_dt = false;
+  std::int64_t energy_every = 100;  ///< steps between energy samples (0: off)
+  std::int64_t probe_every = 0;     ///< steps between probe samples (0: off)
+  std::int64_t check_every = 100;   ///< steps between blow-up checks
+  double blowup_factor = 100;       ///< stop when E > factor × (E0 + |W_walls| + E_scale)
+  Slabs slabs;                      ///< probe slabs (the layers of a regular packing)
+  double pressure = 0;              ///< P0 [Pa] used to scale wall stresses (0 when not prepared at P0)
+};
+
+/// Reads `scene` into `system` (particles, box, walls, contact parameters) and `settings`.
+/// Throws gw::InputError naming the file and key for every invalid value, including overlapping
+/// particles beyond `packing.max_initial_overlap`, non-positive radii or masses, a box too small for the
+/// neighbour cutoff, and unknown keys (with the closest valid name).
+void setup_from_scene(Scene& scene, System& system, RunSettings& settings);
+
+}  // namespace gw::dem

@@ -1,0 +1,182 @@
+#include "dem/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace gw::dem {
+namespace {
+
+/// Which degrees of freedom take part: bit 0 translations, bit 1 rotations.
+enum Block { kTrans = 1, kRot = 2, kBoth = 3 };
+
+/// y = M^{-1/2} K M^{-1/2} x for the linearised network; x, y hold 6 values per particle (u, θ).
+void apply(const System& s, bool tangential, int block, const std::vector<double>& x, std::vector<double>& y) {
+  const Particles& P = s.particles;
+  const std::size_t n = P.size();
+  std::fill(y.begin(), y.end(), 0.0);
+  auto u = [&](std::size_t i) { return Vec3{x[6 * i], x[6 * i + 1], x[6 * i + 2]} * std::sqrt(P.inv_mass[i]); };
+  auto th = [&](std::size_t i) {
+    return Vec3{x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]} * std::sqrt(P.inv_inertia[i]);
+  };
+  auto add = [&](std::size_t i, const Vec3& f, const Vec3& t) {
+    const double sm = std::sqrt(P.inv_mass[i]), si = std::sqrt(P.inv_inertia[i]);
+    for (int d = 0; d < 3; ++d) {
+      if (block & kTrans) y[6 * i + d] -= sm * f[d];
+      if (block & kRot) y[6 * i + 3 + d] -= si * t[d];
+    }
+  };
+  // One contact: relative displacement Δ = u_i − u_j − (arm_i θ_i + arm_j θ_j) × n (j may be a wall).
+  auto contact = [&](std::size_t i, long j, const Vec3& nrm, double arm_i, double arm_j) {
+    Vec3 d = (block & kTrans) ? u(i) : Vec3{};
+    Vec3 w = (block & kRot) ? arm_i * th(i) : Vec3{};
+    if (j >= 0) {
+      if (block & kTrans) d -= u(static_cast<std::size_t>(j));
+      if (block & kRot) w += arm_j * th(static_cast<std::size_t>(j));
+    }
+    if (tangential) d -= cross(w, nrm);
+    const double dn = dot(d, nrm);
+    Vec3 f = (-s.params.k_n * dn) * nrm;  // force on i
+    Vec3 ft{};
+    if (tangential) ft = -s.params.k_t * (d - dn * nrm);
+    f += ft;
+    const Vec3 nxf = cross(nrm, ft);
+    add(i, f, -arm_i * nxf);
+    if (j >= 0) add(static_cast<std::size_t>(j), -1.0 * f, -arm_j * nxf);
+  };
+  const auto& start = s.list.row_start();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
+      const std::uint32_t j = s.list.partner()[e];
+      const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+      const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
+      if (delta <= 0) continue;
+      contact(i, j, (1.0 / r) * l, P.radius[i] - 0.5 * delta, P.radius[j] - 0.5 * delta);
+    }
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    const Wall& wall = s.walls[w];
+    Vec3 nrm{};
+    nrm[wall.axis] = wall.inward();
+    for (std::uint32_t i : s.wall_candidates[w]) {
+      const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
+      if (delta > 0) contact(i, -1, nrm, P.radius[i] - 0.5 * delta, 0.0);
+    }
+  }
+}
+
+/// Largest eigenvalue of a symmetric tridiagonal matrix (diagonal `a`, off-diagonal `b`) by bisection on
+/// the Sturm sequence count (Golub & Van Loan, Matrix Computations, §8.4.1).
+double tridiagonal_max_eigenvalue(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t m = a.size();
+  double lo = a[0], hi = a[0];
+  for (std::size_t k = 0; k < m; ++k) {  // Gershgorin bounds
+    const double r = (k > 0 ? std::abs(b[k - 1]) : 0.0) + (k + 1 < m ? std::abs(b[k]) : 0.0);
+    lo = std::min(lo, a[k] - r);
+    hi = std::max(hi, a[k] + r);
+  }
+  auto count_above = [&](double x) {  // number of eigenvalues > x
+    int neg = 0;
+    double q = 1.0;
+    for (std::size_t k = 0; k < m; ++k) {
+      q = a[k] - x - (k > 0 ? b[k - 1] * b[k - 1] / q : 0.0);
+      if (q == 0.0) q = 1e-300;
+      if (q < 0) ++neg;
+    }
+    return static_cast<int>(m) - neg;
+  };
+  for (int it = 0; it < 200 && hi - lo > 1e-14 * std::max(std::abs(hi), 1.0); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (count_above(mid) > 0 ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+/// Lanczos (no reorthogonalisation: ghosts do not move the extreme Ritz value) on the network operator.
+double lanczos_max(const System& s, bool tangential, int block, int max_it, int* n_it) {
+  const std::size_t dim = 6 * s.particles.size();
+  if (dim == 0) return 0.0;
+  std::mt19937_64 rng(12345);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> q(dim), q_prev(dim, 0.0), w(dim), alpha, beta;
+  for (std::size_t k = 0; k < dim; ++k) {
+    const bool rot = (k % 6) >= 3;
+    q[k] = ((rot && (block & kRot)) || (!rot && (block & kTrans))) ? g(rng) : 0.0;
+  }
+  double nq = 0;
+  for (double v : q) nq += v * v;
+  for (double& v : q) v /= std::sqrt(nq);
+  double b_prev = 0;
+  const int m = static_cast<int>(std::min<std::size_t>(max_it, dim));
+  for (int it = 0; it < m; ++it) {
+    apply(s, tangential, block, q, w);
+    double a = 0;
+    for (std::size_t k = 0; k < dim; ++k) a += w[k] * q[k];
+    double nb = 0;
+    for (std::size_t k = 0; k < dim; ++k) {
+      w[k] -= a * q[k] + b_prev * q_prev[k];
+      nb += w[k] * w[k];
+    }
+    alpha.push_back(a);
+    *n_it = it + 1;
+    nb = std::sqrt(nb);
+    if (nb < 1e-12 * std::abs(a) || it + 1 == m) break;
+    beta.push_back(nb);
+    for (std::size_t k = 0; k < dim; ++k) {
+      q_prev[k] = q[k];
+      q[k] = w[k] / nb;
+    }
+    b_prev = nb;
+  }
+  beta.resize(alpha.size() > 0 ? alpha.size() - 1 : 0);
+  return tridiagonal_max_eigenvalue(alpha, beta);
+}
+
+/// The same operator on two touching smallest particles and on one such particle touching a wall.
+double isolated_pair_max(const System& s, bool tangential, int block) {
+  if (s.particles.size() == 0) return 0.0;
+  const std::size_t i_min = static_cast<std::size_t>(
+      std::min_element(s.particles.mass.begin(), s.particles.mass.end()) - s.particles.mass.begin());
+  const double a = s.particles.radius[i_min];
+  const double rho = s.particles.mass[i_min] / ((4.0 / 3.0) * M_PI * a * a * a);
+  System pair;
+  pair.params = s.params;
+  pair.box.lo = {-10 * a, -10 * a, -10 * a};
+  pair.box.hi = {10 * a, 10 * a, 10 * a};
+  pair.particles.add({0, 0, 0}, a, rho);
+  pair.particles.add({0, 0, 2 * a * (1 - 1e-9)}, a, rho);
+  pair.list = NeighbourList(0.1 * a);
+  pair.list.build(pair.particles.position, pair.particles.radius, pair.box);
+  int it = 0;
+  double lam = lanczos_max(pair, tangential, block, 12, &it);
+  System wall_sys = pair;
+  wall_sys.particles = Particles{};
+  wall_sys.particles.add({0, 0, a * (1 - 1e-9)}, a, rho);
+  Wall w;
+  w.axis = 2;
+  w.side = -1;
+  w.area = 1;
+  wall_sys.walls = {w};
+  wall_sys.wall_candidates = {{0}};
+  wall_sys.list.build(wall_sys.particles.position, wall_sys.particles.radius, wall_sys.box);
+  return std::max(lam, lanczos_max(wall_sys, tangential, block, 6, &it));
+}
+
+}  // namespace
+
+StabilityReport estimate_stability(const System& s, int max_iterations) {
+  StabilityReport r;
+  const bool tangential = s.params.k_t > 0 && s.params.mu > 0;
+  int it = 0;
+  auto top = [&](int block) {
+    return std::sqrt(std::max(lanczos_max(s, tangential, block, max_iterations, &it),
+                              isolated_pair_max(s, tangential, block)));
+  };
+  r.omega_translation = top(kTrans);
+  r.omega_rotation = tangential ? top(kRot) : 0.0;
+  r.omega_max = tangential ? top(kBoth) : r.omega_translation;
+  r.n_iterations = it;
+  r.dt_critical = r.omega_max > 0 ? 2.0 / r.omega_max : INFINITY;  // |1 − ω²dt²/2| ≤ 1 (Verlet)
+  return r;
+}
+
+}  // namespace gw::dem

@@ -4,6 +4,7 @@ add_library(gw_dem STATIC
   particles.cpp
   neighbour_list.cpp
   engine.cpp
+  contact_forces.cpp
   regular_packing.cpp
   diagnostics.cpp
   stability.cpp
@@ -14,3 +15,12 @@ add_library(gw_dem STATIC
 add_library(gw::dem ALIAS gw_dem)
 target_include_directories(gw_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gw_dem PUBLIC gw_common PRIVATE gw_flags)
+
+option(GW_NATIVE "Compile the DEM kernels for this machine's instruction set (-march=native)" ON)
+# The batched contact loop is written for the vectoriser: -fno-math-errno lets sqrt vectorise (no
+# errno branch), and -march=native lets it use the machine's widest vectors and gathers.
+set(GW_KERNEL_FLAGS -fno-math-errno)
+if(GW_NATIVE)
+  list(APPEND GW_KERNEL_FLAGS -march=native)
+endif()
+set_source_files_properties(contact_forces.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")

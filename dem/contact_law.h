@@ -9,11 +9,52 @@
 
 namespace gw::dem {
 
+/// max(a, b) as one maxsd/vmaxpd (std::fmax is a libm call that blocks vectorisation).
+inline double max_of(double a, double b) { return a > b ? a : b; }
+
 /// Linear spring–dashpot normal force magnitude f_n = k δ + γ_n δ̇ (seed §2.1), positive = repulsive.
 /// With DashpotTension::kClip the force is never attractive: f_n = max(0, k δ + γ_n δ̇).
 inline double normal_force(const ContactParams& p, double delta, double delta_dot) {
   const double f = p.k_n * delta + p.gamma_n * delta_dot;
-  return (p.tension == DashpotTension::kClip && f < 0) ? 0.0 : f;
+  // Branch-free (a max with a floor of 0 or −∞) so that the batched contact loop vectorises.
+  const double floor = p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL;
+  return max_of(f, floor);
+}
+
+/// Keeps the stored spring in the current tangent plane as the contact rotates: ξ is projected onto the
+/// plane normal to `n` and rescaled to its old length, so a rigid rotation of a contact pair does not
+/// change |ξ| (convention of Luding 2008, "Cohesive, frictional powders", Granular Matter 10:235, §2.2,
+/// projection; the rescaling makes the rotation objective to all orders, as in LAMMPS' "history"
+/// tangential models). Then the Cundall–Strack spring with dashpot and Coulomb limit (Cundall & Strack
+/// 1979; Luding 2008 §2.2):
+///   ξ ← rotate(ξ) + v_t dt,   f_t = −k_t ξ − γ_t v_t,
+///   if |f_t| > μ f_n:  f_t ← μ f_n f_t/|f_t|  and  ξ ← −(f_t + γ_t v_t)/k_t  (the spring sits at the cone).
+/// `n` is the unit normal, `vt` the tangential relative velocity of i w.r.t. j at the contact point, `s` the
+/// spring (updated in place), `f` receives the tangential force on i. Returns 1 when sliding, else 0.
+/// Written on scalars, without branches or aggregates, so that the batched contact loop vectorises;
+/// c → 1 (a spring along n) leaves a zero projection, and the floors keep every quotient finite.
+inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], double f_n, double dt,
+                             double s[3], double f[3]) {
+  const double s2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+  const double sn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
+  const double c = sn * sn / max_of(s2, 1e-300);        // sin² of the spring's tilt out of the plane
+  const double rescale = 1.0 / std::sqrt(max_of(1.0 - c, 1e-30));  // |proj| = |ξ| sqrt(1 − c)
+  double xi[3], ft[3];
+  for (int d = 0; d < 3; ++d) {
+    xi[d] = rescale * (s[d] - sn * n[d]) + dt * vt[d];
+    ft[d] = -p.k_t * xi[d] - p.gamma_t * vt[d];
+  }
+  const double f_max = p.mu * max_of(f_n, 0.0);
+  const double ft2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
+  const double slide = static_cast<double>(ft2 > f_max * f_max);
+  const double cap = f_max / std::sqrt(max_of(ft2, 1e-300));  // evaluated always: no branch
+  const double scale = slide * cap + (1.0 - slide);
+  for (int d = 0; d < 3; ++d) {
+    f[d] = scale * ft[d];
+    const double xi_cone = (-1.0 / p.k_t) * (f[d] + p.gamma_t * vt[d]);
+    s[d] = slide * xi_cone + (1.0 - slide) * xi[d];
+  }
+  return slide;
 }
 
 /// Result of the tangential law.
@@ -23,35 +64,19 @@ struct TangentialResult {
   bool sliding;    ///< the Coulomb limit was reached this step
 };
 
-/// Keeps the stored spring in the current tangent plane as the contact rotates: ξ is projected onto the
-/// plane normal to `n` and rescaled to its old length, so a rigid rotation of a contact pair does not
-/// change |ξ| (convention of Luding 2008, "Cohesive, frictional powders", Granular Matter 10:235, §2.2,
-/// projection; the rescaling makes the rotation objective to all orders, as in LAMMPS' "history"
-/// tangential models). A spring exactly along n has no tangential part and is dropped.
-inline Vec3 rotate_spring(const Vec3& spring, const Vec3& n) {
-  const double s2 = norm2(spring);
-  if (s2 == 0.0) return spring;
-  const Vec3 proj = spring - dot(spring, n) * n;
-  const double p2 = norm2(proj);
-  return p2 > 0.0 ? proj * std::sqrt(s2 / p2) : Vec3{};
-}
-
-/// Cundall–Strack tangential spring with dashpot and Coulomb limit (Cundall & Strack 1979; Luding 2008 §2.2):
-///   ξ ← rotate(ξ) + v_t dt,   f_t = −k_t ξ − γ_t v_t,
-///   if |f_t| > μ f_n:  f_t ← μ f_n f_t/|f_t|  and  ξ ← −(f_t + γ_t v_t)/k_t  (the spring sits at the cone).
-/// `v_t` is the tangential relative velocity of i with respect to j at the contact point.
+/// The tangential law on Vec3 (see tangential_law).
 inline TangentialResult tangential_force(const ContactParams& p, const Vec3& n, const Vec3& v_t, double f_n,
                                          const Vec3& spring, double dt) {
-  Vec3 xi = rotate_spring(spring, n) + dt * v_t;
-  Vec3 ft = -p.k_t * xi - p.gamma_t * v_t;
-  const double f_max = p.mu * (f_n > 0.0 ? f_n : 0.0);
-  const double ft2 = norm2(ft);
-  if (ft2 > f_max * f_max) {
-    ft *= f_max / std::sqrt(ft2);
-    xi = (-1.0 / p.k_t) * (ft + p.gamma_t * v_t);
-    return {ft, xi, true};
-  }
-  return {ft, xi, false};
+  const double nn[3] = {n.x, n.y, n.z}, vv[3] = {v_t.x, v_t.y, v_t.z};
+  double s[3] = {spring.x, spring.y, spring.z}, f[3];
+  const double slide = tangential_law(p, nn, vv, f_n, dt, s, f);
+  return {{f[0], f[1], f[2]}, {s[0], s[1], s[2]}, slide > 0.5};
+}
+
+/// The spring rotation alone (used by tests): ξ projected on the plane normal to n, length kept.
+inline Vec3 rotate_spring(const Vec3& spring, const Vec3& n) {
+  const ContactParams unit{0, 0, 1, 0, 1e300, DashpotTension::kAllow};  // k_t = 1, no dashpot, no cap
+  return -1.0 * tangential_force(unit, n, {}, 1.0, spring, 0.0).force;
 }
 
 }  // namespace gw::dem

@@ -106,6 +106,9 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
   }
   row_start_.swap(new_start);
   j_.swap(new_j);
+  i_.resize(j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t e = row_start_[i]; e < row_start_[i + 1]; ++e) i_[e] = static_cast<std::uint32_t>(i);
   shift_.swap(new_shift);
   reference_ = x;
   ++n_builds_;

@@ -31,13 +31,14 @@ public:
   double skin() const { return skin_; }
   const std::vector<std::uint32_t>& row_start() const { return row_start_; }  ///< size N+1
   const std::vector<std::uint32_t>& partner() const { return j_; }           ///< j of each pair
+  const std::vector<std::uint32_t>& first() const { return i_; }             ///< i of each pair
   const std::vector<std::uint8_t>& shift_code() const { return shift_; }      ///< image code of each pair
   /// The image shift (added to x_i − x_j) for a code.
   const Vec3& shift(std::uint8_t code) const { return shifts_[code]; }
 
 private:
   double skin_;
-  std::vector<std::uint32_t> row_start_, j_;
+  std::vector<std::uint32_t> row_start_, i_, j_;
   std::vector<std::uint8_t> shift_;
   std::vector<Vec3> reference_;  // positions at the last build
   Vec3 shifts_[27];

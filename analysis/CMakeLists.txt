@@ -2,6 +2,15 @@
 # Never includes deal.II (design.md §2). One source file per main type; keep the list explicit.
 add_library(gw_analysis STATIC
   analysis_version.cpp
+  time_of_flight.cpp
+  spectrum.cpp
+  probe_speeds.cpp
+  fabric.cpp
+  tensor4.cpp
+  stiffness_tensor.cpp
+  relaxed_stiffness.cpp
+  christoffel.cpp
+  stiffness_file.cpp
 )
 add_library(gw::analysis ALIAS gw_analysis)
 target_include_directories(gw_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,7 @@
 #include "dem/run_driver.h"
 #include "dem/run_writer.h"
 #include "dem/stability.h"
+#include "run_speeds.h"
 
 namespace {
 
@@ -54,12 +55,13 @@ int run(const Options& o) {
                 rs.name.c_str(), sys.particles.size(), t_c, r, st.omega_max, st.omega_translation,
                 st.omega_rotation, st.dt_critical, rs.dt, t_c / rs.dt);
   if (rs.dt > st.dt_critical && !rs.allow_unstable_dt) {
-    char msg[400];
+    char msg[480];
     std::snprintf(msg, sizeof msg,
-                  "dt = %.4e s is above the stability limit 2/omega_max = %.4e s (omega_max = %.4e rad/s: "
-                  "translations %.4e, rotations %.4e; t_c = %.4e s); set time.allow_unstable_dt = true or pass "
-                  "--allow-unstable-dt to insist",
-                  rs.dt, st.dt_critical, st.omega_max, st.omega_translation, st.omega_rotation, t_c);
+                  "dt = %.4e s is above the stability limit %.4e s (2/omega_max = %.4e s reduced by the dashpots, "
+                  "top-mode damping ratio %.3f; omega_max = %.4e rad/s: translations %.4e, rotations %.4e; "
+                  "t_c = %.4e s); set time.allow_unstable_dt = true or pass --allow-unstable-dt to insist",
+                  rs.dt, st.dt_critical, st.dt_critical_undamped, st.zeta_max, st.omega_max, st.omega_translation,
+                  st.omega_rotation, t_c);
     throw gw::InputError(o.scene, "time.dt", msg);
   }
 
@@ -83,7 +85,8 @@ int run(const Options& o) {
 
   const double ns = res.steps_done ? 1e9 * res.wall_seconds / (double(res.steps_done) * double(sys.particles.size())) : 0;
   nlohmann::json j = {{"scene", rs.name}, {"t_c", t_c}, {"restitution", r}, {"dt", rs.dt},
-                      {"dt_critical", st.dt_critical}, {"omega_max", st.omega_max},
+                      {"dt_critical", st.dt_critical}, {"dt_critical_undamped", st.dt_critical_undamped},
+                      {"omega_max", st.omega_max},
                       {"omega_translation", st.omega_translation}, {"omega_rotation", st.omega_rotation},
                       {"n_particles", sys.particles.size()}, {"n_contacts", sys.counters.n_contacts},
                       {"n_wall_contacts", sys.counters.n_wall_contacts}, {"n_steps", res.steps_done},
@@ -92,6 +95,7 @@ int run(const Options& o) {
                       {"contacts_opened", res.n_contacts_initial - res.n_contacts_min},
                       {"contacts_max_sliding", res.n_sliding_max}, {"energy_initial", res.energy_initial},
                       {"energy_final", res.energy_final}, {"completed", !res.blew_up}, {"output", o.output}};
+  j["wave_speeds"] = wave_speeds_json(wave_probe_pairs(sys, rs, rec));
   if (!o.summary.empty()) {
     std::ofstream js(o.summary);
     if (!js) throw gw::IoError("cannot write summary " + o.summary);
@@ -106,6 +110,17 @@ int run(const Options& o) {
                 "Coulomb limit; energy %.6e -> %.6e J\nwrote %s\n",
                 res.n_contacts_initial - res.n_contacts_min, res.n_sliding_max, res.energy_initial,
                 res.energy_final, o.output.c_str());
+    for (const auto& w : j["wave_speeds"]) {
+      if (w.contains("error")) {
+        std::printf("wave speed %-40s %-18s failed: %s\n", w["signal"].get<std::string>().c_str(),
+                    w["method"].get<std::string>().c_str(), w["error"].get<std::string>().c_str());
+        continue;
+      }
+      std::printf("wave speed %-40s %-18s z %.4f -> %.4f m, t %.4e -> %.4e s: %.2f +- %.2f m/s\n",
+                  w["signal"].get<std::string>().c_str(), w["method"].get<std::string>().c_str(),
+                  w["position0"].get<double>(), w["position1"].get<double>(), w["time0"].get<double>(),
+                  w["time1"].get<double>(), w["speed"].get<double>(), w["speed_uncertainty"].get<double>());
+    }
   }
   if (res.blew_up) {
     std::fprintf(stderr, "dem_run: %s; the output up to that step was kept in %s\n", res.message.c_str(),

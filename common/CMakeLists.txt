@@ -3,6 +3,7 @@ add_library(gw_common STATIC
   h5_file.cpp
   scene.cpp
   provenance.cpp
+  pulse.cpp
 )
 add_library(gw::common ALIAS gw_common)
 target_include_directories(gw_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,21 +9,26 @@ namespace gw {
 class Scene;
 
 /// A scalar pulse g(t) of amplitude `amplitude` (unit set by its use: m for a displacement,
-/// m/s for a velocity, rad for a rotation) starting at `start` and lasting `duration`.
-///   step          : smooth raised-cosine ramp 0 -> A over the rise time `duration`, then A (held)
-///   half_sine     : A sin(pi tau / T) for 0 <= tau <= T, 0 otherwise
-///   raised_cosine : (A/2)(1 - cos(2 pi tau / T)) for 0 <= tau <= T, 0 otherwise
-///   ricker        : A (1 - 2 pi^2 f^2 s^2) exp(-pi^2 f^2 s^2), f = 1/T... see pulse.cpp for the exact
-///                   centring (s = tau - T, so the wavelet is negligible at tau = 0)
-/// with tau = t - start and T = duration.
+/// m/s for a velocity, rad for a rotation) starting at `start` and lasting `duration`,
+/// with tau = t - start and T = duration; g = 0 for tau <= 0.
+///   step          : (A/2)(1 - cos(pi tau / T)) for 0 <= tau <= T, then A (held); C1 at both ends
+///   half_sine     : A sin(pi tau / T) for 0 <= tau <= T, 0 otherwise (dg/dt jumps at the ends)
+///   raised_cosine : (A/2)(1 - cos(2 pi tau / T)) for 0 <= tau <= T, 0 otherwise; C1
+///   ricker        : A (1 - 2 pi^2 f^2 s^2) exp(-pi^2 f^2 s^2) with peak frequency f = 1/T and
+///                   s = tau - 1.5 T, truncated to 0 <= tau <= 3 T. |g|/A <= 1e-8 at the truncation
+///                   points (jump of ~1e-8 A), so the wavelet starts negligibly small; it has zero mean,
+///                   its main lobe (between the zeros s = +-T/(pi sqrt 2)) is 0.45 T wide.
 class Pulse {
 public:
   enum class Shape { kStep, kHalfSine, kRaisedCosine, kRicker };
 
+  /// Throws std::invalid_argument unless duration > 0 and all arguments are finite.
   Pulse(Shape shape, double amplitude, double duration, double start = 0.0);
 
-  /// Reads `<prefix>.shape`, `<prefix>.amplitude` (in `amplitude_unit`), `<prefix>.duration` [s] and
-  /// `<prefix>.start` [s] from the scene, with range checks.
+  /// Reads `<prefix>.shape` (required, one of shape_names()), `<prefix>.amplitude` (required, > 0, in
+  /// `amplitude_unit`; the direction belongs to the perturbation), `<prefix>.duration` [s] (required, > 0)
+  /// and `<prefix>.start` [s] (default 0, >= 0). Errors are gw::InputError naming the key; an unknown
+  /// shape lists the allowed names.
   static Pulse from_scene(Scene& scene, const std::string& prefix, const std::string& amplitude_unit);
   /// The shape names accepted in scene files, in the order of Shape.
   static const std::vector<std::string>& shape_names();
@@ -31,15 +36,18 @@ public:
   double value(double t) const;       ///< g(t)
   double derivative(double t) const;  ///< dg/dt(t)
   /// A frequency above which the pulse's amplitude spectrum stays below 1 % of its peak [Hz]
-  /// (used to check that a mesh or a lattice resolves the pulse).
+  /// (used to check that a mesh or a lattice resolves the pulse). It is c/T with a per-shape constant c
+  /// found once, numerically, from the closed-form spectrum: the last crossing of the 1 % level.
+  /// half_sine c = 5.020, raised_cosine c = 2.796, ricker c = 2.764 (f_p = 1/T). The step's spectrum
+  /// diverges at f -> 0, so for it the criterion is applied to dg/dt (a half-sine of length T): c = 5.020.
   double max_frequency() const;
-  /// The time after which g is constant (start + duration, or later for the Ricker wavelet) [s].
+  /// The time after which g is constant: start + duration, or start + 3 duration for the Ricker [s].
   double end_time() const;
 
-  Shape shape() const { return shape_; }
-  double amplitude() const { return amplitude_; }
-  double duration() const { return duration_; }
-  double start() const { return start_; }
+  Shape shape() const { return shape_; }            ///< the shape
+  double amplitude() const { return amplitude_; }  ///< A (unit set by the use)
+  double duration() const { return duration_; }    ///< T [s]
+  double start() const { return start_; }          ///< start time [s]
 
 private:
   Shape shape_;

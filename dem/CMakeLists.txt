@@ -11,6 +11,7 @@ add_library(gw_dem STATIC
   scene_setup.cpp
   run_driver.cpp
   run_writer.cpp
+  perturbation.cpp
 )
 add_library(gw::dem ALIAS gw_dem)
 target_include_directories(gw_dem PUBLIC ${PROJECT_SOURCE_DIR})

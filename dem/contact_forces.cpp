@@ -15,9 +15,11 @@ constexpr std::size_t kBatch = 64;
 /// gather instructions), the scatter loop adds the results back into the particles.
 struct Batch {
   alignas(64) double lx[kBatch], ly[kBatch], lz[kBatch];     // branch vector x_i − x_j (+ image shift)
-  alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch];     // v_i − v_j
+  alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch];     // v_i − v_j (mid-step: advances the springs)
+  alignas(64) double ux[kBatch], uy[kBatch], uz[kBatch];     // predicted v_i − v_j (what the dashpots see)
   alignas(64) double ai[kBatch], aj[kBatch];                 // radii
   alignas(64) double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];  // ω
+  alignas(64) double qix[kBatch], qiy[kBatch], qiz[kBatch], qjx[kBatch], qjy[kBatch], qjz[kBatch];  // pred. ω
   alignas(64) double sx[kBatch], sy[kBatch], sz[kBatch];     // springs, in and out
   alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];     // force on i
   alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];  // torques
@@ -42,24 +44,31 @@ void pair_forces(System& s, double dt, StepCounters& c) {
   const Vec3* __restrict v = P.velocity.data();
   const double* __restrict a = P.radius.data();
   [[maybe_unused]] const Vec3* __restrict w = kFriction ? P.omega.data() : nullptr;
+  // Dashpots see the predicted velocities when the engine provides them (damped scenes), else the same ones.
+  const bool pred = P.velocity_pred.size() == P.size();
+  const Vec3* __restrict u = pred ? P.velocity_pred.data() : P.velocity.data();
+  [[maybe_unused]] const Vec3* __restrict q = kFriction ? (pred ? P.omega_pred.data() : P.omega.data()) : nullptr;
   [[maybe_unused]] Vec3* __restrict spring = kFriction ? s.pair_spring.data() : nullptr;
   Vec3* __restrict f = P.force.data();
   [[maybe_unused]] Vec3* __restrict t = kFriction ? P.torque.data() : nullptr;
   const std::size_t n_pairs = s.list.n_pairs();
-  static thread_local Batch b;  // 31 arrays × 64 doubles = 15.5 kB, within L1; reused, no allocation
+  static thread_local Batch b;  // 40 arrays × 64 doubles = 20 kB, within L1; reused, no allocation
   std::size_t n_contacts = 0, n_sliding = 0, n_tension = 0;
   for (std::size_t e0 = 0; e0 < n_pairs; e0 += kBatch) {
     const std::size_t m = std::min(kBatch, n_pairs - e0);
     for (std::size_t k = 0; k < m; ++k) {
       const std::uint32_t i = pi[e0 + k], j = pj[e0 + k];
       const Vec3 l = x[i] - x[j] + shifts[code[e0 + k]];
-      const Vec3 dv = v[i] - v[j];
+      const Vec3 dv = v[i] - v[j], du = u[i] - u[j];
       b.lx[k] = l.x, b.ly[k] = l.y, b.lz[k] = l.z;
       b.vx[k] = dv.x, b.vy[k] = dv.y, b.vz[k] = dv.z;
+      b.ux[k] = du.x, b.uy[k] = du.y, b.uz[k] = du.z;
       b.ai[k] = a[i], b.aj[k] = a[j];
       if constexpr (kFriction) {
         b.wix[k] = w[i].x, b.wiy[k] = w[i].y, b.wiz[k] = w[i].z;
         b.wjx[k] = w[j].x, b.wjy[k] = w[j].y, b.wjz[k] = w[j].z;
+        b.qix[k] = q[i].x, b.qiy[k] = q[i].y, b.qiz[k] = q[i].z;
+        b.qjx[k] = q[j].x, b.qjy[k] = q[j].y, b.qjz[k] = q[j].z;
         b.sx[k] = spring[e0 + k].x, b.sy[k] = spring[e0 + k].y, b.sz[k] = spring[e0 + k].z;
       }
     }
@@ -72,8 +81,8 @@ void pair_forces(System& s, double dt, StepCounters& c) {
       const double r = std::sqrt(r2), inv_r = 1.0 / r;
       const double n[3] = {b.lx[k] * inv_r, b.ly[k] * inv_r, b.lz[k] * inv_r};  // unit normal from j to i
       const double delta = sum - r;                                              // overlap δ
-      const double dv[3] = {b.vx[k], b.vy[k], b.vz[k]};
-      const double vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];             // δ̇ = −(v_i − v_j)·n
+      const double dv[3] = {b.vx[k], b.vy[k], b.vz[k]}, du[3] = {b.ux[k], b.uy[k], b.uz[k]};
+      const double vn = du[0] * n[0] + du[1] * n[1] + du[2] * n[2];             // δ̇ = −(v_i − v_j)·n
       const double fn = on * normal_force(p, delta, -vn);
       n_contacts += static_cast<std::size_t>(on);
       n_tension += static_cast<std::size_t>(fn < 0.0);
@@ -87,8 +96,14 @@ void pair_forces(System& s, double dt, StepCounters& c) {
                               dv[2] - (ws[0] * n[1] - ws[1] * n[0])};
         const double vcn = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2];
         const double vt[3] = {vc[0] - vcn * n[0], vc[1] - vcn * n[1], vc[2] - vcn * n[2]};
+        const double wd[3] = {arm_i * b.qix[k] + arm_j * b.qjx[k], arm_i * b.qiy[k] + arm_j * b.qjy[k],
+                              arm_i * b.qiz[k] + arm_j * b.qjz[k]};
+        const double ud[3] = {du[0] - (wd[1] * n[2] - wd[2] * n[1]), du[1] - (wd[2] * n[0] - wd[0] * n[2]),
+                              du[2] - (wd[0] * n[1] - wd[1] * n[0])};
+        const double udn = ud[0] * n[0] + ud[1] * n[1] + ud[2] * n[2];
+        const double vt_d[3] = {ud[0] - udn * n[0], ud[1] - udn * n[1], ud[2] - udn * n[2]};
         double sp[3] = {b.sx[k], b.sy[k], b.sz[k]}, ft[3];
-        const double slide = tangential_law(p, n, vt, fn, dt, sp, ft);
+        const double slide = tangential_law(p, n, vt, vt_d, fn, dt, sp, ft);
         b.sx[k] = on * sp[0];  // an open contact forgets its spring
         b.sy[k] = on * sp[1];
         b.sz[k] = on * sp[2];
@@ -146,6 +161,7 @@ template <bool kFriction, bool kWriteHistory>
 void wall_forces(System& s, double dt, StepCounters& c) {
   Particles& P = s.particles;
   const ContactParams p = s.params;
+  const bool pred = P.velocity_pred.size() == P.size();
   for (std::size_t wi = 0; wi < s.walls.size(); ++wi) {
     Wall& wall = s.walls[wi];
     const int ax = wall.axis;
@@ -158,20 +174,25 @@ void wall_forces(System& s, double dt, StepCounters& c) {
         if constexpr (kFriction && kWriteHistory) s.wall_spring[wi][i] = Vec3{};
         continue;
       }
-      Vec3 dv = P.velocity[i];
+      Vec3 dv = P.velocity[i], du = pred ? P.velocity_pred[i] : P.velocity[i];
       dv[ax] -= wall.velocity;
-      const double fn = normal_force(p, delta, -dot(dv, nrm));
+      du[ax] -= wall.velocity_pred;
+      const double fn = normal_force(p, delta, -dot(du, nrm));
       ++c.n_wall_contacts;
       if (fn < 0) ++c.n_tension;
       Vec3 fc = fn * nrm;
       if constexpr (kFriction) {
         const double arm = P.radius[i] - 0.5 * delta;
         const Vec3 vc = dv - cross(arm * P.omega[i], nrm);
-        const TangentialResult tr = tangential_force(p, nrm, vc - dot(vc, nrm) * nrm, fn, s.wall_spring[wi][i], dt);
-        if constexpr (kWriteHistory) s.wall_spring[wi][i] = tr.spring;
-        c.n_sliding += tr.sliding;
-        fc += tr.force;
-        P.torque[i] -= arm * cross(nrm, tr.force);
+        const Vec3 uc = du - cross(arm * (pred ? P.omega_pred[i] : P.omega[i]), nrm);
+        const Vec3 vt = vc - dot(vc, nrm) * nrm, ut = uc - dot(uc, nrm) * nrm;
+        const double nn[3] = {nrm.x, nrm.y, nrm.z}, vv[3] = {vt.x, vt.y, vt.z}, uu[3] = {ut.x, ut.y, ut.z};
+        double sp[3] = {s.wall_spring[wi][i].x, s.wall_spring[wi][i].y, s.wall_spring[wi][i].z}, ft[3];
+        c.n_sliding += tangential_law(p, nn, vv, uu, fn, dt, sp, ft) > 0.5;
+        if constexpr (kWriteHistory) s.wall_spring[wi][i] = {sp[0], sp[1], sp[2]};
+        const Vec3 f_t{ft[0], ft[1], ft[2]};
+        fc += f_t;
+        P.torque[i] -= arm * cross(nrm, f_t);
       }
       P.force[i] += fc;
       f_wall -= fc[ax];

@@ -29,12 +29,14 @@ inline double normal_force(const ContactParams& p, double delta, double delta_do
 /// 1979; Luding 2008 §2.2):
 ///   ξ ← rotate(ξ) + v_t dt,   f_t = −k_t ξ − γ_t v_t,
 ///   if |f_t| > μ f_n:  f_t ← μ f_n f_t/|f_t|  and  ξ ← −(f_t + γ_t v_t)/k_t  (the spring sits at the cone).
-/// `n` is the unit normal, `vt` the tangential relative velocity of i w.r.t. j at the contact point, `s` the
-/// spring (updated in place), `f` receives the tangential force on i. Returns 1 when sliding, else 0.
+/// `n` is the unit normal, `vt` the tangential relative velocity of i w.r.t. j at the contact point that
+/// advances the spring (mid-step in velocity Verlet), `vt_d` the one the dashpot sees (the predicted
+/// end-of-step velocity, see engine.h; equal to vt outside the time loop), `s` the spring (updated in
+/// place), `f` receives the tangential force on i. Returns 1 when sliding, else 0.
 /// Written on scalars, without branches or aggregates, so that the batched contact loop vectorises;
 /// c → 1 (a spring along n) leaves a zero projection, and the floors keep every quotient finite.
-inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], double f_n, double dt,
-                             double s[3], double f[3]) {
+inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
+                             double f_n, double dt, double s[3], double f[3]) {
   const double s2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
   const double sn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
   const double c = sn * sn / max_of(s2, 1e-300);        // sin² of the spring's tilt out of the plane
@@ -42,7 +44,7 @@ inline double tangential_law(const ContactParams& p, const double n[3], const do
   double xi[3], ft[3];
   for (int d = 0; d < 3; ++d) {
     xi[d] = rescale * (s[d] - sn * n[d]) + dt * vt[d];
-    ft[d] = -p.k_t * xi[d] - p.gamma_t * vt[d];
+    ft[d] = -p.k_t * xi[d] - p.gamma_t * vt_d[d];
   }
   const double f_max = p.mu * max_of(f_n, 0.0);
   const double ft2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
@@ -51,7 +53,7 @@ inline double tangential_law(const ContactParams& p, const double n[3], const do
   const double scale = slide * cap + (1.0 - slide);
   for (int d = 0; d < 3; ++d) {
     f[d] = scale * ft[d];
-    const double xi_cone = (-1.0 / p.k_t) * (f[d] + p.gamma_t * vt[d]);
+    const double xi_cone = (-1.0 / p.k_t) * (f[d] + p.gamma_t * vt_d[d]);
     s[d] = slide * xi_cone + (1.0 - slide) * xi[d];
   }
   return slide;
@@ -64,18 +66,20 @@ struct TangentialResult {
   bool sliding;    ///< the Coulomb limit was reached this step
 };
 
-/// The tangential law on Vec3 (see tangential_law).
+/// The tangential law on Vec3 (see tangential_law), with one velocity for spring and dashpot.
 inline TangentialResult tangential_force(const ContactParams& p, const Vec3& n, const Vec3& v_t, double f_n,
                                          const Vec3& spring, double dt) {
   const double nn[3] = {n.x, n.y, n.z}, vv[3] = {v_t.x, v_t.y, v_t.z};
   double s[3] = {spring.x, spring.y, spring.z}, f[3];
-  const double slide = tangential_law(p, nn, vv, f_n, dt, s, f);
+  const double slide = tangential_law(p, nn, vv, vv, f_n, dt, s, f);
   return {{f[0], f[1], f[2]}, {s[0], s[1], s[2]}, slide > 0.5};
 }
 
 /// The spring rotation alone (used by tests): ξ projected on the plane normal to n, length kept.
 inline Vec3 rotate_spring(const Vec3& spring, const Vec3& n) {
-  const ContactParams unit{0, 0, 1, 0, 1e300, DashpotTension::kAllow};  // k_t = 1, no dashpot, no cap
+  // k_t = 1, no dashpot, no cap; μ = 1e100 (not 1e300) keeps μ² and the cap μ/|f_t| finite, so a zero
+  // projection gives 0 · cap = 0 rather than 0 · inf = NaN.
+  const ContactParams unit{0, 0, 1, 0, 1e100, DashpotTension::kAllow};
   return -1.0 * tangential_force(unit, n, {}, 1.0, spring, 0.0).force;
 }
 

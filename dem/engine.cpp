@@ -46,6 +46,7 @@ void move_walls(System& s, double dt) {
     if (w.kind == Wall::Kind::kMoving) {
       w.position = w.position0 + w.inward() * w.trajectory->value(s.time + dt);
       w.velocity = w.inward() * w.trajectory->derivative(s.time + 0.5 * dt);  // mid-step, like the particles
+      w.velocity_pred = w.inward() * w.trajectory->derivative(s.time + dt);
     } else if (w.kind == Wall::Kind::kStress) {
       w.position += dt * w.velocity;
     }
@@ -62,6 +63,7 @@ void kick_stress_walls(System& s, double half_dt) {
     if (w.kind != Wall::Kind::kStress) continue;
     const double f_total = w.force + w.inward() * w.target_stress * w.area - w.damping * w.velocity;
     w.velocity += half_dt * f_total / w.mass;
+    w.velocity_pred = w.velocity + half_dt * f_total / w.mass;  // used after the first half kick
   }
 }
 
@@ -73,11 +75,25 @@ void kick(Particles& P, double half_dt) {
     for (std::size_t i = 0; i < n; ++i) P.omega[i] += (half_dt * P.inv_inertia[i]) * P.torque[i];
 }
 
+/// Dashpots are evaluated with the predicted end-of-step velocity v(t+dt) ≈ v(t+dt/2) + (dt/2) F(t)/m
+/// instead of the mid-step one, which would lag by dt/2 and shorten the contact by a relative η0 dt/2
+/// (first order in dt); with the prediction the error is second order (velocity Verlet with a predicted
+/// velocity for dissipative forces, Groot & Warren 1997, J. Chem. Phys. 107:4423, λ = 1/2).
+template <bool kFriction>
+void predict_velocities(Particles& P, double half_dt) {
+  if (P.velocity_pred.size() != P.size()) return;
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) P.velocity_pred[i] = P.velocity[i] + (half_dt * P.inv_mass[i]) * P.force[i];
+  if constexpr (kFriction)
+    for (std::size_t i = 0; i < n; ++i) P.omega_pred[i] = P.omega[i] + (half_dt * P.inv_inertia[i]) * P.torque[i];
+}
+
 template <bool kFriction, bool kWalls>
 void step_impl(System& s, double dt) {
   Particles& P = s.particles;
   const double h = 0.5 * dt;
   kick<kFriction>(P, h);
+  predict_velocities<kFriction>(P, h);
   if constexpr (kWalls) kick_stress_walls(s, h);
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) P.position[i] += dt * P.velocity[i];
@@ -104,6 +120,9 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   System& s = system;
   const bool fr = s.frictional(), wl = s.has_walls();
   s.particles.enable_rotation(fr);
+  const bool damped = s.params.gamma_n > 0 || (fr && s.params.gamma_t > 0);
+  s.particles.velocity_pred.assign(damped ? s.particles.size() : 0, Vec3{});
+  s.particles.omega_pred.assign(damped && fr ? s.particles.size() : 0, Vec3{});
   s.pair_spring.clear();
   s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
   rebuild(s, fr);
@@ -117,6 +136,11 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
 }
 
 StepCounters evaluate_forces_readonly(System& s, double dt) {
+  // Outside a step the dashpots see the current velocities.
+  Particles& P = s.particles;
+  if (P.velocity_pred.size() == P.size()) P.velocity_pred = P.velocity;
+  if (P.omega_pred.size() == P.size()) P.omega_pred = P.omega;
+  for (Wall& w : s.walls) w.velocity_pred = w.velocity;
   const bool fr = s.frictional() && s.particles.has_rotation();
   const bool wl = s.has_walls();
   if (fr && wl) compute_forces<true, true, false>(s, dt);

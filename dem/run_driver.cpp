@@ -5,7 +5,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/errors.h"
 #include "dem/engine.h"
+#include "dem/perturbation.h"
 
 namespace gw::dem {
 namespace {
@@ -55,9 +57,19 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
   Engine engine(s, rs.dt);
   const std::size_t builds_before = s.list.n_builds();
   r.position0 = s.particles.position;
+  const double e_static = compute_energies(s).total();  // before the perturbation
+  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone) {
+    const double ratio = opening_ratio(s, rs.slabs, rs.perturbation);
+    if (rs.require_linear && ratio >= 1.0)
+      throw InputError(rs.scene_file, "perturbation.amplitude",
+                       "would open contacts (largest overlap change " + std::to_string(ratio) +
+                           " x the overlap); lower the amplitude or set perturbation.linear = false");
+    apply_perturbation(s, rs.slabs, rs.perturbation);
+    evaluate_forces_readonly(s, 0.0);  // F(0) of the perturbed state; springs stay at zero
+  }
   res.n_contacts_initial = res.n_contacts_min = res.n_contacts_max = s.counters.n_contacts + s.counters.n_wall_contacts;
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
-  const double e_scale = 0.5 * s.params.k_n * std::pow(1e-3 * a_min, 2) * static_cast<double>(s.particles.size());
+  const double e_scale = 0.5 * s.params.k_n * std::pow(1e-6 * a_min, 2) * static_cast<double>(s.particles.size());
   res.energy_initial = compute_energies(s).total();
   if (rs.energy_every > 0) sample_energy(s, r);
   if (rs.probe_every > 0) sample_probes(s, rs, r);
@@ -73,13 +85,16 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
     res.n_tension_max = std::max(res.n_tension_max, c.n_tension);
     res.steps_done = k;
     if (k % rs.check_every == 0 || k == rs.n_steps) {
+      // Energy created from nothing: dashpots and sliding only remove energy, so E − E0 − W_walls stays at
+      // the integrator's O((ω dt)²) error of the wave energy when stable and grows without bound when not.
       const double e = compute_energies(s).total();
-      const double bound = rs.blowup_factor * (res.energy_initial + std::abs(s.wall_work) + e_scale);
-      if (!state_finite(s) || !std::isfinite(e) || e > bound) {
+      const double e_wave = (res.energy_initial - e_static) + std::abs(s.wall_work) + e_scale;
+      const double created = e - res.energy_initial - s.wall_work;
+      if (!state_finite(s) || !std::isfinite(e) || created > rs.blowup_factor * e_wave) {
         std::ostringstream m;
-        m << "numerical blow-up detected at step " << k << " (t = " << s.time << " s): total energy " << e
-          << " J exceeds " << rs.blowup_factor << " x the energy budget " << bound / rs.blowup_factor
-          << " J or is not finite; dt = " << rs.dt << " s is probably above the stability limit";
+        m << "numerical blow-up detected at step " << k << " (t = " << s.time << " s): the energy grew by "
+          << created << " J without a source, more than " << rs.blowup_factor << " x the wave energy "
+          << e_wave << " J (or became non-finite); dt = " << rs.dt << " s is probably above the stability limit";
         res.blew_up = true;
         res.message = m.str();
         break;

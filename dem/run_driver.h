@@ -41,9 +41,10 @@ struct RunResult {
 using ProgressFn = std::function<void(std::int64_t, std::int64_t)>;
 
 /// Runs `settings.n_steps` steps of `settings.dt` on `system`. Stops early, with blew_up = true and a
-/// message naming the step, when a value becomes non-finite or the energy exceeds
-/// blowup_factor × (E0 + |W_walls| + E_scale), E_scale = ½ k_n (1e-3 a_min)² × N: a floor so that a
-/// system starting at rest is not declared unstable by the first small wave.
+/// message naming the step, when a value becomes non-finite or the energy created without a source,
+/// E(t) − E0 − W_walls, exceeds blowup_factor × the wave energy (E0 − E_static) + |W_walls| + E_floor,
+/// E_floor = ½ k_n (1e-6 a_min)² N (so that a packing at rest has a scale). Applies the scene's layer
+/// perturbation at t = 0 (throws gw::InputError if it would open contacts and linearity was required).
 RunResult run_simulation(System& system, const RunSettings& settings, RunRecord& record,
                          const ProgressFn& progress = nullptr);
 

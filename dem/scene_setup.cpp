@@ -118,10 +118,46 @@ void check_overlaps(Scene& sc, System& s, double max_fraction) {
     }
 }
 
+/// [perturbation] (layer perturbations of a periodic column) and [probes].
+void read_perturbation_and_probes(Scene& sc, const System& s, RunSettings& rs) {
+  using Kind = LayerPerturbation::Kind;
+  const std::string type =
+      sc.get_string("perturbation.type", "none", {"none", "layer_shift", "layer_kick", "layer_spin"});
+  LayerPerturbation& p = rs.perturbation;
+  if (type != "none") {
+    if (!s.box.periodic[2] || rs.slabs.size() == 0)
+      sc.fail("perturbation.type", "layer perturbations need a periodic regular column (boundary.z = \"periodic\"); "
+                                   "between walls, move a wall instead (walls.bottom.kind = \"moving\")");
+    p.kind = type == "layer_shift" ? Kind::kShift : (type == "layer_kick" ? Kind::kKick : Kind::kSpin);
+    p.layer = static_cast<int>(sc.get_int("perturbation.layer", 0, 0, static_cast<long long>(rs.slabs.size()) - 1));
+    const std::string dir = sc.get_string("perturbation.direction", p.kind == Kind::kSpin ? "x" : "z", {"x", "y", "z"});
+    p.direction = dir[0] - 'x';
+    const char* unit = p.kind == Kind::kShift ? "m" : (p.kind == Kind::kKick ? "m/s" : "rad/s");
+    p.amplitude = sc.require_double("perturbation.amplitude", {-1.0, 1.0, false, false}, unit);
+    if (p.amplitude == 0.0) sc.fail("perturbation.amplitude", "must not be zero");
+    if (p.kind == Kind::kSpin && !s.frictional())
+      sc.fail("perturbation.type", "layer_spin needs friction (material.mu > 0 and k_t > 0): without tangential "
+                                   "forces a spin is not transmitted");
+    rs.require_linear = sc.get_bool("perturbation.linear", true);
+  }
+  rs.probe_positions = sc.get_double_list("probes.positions", {}, Range{}, "m");
+  for (std::size_t k = 0; k < rs.probe_positions.size(); ++k) {
+    const double z = rs.probe_positions[k];
+    if (z < s.box.lo.z || z > s.box.hi.z)
+      sc.fail("probes.positions[" + std::to_string(k) + "]", "probe at z = " + std::to_string(z) +
+                                                             " m lies outside the box [" + std::to_string(s.box.lo.z) +
+                                                             ", " + std::to_string(s.box.hi.z) + "] m");
+  }
+  if (rs.probe_positions.size() == 1) sc.fail("probes.positions", "give two positions (sender, receiver) or none");
+  rs.probe_signal = sc.get_string("probes.signal", "auto",
+                                  {"auto", "sigma_zz", "sigma_xz", "sigma_yz", "omega_x", "omega_y", "omega_z"});
+}
+
 }  // namespace
 
 void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
   rs.name = sc.get_string("scene.name", "unnamed");
+  rs.scene_file = sc.file();
   sc.declare("scene.description");
   s.density = sc.require_double("material.density", kPos, "kg/m^3");
   const std::string type = sc.get_string("packing.type", "regular", {"regular", "list"});
@@ -172,7 +208,9 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
   rs.energy_every = sc.get_int("output.energy_every", 100, 0, 1LL << 40);
   rs.probe_every = sc.get_int("output.probe_every", 0, 0, 1LL << 40);
   rs.check_every = sc.get_int("checks.every", 100, 1, 1LL << 40);
-  rs.blowup_factor = sc.get_double("checks.blowup_factor", 100.0, {1.0, 1e300, true, false}, "1");
+  rs.blowup_factor = sc.get_double("checks.blowup_factor", 1.0, {1.0, 1e300, true, false}, "1");
+  read_perturbation_and_probes(sc, s, rs);
+  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone && rs.probe_every == 0) rs.probe_every = 5;
   sc.check_unknown_keys();
 }
 

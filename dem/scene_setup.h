@@ -7,6 +7,7 @@
 
 #include "common/scene.h"
 #include "dem/diagnostics.h"
+#include "dem/perturbation.h"
 #include "dem/system.h"
 
 namespace gw::dem {
@@ -20,9 +21,14 @@ struct RunSettings {
   std::int64_t energy_every = 100;  ///< steps between energy samples (0: off)
   std::int64_t probe_every = 0;     ///< steps between probe samples (0: off)
   std::int64_t check_every = 100;   ///< steps between blow-up checks
-  double blowup_factor = 100;       ///< stop when E > factor × (E0 + |W_walls| + E_scale)
+  double blowup_factor = 1.0;       ///< stop when the energy created exceeds factor × the wave energy
   Slabs slabs;                      ///< probe slabs (the layers of a regular packing)
   double pressure = 0;              ///< P0 [Pa] used to scale wall stresses (0 when not prepared at P0)
+  std::string scene_file;           ///< for error messages raised during the run
+  LayerPerturbation perturbation;   ///< applied at t = 0 (periodic columns)
+  bool require_linear = true;       ///< refuse a perturbation that would open contacts
+  std::vector<double> probe_positions;  ///< positions along the axis for wave speeds [m]
+  std::string probe_signal = "auto";    ///< which layer signal carries the wave (docs/scene_keys.md)
 };
 
 /// Reads `scene` into `system` (particles, box, walls, contact parameters) and `settings`.

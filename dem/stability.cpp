@@ -161,7 +161,48 @@ double isolated_pair_max(const System& s, bool tangential, int block) {
   return std::max(lam, lanczos_max(wall_sys, tangential, block, 6, &it));
 }
 
+/// Spectral radius of the one-step map of the engine's scheme on x'' = −ω² x − c x', state (x, v, a):
+/// v½ = v + (dt/2) a, x' = x + dt v½, v_pred = v½ + (dt/2) a, a' = −ω² x' − c v_pred, v' = v½ + (dt/2) a'.
+double spectral_radius(double omega, double c, double dt) {
+  double m[3][3];
+  for (int col = 0; col < 3; ++col) {
+    // Basis (x, v/ω, a/ω²) keeps the entries of comparable size (a similarity: same spectrum).
+    const double x = col == 0, v = omega * (col == 1), a = omega * omega * (col == 2);
+    const double vh = v + 0.5 * dt * a, x1 = x + dt * vh, vp = vh + 0.5 * dt * a;
+    const double a1 = -omega * omega * x1 - c * vp;
+    m[0][col] = x1;
+    m[1][col] = (vh + 0.5 * dt * a1) / omega;
+    m[2][col] = a1 / (omega * omega);
+  }
+  // ρ = lim ||M^k||^{1/k}: square 40 times, renormalising, and accumulate the logarithms.
+  double log_norm = 0;
+  for (int it = 0; it < 40; ++it) {
+    double sq[3][3] = {};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) sq[i][j] += m[i][k] * m[k][j];
+    double nrm = 0;
+    for (auto& row : sq)
+      for (double v : row) nrm = std::max(nrm, std::abs(v));
+    if (nrm == 0) return 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = sq[i][j] / nrm;
+    log_norm = 2 * log_norm + std::log(nrm);
+  }
+  return std::exp(log_norm / std::pow(2.0, 40));
+}
+
 }  // namespace
+
+double damped_verlet_limit(double omega, double c) {
+  if (omega <= 0) return INFINITY;
+  double lo = 0.0, hi = 2.0 / omega * 1.5;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (spectral_radius(omega, c, mid) <= 1.0 + 1e-9 ? lo : hi) = mid;
+  }
+  return lo;
+}
 
 StabilityReport estimate_stability(const System& s, int max_iterations) {
   StabilityReport r;
@@ -175,7 +216,10 @@ StabilityReport estimate_stability(const System& s, int max_iterations) {
   r.omega_rotation = tangential ? top(kRot) : 0.0;
   r.omega_max = tangential ? top(kBoth) : r.omega_translation;
   r.n_iterations = it;
-  r.dt_critical = r.omega_max > 0 ? 2.0 / r.omega_max : INFINITY;  // |1 − ω²dt²/2| ≤ 1 (Verlet)
+  r.dt_critical_undamped = r.omega_max > 0 ? 2.0 / r.omega_max : INFINITY;  // |1 − ω²dt²/2| ≤ 1 (Verlet)
+  const double ratio = std::max(s.params.gamma_n / s.params.k_n, tangential ? s.params.gamma_t / s.params.k_t : 0.0);
+  r.zeta_max = 0.5 * r.omega_max * ratio;
+  r.dt_critical = damped_verlet_limit(r.omega_max, r.omega_max * r.omega_max * ratio);
   return r;
 }
 

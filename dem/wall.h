@@ -19,7 +19,8 @@ struct Wall {
   int side = -1;                 ///< -1: lower wall (particles above it), +1: upper wall
   double position0 = 0;          ///< initial position along the axis [m]
   double position = 0;           ///< current position [m]
-  double velocity = 0;           ///< current velocity along the axis [m/s]
+  double velocity = 0;           ///< current velocity along the axis [m/s] (mid-step during a step)
+  double velocity_pred = 0;      ///< predicted end-of-step velocity, seen by the dashpots [m/s]
   double area = 0;               ///< area the wall stress is computed over [m²]
   // kMoving: position = position0 + inward * g(t), inward = -side.
   std::optional<Pulse> trajectory;

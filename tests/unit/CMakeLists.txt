@@ -1,3 +1,11 @@
 gw_add_test(unit_common LABEL unit
-  SOURCES common/test_scene.cpp common/test_h5_file.cpp
+  SOURCES common/test_scene.cpp common/test_h5_file.cpp common/test_pulse.cpp
   LIBS gw_common gw_hdf5)
+gw_add_test(unit_analysis LABEL unit
+  SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp
+          analysis/test_stiffness_affine.cpp analysis/test_stiffness_relaxed.cpp
+          analysis/test_stiffness_christoffel.cpp analysis/test_stiffness_fabric_io.cpp
+  LIBS gw_analysis)
+gw_add_test(unit_dem LABEL unit
+  SOURCES dem/test_contact_law.cpp dem/test_neighbour_list.cpp dem/test_scene_errors.cpp
+  LIBS gw_dem gw_common)

@@ -1,0 +1,269 @@
+#include "analysis/fabric.h"
+
+#include <cmath>
+#include <random>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+
+namespace gw::analysis {
+namespace {
+
+/// Reads a dataset that must exist with `n_cols` columns (0 = 1-D); returns it flat and sets n_rows.
+std::vector<double> read_table(const h5::File& f, const std::string& name, std::size_t n_cols,
+                               std::size_t* n_rows) {
+  if (!f.exists(name)) throw InputError(f.path(), name, "missing dataset (required by docs/hdf5_schema.md)");
+  std::vector<std::size_t> dims;
+  std::vector<double> v = f.read_double(name, &dims);
+  const bool ok = n_cols == 0 ? dims.size() == 1 : (dims.size() == 2 && dims[1] == n_cols);
+  if (!ok) throw InputError(f.path(), name, "unexpected shape (want " + std::string(n_cols ? "n×3" : "1-D") + ")");
+  *n_rows = dims.empty() ? 0 : dims[0];
+  return v;
+}
+
+Eigen::Vector3d row3(const std::vector<double>& v, std::size_t r) { return {v[3 * r], v[3 * r + 1], v[3 * r + 2]}; }
+
+void read_box(const h5::File& f, Fabric& fab) {
+  if (!f.exists("box")) throw InputError(f.path(), "box", "missing group /box");
+  const std::vector<double> lo = f.get_attr_doubles("box", "lo");
+  const std::vector<double> hi = f.get_attr_doubles("box", "hi");
+  const std::vector<double> per = f.get_attr_doubles("box", "periodic");
+  if (lo.size() != 3 || hi.size() != 3 || per.size() != 3)
+    throw InputError(f.path(), "box", "attributes lo, hi, periodic must have 3 entries");
+  for (int a = 0; a < 3; ++a) {
+    fab.lo[a] = lo[a];
+    fab.hi[a] = hi[a];
+    fab.periodic[a] = per[a] != 0.0;
+  }
+}
+
+void read_particles(const h5::File& f, Fabric& fab) {
+  std::size_t n = 0, n_r = 0, n_m = 0;
+  const std::vector<double> x = read_table(f, "particles/position", 3, &n);
+  fab.radius = read_table(f, "particles/radius", 0, &n_r);
+  fab.mass = read_table(f, "particles/mass", 0, &n_m);
+  if (n_r != n || n_m != n) throw InputError(f.path(), "particles", "position, radius and mass sizes differ");
+  if (n == 0) throw InputError(f.path(), "particles", "the packing has no particles");
+  fab.position.resize(n);
+  for (std::size_t p = 0; p < n; ++p) fab.position[p] = row3(x, p);
+}
+
+void read_contacts(const h5::File& f, Fabric& fab) {
+  std::size_t n = 0, n_chk = 0;
+  const std::vector<double> ci = read_table(f, "fabric/i", 0, &n);
+  auto col = [&](const char* name, std::size_t n_cols) {
+    std::vector<double> v = read_table(f, std::string("fabric/") + name, n_cols, &n_chk);
+    if (n_chk != n) throw InputError(f.path(), std::string("fabric/") + name, "length differs from /fabric/i");
+    return v;
+  };
+  const auto cj = col("j", 0), l = col("branch", 3), nn = col("normal", 3), ov = col("overlap", 0);
+  const auto fn = col("f_n", 0), ft = col("f_t", 3), kn = col("k_n", 0), kt = col("k_t", 0), sl = col("sliding", 0);
+  fab.contacts.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    Contact& k = fab.contacts[c];
+    k.i = static_cast<std::int64_t>(ci[c]);
+    k.j = static_cast<std::int64_t>(cj[c]);
+    k.branch = row3(l, c);
+    k.normal = row3(nn, c);
+    k.overlap = ov[c];
+    k.f_n = fn[c];
+    k.f_t = row3(ft, c);
+    k.k_n = kn[c];
+    k.k_t = kt[c];
+    k.sliding = sl[c] != 0.0;
+  }
+}
+
+std::vector<double> flatten(const std::vector<Eigen::Vector3d>& v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const auto& x : v) out.insert(out.end(), {x[0], x[1], x[2]});
+  return out;
+}
+
+/// Minimum-image difference x_i − x_j on the periodic axes.
+Eigen::Vector3d min_image(const Fabric& fab, const Eigen::Vector3d& xi, const Eigen::Vector3d& xj) {
+  Eigen::Vector3d d = xi - xj;
+  for (int a = 0; a < 3; ++a) {
+    const double len = fab.hi[a] - fab.lo[a];
+    if (fab.periodic[a]) d[a] -= len * std::round(d[a] / len);
+  }
+  return d;
+}
+
+void fill_spheres(Fabric& fab, const LatticeSpec& spec) {
+  const std::size_t n = fab.position.size();
+  // m = ρ_p (4/3) π a³ (seed §2.2)
+  fab.radius.assign(n, spec.radius);
+  fab.mass.assign(n, spec.density * 4.0 / 3.0 * M_PI * std::pow(spec.radius, 3));
+  fab.periodic = {{true, true, spec.periodic_z}};
+}
+
+/// A periodic axis with fewer than 3 cells would make two neighbours the same minimum image.
+void check_cells(const LatticeSpec& spec) {
+  if (spec.n_x < 3 || spec.n_y < 3 || spec.n_z < (spec.periodic_z ? 3 : 1))
+    throw InputError("", "lattice", "need at least 3 cells along every periodic axis");
+}
+
+}  // namespace
+
+double Fabric::box_volume() const { return (hi - lo).prod(); }
+
+void validate_fabric(const Fabric& fab, const std::string& source) {
+  const auto n = static_cast<std::int64_t>(fab.n_particles());
+  if (fab.position.size() != fab.radius.size() || fab.mass.size() != fab.radius.size())
+    throw InputError(source, "particles", "position, radius and mass sizes differ");
+  if (!(fab.box_volume() > 0)) throw InputError(source, "box", "box has zero or negative volume");
+  if (fab.contacts.empty()) throw InputError(source, "fabric", "the packing has no contacts");
+  for (std::size_t c = 0; c < fab.contacts.size(); ++c) {
+    const Contact& k = fab.contacts[c];
+    const std::string where = "contact " + std::to_string(c) + ": ";
+    if (k.i < 0 || k.j < 0 || k.i >= n || k.j >= n || k.i == k.j)
+      throw InputError(source, "fabric", where + "particle ids out of range or equal");
+    const double len = k.branch.norm();
+    if (!k.branch.allFinite() || !(len > 0)) throw InputError(source, "fabric/branch", where + "zero or non-finite");
+    if (std::abs(k.normal.norm() - 1.0) > 1e-6 || (k.branch / len - k.normal).norm() > 1e-6)
+      throw InputError(source, "fabric/normal", where + "not a unit vector along the branch l = x_i − x_j");
+    if (!(k.k_n >= 0) || !(k.k_t >= 0) || !std::isfinite(k.k_n) || !std::isfinite(k.k_t))
+      throw InputError(source, "fabric/k_n", where + "stiffness negative or not finite");
+  }
+}
+
+Fabric read_fabric(const std::string& run_h5) {
+  h5::File f(run_h5, h5::File::Mode::kRead);
+  if (!f.exists("fabric"))
+    throw InputError(run_h5, "fabric", "no /fabric group: this run file has no contact-fabric snapshot");
+  Fabric fab;
+  read_box(f, fab);
+  read_particles(f, fab);
+  read_contacts(f, fab);
+  validate_fabric(fab, run_h5);
+  return fab;
+}
+
+void write_fabric(h5::File& f, const Fabric& fab) {
+  f.set_attr("box", "lo", std::vector<double>{fab.lo[0], fab.lo[1], fab.lo[2]});
+  f.set_attr("box", "hi", std::vector<double>{fab.hi[0], fab.hi[1], fab.hi[2]});
+  std::vector<double> per;
+  for (bool p : fab.periodic) per.push_back(p ? 1.0 : 0.0);
+  f.set_attr("box", "periodic", per);
+  const std::size_t n = fab.n_particles(), n_c = fab.n_contacts();
+  f.write("particles/position", flatten(fab.position), {n, 3}, "m");
+  f.write("particles/position0", flatten(fab.position), {n, 3}, "m");
+  f.write("particles/radius", fab.radius, "m");
+  f.write("particles/mass", fab.mass, "kg");
+  std::vector<std::int64_t> ci, cj;
+  std::vector<std::uint8_t> sl;
+  std::vector<Eigen::Vector3d> l, nn, ft;
+  std::vector<double> ov, fn, kn, kt;
+  for (const Contact& k : fab.contacts) {
+    ci.push_back(k.i), cj.push_back(k.j), sl.push_back(k.sliding ? 1 : 0);
+    l.push_back(k.branch), nn.push_back(k.normal), ft.push_back(k.f_t);
+    ov.push_back(k.overlap), fn.push_back(k.f_n), kn.push_back(k.k_n), kt.push_back(k.k_t);
+  }
+  f.write("fabric/i", ci, {n_c});
+  f.write("fabric/j", cj, {n_c});
+  f.write("fabric/branch", flatten(l), {n_c, 3}, "m");
+  f.write("fabric/normal", flatten(nn), {n_c, 3}, "1");
+  f.write("fabric/overlap", ov, {n_c}, "m");
+  f.write("fabric/f_n", fn, {n_c}, "N");
+  f.write("fabric/f_t", flatten(ft), {n_c, 3}, "N");
+  f.write("fabric/k_n", kn, {n_c}, "N/m");
+  f.write("fabric/k_t", kt, {n_c}, "N/m");
+  f.write("fabric/sliding", sl, {n_c});
+}
+
+Fabric simple_cubic_fabric(const LatticeSpec& spec) {
+  check_cells(spec);
+  const double d = 2.0 * spec.radius;
+  Fabric fab;
+  fab.hi = Eigen::Vector3d(spec.n_x * d, spec.n_y * d, spec.n_z * d);
+  for (int iz = 0; iz < spec.n_z; ++iz)
+    for (int iy = 0; iy < spec.n_y; ++iy)
+      for (int ix = 0; ix < spec.n_x; ++ix) fab.position.emplace_back((ix + 0.5) * d, (iy + 0.5) * d, (iz + 0.5) * d);
+  fill_spheres(fab, spec);
+  rebuild_contacts(fab, d * (1 + 1e-9), spec.k_n, spec.k_t);
+  return fab;
+}
+
+Fabric regular_layers_fabric(const LatticeSpec& spec) {
+  check_cells(spec);
+  if (spec.periodic_z && spec.n_z % 2 != 0) throw InputError("", "n_z", "the regular packing needs an even number of layers");
+  const double d = 2.0 * spec.radius;
+  const double h = d / std::sqrt(2.0);  // layer height d/√2 (FCC seen along [001], seed Fig. 1)
+  Fabric fab;
+  fab.hi = Eigen::Vector3d(spec.n_x * d, spec.n_y * d, spec.n_z * h);
+  for (int iz = 0; iz < spec.n_z; ++iz) {
+    const double shift = (iz % 2) * 0.5 * d;  // odd layers sit in the holes of the layer below
+    for (int iy = 0; iy < spec.n_y; ++iy)
+      for (int ix = 0; ix < spec.n_x; ++ix)
+        fab.position.emplace_back((ix + 0.25) * d + shift, (iy + 0.25) * d + shift, (iz + 0.5) * h);
+  }
+  fill_spheres(fab, spec);
+  rebuild_contacts(fab, d * (1 + 1e-9), spec.k_n, spec.k_t);
+  return fab;
+}
+
+void rebuild_contacts(Fabric& fab, double cutoff, double k_n, double k_t) {
+  fab.contacts.clear();
+  const std::size_t n = fab.n_particles();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Eigen::Vector3d l = min_image(fab, fab.position[i], fab.position[j]);
+      const double len = l.norm();
+      if (len >= cutoff) continue;
+      Contact c;
+      c.i = static_cast<std::int64_t>(i);
+      c.j = static_cast<std::int64_t>(j);
+      c.branch = l;
+      c.normal = l / len;
+      c.overlap = fab.radius[i] + fab.radius[j] - len;
+      c.f_n = k_n * std::max(c.overlap, 0.0);  // linear spring f_n = k δ (seed §2.1)
+      c.f_t = Eigen::Vector3d::Zero();
+      c.k_n = k_n;
+      c.k_t = k_t;
+      fab.contacts.push_back(c);
+    }
+  }
+}
+
+Fabric jittered_fabric(const Fabric& base, double amplitude, double cutoff, std::uint64_t seed) {
+  Fabric fab = base;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  for (auto& x : fab.position) {
+    for (int a = 0; a < 3; ++a) {
+      x[a] += u(rng);
+      const double len = fab.hi[a] - fab.lo[a];
+      if (fab.periodic[a]) x[a] = fab.lo[a] + std::fmod(std::fmod(x[a] - fab.lo[a], len) + len, len);
+    }
+  }
+  const double k_n = base.contacts.empty() ? 0.0 : base.contacts.front().k_n;
+  const double k_t = base.contacts.empty() ? 0.0 : base.contacts.front().k_t;
+  rebuild_contacts(fab, cutoff, k_n, k_t);
+  return fab;
+}
+
+Fabric random_fabric(const LatticeSpec& spec, int n_particles, double edge, std::uint64_t seed) {
+  Fabric fab;
+  fab.hi = Eigen::Vector3d::Constant(edge);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, edge);
+  for (int p = 0; p < n_particles; ++p) fab.position.emplace_back(u(rng), u(rng), u(rng));
+  fill_spheres(fab, spec);
+  rebuild_contacts(fab, 2.0 * spec.radius, spec.k_n, spec.k_t);
+  return fab;
+}
+
+Fabric rotated_fabric(const Fabric& fabric, const Eigen::Matrix3d& q) {
+  Fabric fab = fabric;
+  for (auto& x : fab.position) x = q * x;
+  for (Contact& c : fab.contacts) {
+    c.branch = q * c.branch;
+    c.normal = q * c.normal;
+    c.f_t = q * c.f_t;
+  }
+  return fab;
+}
+
+}  // namespace gw::analysis

@@ -1,0 +1,35 @@
+#pragma once
+/// \file stiffness_file.h
+/// Writes stiffness.h5 (docs/hdf5_schema.md, section `stiffness.h5`): the affine and relaxed tensors
+/// as 3×3×3×3, Voigt and Mandel 6×6, their eigenvalues, density, volume, and Christoffel speeds.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analysis/relaxed_stiffness.h"
+#include "analysis/stiffness_tensor.h"
+
+namespace gw::h5 { class File; }
+
+namespace gw::analysis {
+
+/// Everything stiffness_from_fabric computes for one fabric.
+struct StiffnessResult {
+  AffineStiffness affine;             ///< affine tensor with its normal / tangential parts
+  RelaxedStiffness relaxed;           ///< relaxed tensor and solver diagnostics
+  AveragingVolume volume;             ///< the averaging volume used
+  bool normal_only = false;           ///< tangential springs dropped
+  std::size_t n_particles = 0;        ///< particles in the fabric
+  Eigen::Vector3d scene_direction = Eigen::Vector3d::UnitZ();  ///< the scene's propagation axis
+  std::vector<Eigen::Vector3d> directions;  ///< directions of the speed table
+};
+
+/// Computes the affine and relaxed tensors of `fabric` over `volume` (see affine_stiffness() and
+/// relaxed_stiffness()) and the quarter-sphere speed table directions (7 polar × 4 azimuthal angles).
+StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& volume, bool normal_only);
+
+/// Writes the /stiffness and /christoffel groups of stiffness.h5 (provenance is the caller's).
+void write_stiffness(h5::File& file, const StiffnessResult& result);
+
+}  // namespace gw::analysis

@@ -1,0 +1,99 @@
+#include "analysis/stiffness_tensor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/errors.h"
+
+namespace gw::analysis {
+namespace {
+
+/// Fraction of [a, b] (either order) inside [lo, hi).
+double overlap_fraction(double a, double b, double lo, double hi) {
+  const double s = std::min(a, b), e = std::max(a, b);
+  const double inside = std::max(0.0, std::min(e, hi) - std::max(s, lo));
+  return inside / (e - s);
+}
+
+/// Adds one contact's normal and tangential parts (see the header for the formulas).
+void add_contact(const Eigen::Vector3d& n, double len2_w_kn, double len2_w_kt, Tensor4& cn, Tensor4& ct) {
+  const Eigen::Matrix3d p = Eigen::Matrix3d::Identity() - n * n.transpose();  // P = δ − n⊗n
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) {
+          // C^n_ijkl = w k_n ℓ² n_i n_j n_k n_l (Luding 2004)
+          cn(i, j, k, l) += len2_w_kn * n[i] * n[j] * n[k] * n[l];
+          // C^t_ijkl = w k_t ℓ² ¼ [P_ik n_j n_l + P_jk n_i n_l + P_il n_j n_k + P_jl n_i n_k]
+          // (Kruyt & Rothenburg 1998; the minor-symmetrized form of the energy, header comment)
+          ct(i, j, k, l) += len2_w_kt * 0.25 *
+                            (p(i, k) * n[j] * n[l] + p(j, k) * n[i] * n[l] + p(i, l) * n[j] * n[k] + p(j, l) * n[i] * n[k]);
+        }
+}
+
+}  // namespace
+
+VolumeSelection select_volume(const Fabric& fab, const AveragingVolume& vol) {
+  VolumeSelection s;
+  s.weight.assign(fab.n_contacts(), 0.0);
+  if (!vol.slab) {
+    s.volume = fab.box_volume();
+    for (double m : fab.mass) s.mass += m;
+    std::fill(s.weight.begin(), s.weight.end(), 1.0);
+    s.n_contacts = fab.n_contacts();
+    if (!(s.volume > 0)) throw InputError("", "volume", "the box has zero volume");
+    return s;
+  }
+  const double lo = std::max(vol.z_lo, fab.lo[2]), hi = std::min(vol.z_hi, fab.hi[2]);
+  if (!(hi > lo))
+    throw InputError("", "volume", "empty slab: z in [" + std::to_string(vol.z_lo) + ", " + std::to_string(vol.z_hi) +
+                                       ") does not intersect the box");
+  s.volume = (fab.hi[0] - fab.lo[0]) * (fab.hi[1] - fab.lo[1]) * (hi - lo);
+  for (std::size_t p = 0; p < fab.n_particles(); ++p)
+    if (fab.position[p][2] >= lo && fab.position[p][2] < hi) s.mass += fab.mass[p];
+  for (std::size_t c = 0; c < fab.n_contacts(); ++c) {
+    const Contact& k = fab.contacts[c];
+    const double zi = fab.position[static_cast<std::size_t>(k.i)][2];
+    const double zj = zi - k.branch[2];
+    const double w = std::abs(k.branch[2]) < 1e-12 * k.branch.norm() ? (zi >= lo && zi < hi ? 1.0 : 0.0)
+                                                                   : overlap_fraction(zj, zi, lo, hi);
+    s.weight[c] = w;
+    if (w > 0) ++s.n_contacts;
+  }
+  if (s.n_contacts == 0) throw InputError("", "volume", "the slab contains no contacts");
+  return s;
+}
+
+AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, bool normal_only) {
+  if (fab.contacts.empty()) throw InputError("", "fabric", "the packing has no contacts");
+  const VolumeSelection sel = select_volume(fab, vol);
+  AffineStiffness out;
+  out.volume = sel.volume;
+  out.rho_bulk = sel.mass / sel.volume;  // ρ_bulk = Σ m / V
+  out.n_contacts = sel.n_contacts;
+  for (std::size_t c = 0; c < fab.n_contacts(); ++c) {
+    if (sel.weight[c] <= 0) continue;
+    const Contact& k = fab.contacts[c];
+    const double len2_w = k.branch.squaredNorm() * sel.weight[c] / sel.volume;
+    const double k_t = (normal_only || k.sliding) ? 0.0 : k.k_t;  // sliding contacts: no tangential stiffness
+    add_contact(k.normal, len2_w * k.k_n, len2_w * k_t, out.normal, out.tangential);
+  }
+  out.total = out.normal;
+  out.total += out.tangential;
+  return out;
+}
+
+AveragingVolume slab_from_layers(const std::vector<double>& z, const std::vector<double>& thickness, int i, int j) {
+  const int n = static_cast<int>(z.size());
+  if (thickness.size() != z.size()) throw InputError("", "layers", "layer z and thickness sizes differ");
+  if (i < 0 || j < i || j >= n)
+    throw InputError("", "volume", "layers " + std::to_string(i) + ".." + std::to_string(j) + " not in 0.." +
+                                       std::to_string(n - 1));
+  AveragingVolume v;
+  v.slab = true;
+  v.z_lo = z[static_cast<std::size_t>(i)] - 0.5 * thickness[static_cast<std::size_t>(i)];
+  v.z_hi = z[static_cast<std::size_t>(j)] + 0.5 * thickness[static_cast<std::size_t>(j)];
+  return v;
+}
+
+}  // namespace gw::analysis

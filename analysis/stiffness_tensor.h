@@ -1,0 +1,65 @@
+#pragma once
+/// \file stiffness_tensor.h
+/// The affine (uniform-strain) stiffness tensor of a contact network, split into its normal and
+/// tangential contact parts, averaged over the whole box or a z-slab.
+///
+/// Every particle follows the homogeneous strain ε, u_p = ε·x_p, without rotating, so the relative
+/// displacement at a contact is ε·l. The linear springs (k_n along n, k_t in the tangent plane via
+/// the projector P = δ − n⊗n, the full projector, not one tangent direction) store the energy density
+///   W = (1/2V) Σ_c w_c [k_n (n·ε·l)² + k_t |P·ε·l|²]                (Kruyt & Rothenburg 1998; Luding 2004)
+/// and C = ∂²W/∂ε∂ε over symmetric strains. With l = ℓ n this is, per contact,
+///   C^n_ijkl = (w/V) k_n ℓ² n_i n_j n_k n_l                          (Luding 2004, Int. J. Solids Struct. 41, 5821)
+///   C^t_ijkl = (w/V) k_t ℓ² ¼ [P_ik n_j n_l + P_jk n_i n_l + P_il n_j n_k + P_jl n_i n_k].
+/// The raw tangential term k_t ℓ² P_ik n_j n_l (stress σ = (1/V) Σ f⊗l) is not minor-symmetric; the
+/// bracket is its symmetrization over (i, j) and (k, l), which is what the energy W defines; it is
+/// then also major-symmetric. Sliding contacts (Coulomb limit) carry no tangential stiffness.
+/// Stress is taken tension positive here; with the granular compression-positive convention of
+/// docs/hdf5_schema.md both stress and strain change sign and C is the same tensor.
+#include <string>
+#include <vector>
+
+#include "analysis/fabric.h"
+#include "analysis/tensor4.h"
+
+namespace gw::analysis {
+
+/// The averaging volume: the whole box, or a slab z_lo ≤ z < z_hi spanning the box in x and y.
+struct AveragingVolume {
+  bool slab = false;  ///< false: whole box
+  double z_lo = 0;    ///< slab bottom [m]
+  double z_hi = 0;    ///< slab top [m]
+};
+
+/// Contact weights, volume and mass of an averaging volume.
+struct VolumeSelection {
+  double volume = 0;            ///< V [m³]
+  double mass = 0;              ///< Σ m of particles whose centre lies in V [kg]
+  std::vector<double> weight;   ///< per contact: fraction of its branch segment x_j → x_i inside V [1]
+  std::size_t n_contacts = 0;   ///< contacts with a positive weight
+};
+
+/// Weights and volume of `vol`: for the box every weight is 1; for a slab, the fraction of the z-extent
+/// of the branch segment from x_i − l to x_i inside [z_lo, z_hi) (a contact with l_z = 0 counts fully
+/// when z_i is inside), cf. the branch-vector share of Luding 2004 / Weinhart et al. 2012.
+/// Throws gw::InputError for an empty slab or one without contacts.
+VolumeSelection select_volume(const Fabric& fabric, const AveragingVolume& vol);
+
+/// The affine tensor with its normal and tangential parts.
+struct AffineStiffness {
+  Tensor4 normal;      ///< Σ over contacts of the normal-spring part [Pa]
+  Tensor4 tangential;  ///< the tangential-spring part (zero with normal_only) [Pa]
+  Tensor4 total;       ///< normal + tangential [Pa]
+  double volume = 0;   ///< averaging volume V [m³]
+  double rho_bulk = 0; ///< bulk density Σ m / V [kg/m³]
+  std::size_t n_contacts = 0;  ///< contacts that contributed
+};
+
+/// Affine stiffness of the fabric over `vol`; `normal_only` drops the tangential springs (the seed's
+/// comparison). Throws gw::InputError for a fabric without contacts or an empty volume.
+AffineStiffness affine_stiffness(const Fabric& fabric, const AveragingVolume& vol, bool normal_only = false);
+
+/// The slab from layer i to layer j (inclusive) of layers with centres `z` and thicknesses
+/// `thickness` (run.h5 /probes/layers): [z_i − t_i/2, z_j + t_j/2). Throws gw::InputError on bad indices.
+AveragingVolume slab_from_layers(const std::vector<double>& z, const std::vector<double>& thickness, int i, int j);
+
+}  // namespace gw::analysis

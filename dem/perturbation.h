@@ -1,0 +1,32 @@
+#pragma once
+/// \file perturbation.h
+/// Layer perturbations of a periodic column (seed §3, Fig. 4 and abstract): at t = 0 one layer of particles
+/// is displaced (P: along the propagation axis z, S: along x or y), given a velocity, or spun about an
+/// axis (rotational mode). Wall agitation is a moving wall instead (walls.<name>.motion).
+#include <string>
+
+#include "dem/diagnostics.h"
+#include "dem/system.h"
+
+namespace gw::dem {
+
+/// One instantaneous perturbation of a layer.
+struct LayerPerturbation {
+  enum class Kind { kNone, kShift, kKick, kSpin };
+  Kind kind = Kind::kNone;
+  int layer = 0;          ///< slab index of the perturbed layer
+  int direction = 2;      ///< axis of the displacement / velocity / spin (0, 1, 2 = x, y, z)
+  double amplitude = 0;   ///< m (shift), m/s (kick), rad/s (spin)
+};
+
+/// Largest relative overlap change max_c |Δδ_c| / δ_c that the perturbation imposes on the contacts of the
+/// layer at t = 0 (shift: Δδ = A |e·n|; kick: the displacement scale A / ω_c with ω_c = sqrt(k_n / m_ij),
+/// the amplitude of a kicked contact oscillator; spin: 0, a spin only stretches tangential springs).
+/// Above 1 some contact would open: the response is not linear.
+double opening_ratio(const System& s, const Slabs& slabs, const LayerPerturbation& p);
+
+/// Applies the perturbation to the particles whose centres lie in the layer's slab.
+/// Returns the number of particles perturbed.
+std::size_t apply_perturbation(System& s, const Slabs& slabs, const LayerPerturbation& p);
+
+}  // namespace gw::dem

@@ -1,4 +1,12 @@
 # Physics against analytic results (design.md §5).
+if(GW_WITH_CONTINUUM)
+  gw_add_test(verification_continuum LABEL verification
+    SOURCES continuum/test_column_waves.cpp continuum/test_convergence.cpp continuum/test_continuum_wave_app.cpp
+    LIBS gw_continuum)
+  # The app test runs the executable (serially and under mpirun -np 2).
+  add_dependencies(verification_continuum continuum_wave)
+  target_compile_definitions(verification_continuum PRIVATE GW_CONTINUUM_WAVE_EXE="$<TARGET_FILE:continuum_wave>")
+endif()
 gw_add_test(verification_dem LABEL verification
   SOURCES dem/test_collision.cpp dem/test_conservation.cpp dem/test_static_packing.cpp
           dem/test_friction_rotation.cpp dem/test_stability.cpp

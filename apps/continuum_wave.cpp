@@ -1,0 +1,149 @@
+// continuum_wave: the elastic-continuum comparator of a grainwave scene (issue 5, design.md §4).
+//   continuum_wave SCENE.toml [--stiffness stiffness.h5 [--tensor affine|relaxed]] -o continuum.h5
+//                  [--summary FILE.json] [--set key=value ...] [--progress] [--quiet]
+// Drives a periodic column with the scene's wall pulse and writes the shared /probes schema. Runs under
+// mpirun too (as root: OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1); rank 0 writes.
+// Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+#include "common/provenance.h"
+#include "common/scene.h"
+#include "continuum/column_setup.h"
+#include "continuum/elastic_wave_solver.h"
+#include "continuum/probe_writer.h"
+
+namespace {
+
+namespace gc = gw::continuum;
+
+struct Options {
+  std::string scene, stiffness, tensor = "relaxed", output = "continuum.h5", summary;
+  std::vector<std::string> sets;
+  bool progress = false, quiet = false;
+};
+
+void print_progress(std::size_t k, std::size_t n, double t) {
+  const int width = 40, done = static_cast<int>(width * k / std::max<std::size_t>(n, 1));
+  std::fprintf(stderr, "\r[%-*s] %5.1f %%  t = %.4e s", width, std::string(done, '#').c_str(), 100.0 * k / n, t);
+  if (k == n) std::fprintf(stderr, "\n");
+}
+
+/// Runs all steps, sampling the probes every probe_interval; returns the recorder.
+gc::ProbeRecorder integrate(gc::ElasticWaveSolver& solver, const gc::ColumnRun& run, bool progress) {
+  gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names());
+  const auto n_steps = static_cast<std::size_t>(std::ceil(run.duration / solver.dt() - 1e-9));
+  double next_probe = 0.0;
+  gc::ProbeSample sample;
+  for (std::size_t k = 0; k < n_steps; ++k) {
+    const bool probe = solver.time() >= next_probe - 0.5 * solver.dt();
+    solver.step(probe ? &sample : nullptr);
+    if (probe) {
+      if (!std::isfinite(sample.wall_sigma_n[0]))
+        throw gw::NumericalError("non-finite wall stress at t = " + std::to_string(sample.time) + " s");
+      rec.add(sample);
+      next_probe += run.probe_interval;
+    }
+    if (progress && (k % 200 == 0 || k + 1 == n_steps)) print_progress(k + 1, n_steps, solver.time());
+  }
+  return rec;
+}
+
+void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun& run,
+                  const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec) {
+  const std::string tmp = o.output + ".tmp";
+  {
+    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
+    std::string overrides;
+    for (const auto& s : scene.overrides()) overrides += s + "\n";
+    gw::write_provenance(f, "continuum_wave", scene.file(), scene.text(), overrides);
+    const auto& p = run.problem;
+    f.set_attr("box", "lo", std::vector<double>(p.lo.begin(), p.lo.end()));
+    f.set_attr("box", "hi", std::vector<double>(p.hi.begin(), p.hi.end()));
+    f.set_attr("box", "periodic", std::vector<double>{1.0, 1.0, 0.0});
+    f.set_attr("continuum", "degree", static_cast<double>(p.degree));
+    f.set_attr("continuum", "scheme", std::string(p.scheme == gc::TimeScheme::kLeapfrog ? "leapfrog" : "fourth_order"));
+    f.set_attr("continuum", "n_cells", std::vector<double>(p.n_cells.begin(), p.n_cells.end()));
+    f.set_attr("continuum", "dt", solver.dt());
+    f.set_attr("continuum", "rho", p.rho);
+    f.set_attr("continuum", "material", run.material_source);
+    std::vector<double> c;
+    for (const auto& row : p.stiffness.c) c.insert(c.end(), row.begin(), row.end());
+    f.write("continuum/C_voigt", c, {6, 6}, "Pa");
+    rec.write(f);
+  }
+  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
+}
+
+int run(const Options& o) {
+  const bool root = gc::MpiSession::rank() == 0;
+  gw::Scene scene = gw::Scene::from_file(o.scene, o.sets);
+  gc::ColumnRun run = gc::column_from_scene(scene, o.stiffness, o.tensor);
+  gc::check_continuum_keys(scene);
+  if (root)
+    for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
+  const auto t0 = std::chrono::steady_clock::now();
+  gc::ElasticWaveSolver solver(run.problem);
+  const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));
+  const gc::ProbeRecorder rec = integrate(solver, run, progress);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!root) return gw::kExitOk;
+  write_output(o, scene, run, solver, rec);
+  nlohmann::json j;
+  j["dt"] = solver.dt();
+  j["dt_critical"] = solver.dt_critical();
+  j["n_dofs"] = solver.n_dofs();
+  j["n_cells"] = run.problem.n_cells;
+  j["n_ranks"] = gc::MpiSession::size();
+  j["wall_seconds"] = seconds;
+  j["wave_speeds"] = {{"P", run.speeds[2]}, {"S1", run.speeds[1]}, {"S2", run.speeds[0]}};
+  j["nodes_per_wavelength"] = run.nodes_per_wavelength;
+  j["n_probe_samples"] = rec.size();
+  j["output"] = o.output;
+  if (!o.summary.empty()) {
+    std::ofstream js(o.summary);
+    if (!(js << j.dump(2) << "\n")) throw gw::IoError("cannot write summary " + o.summary);
+  }
+  if (!o.quiet) std::printf("%s\n", j.dump(2).c_str());
+  return gw::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gc::MpiSession mpi(argc, argv);
+  CLI::App app{"continuum_wave: elastic continuum column driven like a grainwave scene"};
+  Options o;
+  app.add_option("scene", o.scene, "scene file (TOML; keys in continuum/column_setup.cpp)")->required();
+  app.add_option("--stiffness", o.stiffness, "stiffness.h5 from stiffness_from_fabric (C, rho)");
+  app.add_option("--tensor", o.tensor, "which tensor of stiffness.h5")->check(CLI::IsMember({"affine", "relaxed"}));
+  app.add_option("-o,--output", o.output, "output HDF5 file (written atomically)");
+  app.add_option("--set", o.sets, "override a scene key: key=value (TOML value), repeatable");
+  app.add_option("--summary", o.summary, "write the summary as JSON to this file");
+  app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
+  app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const gw::InputError& e) {
+    std::fprintf(stderr, "continuum_wave: error: %s\n", e.what());
+    return gw::kExitInput;
+  } catch (const gw::IoError& e) {
+    std::fprintf(stderr, "continuum_wave: I/O error: %s\n", e.what());
+    return gw::kExitIo;
+  } catch (const gw::NumericalError& e) {
+    std::fprintf(stderr, "continuum_wave: numerical error: %s\n", e.what());
+    return gw::kExitNumerical;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "continuum_wave: error: %s\n", e.what());
+    return gw::kExitOther;
+  }
+}

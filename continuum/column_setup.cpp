@@ -1,0 +1,142 @@
+/// \file column_setup.cpp
+/// Scene keys of continuum_wave (all optional unless marked):
+///   [continuum] degree (1|2|4, default 4), scheme ("leapfrog"|"fourth_order", default fourth_order),
+///     nodes_per_wavelength (default 10) or elements_per_length [1/m], n_lateral (elements across x, y,
+///     default 1), cfl_safety (default 0.5), dt [s] (default from the CFL estimate),
+///     far_end ("fixed"|"free", default fixed), drive (pulse table, default "perturbation.pulse",
+///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
+///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
+///   [continuum.box] lo, hi [m]                            (required without a box in the stiffness file)
+///   [probes] positions [m]; [time] duration [s] (required)
+#include "continuum/column_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+#include "common/pulse.h"
+#include "common/scene.h"
+
+namespace gw::continuum {
+namespace {
+
+std::array<double, 3> read_point(Scene& scene, const std::string& key) {
+  const auto v = scene.get_double_list(key, {}, Range(), "m");
+  if (v.size() != 3) scene.fail(key, "expected a list of 3 coordinates [m]");
+  return {{v[0], v[1], v[2]}};
+}
+
+/// C, rho (and the box when stored) from stiffness.h5 (docs/hdf5_schema.md).
+void read_stiffness_file(const std::string& path, const std::string& tensor, ColumnRun& run, bool* has_box) {
+  h5::File f(path, h5::File::Mode::kRead);
+  const std::string name = "stiffness/" + tensor + "/C_voigt";
+  if (!f.exists(name)) throw InputError(path, name, "tensor not found (run stiffness_from_fabric first?)");
+  std::vector<std::size_t> dims;
+  const auto c = f.read_double(name, &dims);
+  if (dims != std::vector<std::size_t>{6, 6}) throw InputError(path, name, "expected a 6x6 dataset");
+  run.problem.stiffness = VoigtStiffness::from_row_major(c.data(), path);
+  run.problem.rho = f.get_attr_double("stiffness", "rho_bulk");
+  run.material_source = path + ":/" + name;
+  *has_box = f.exists("box");
+  if (*has_box) {
+    const auto lo = f.get_attr_doubles("box", "lo"), hi = f.get_attr_doubles("box", "hi");
+    if (lo.size() != 3 || hi.size() != 3) throw InputError(path, "box", "lo/hi must have 3 entries");
+    std::copy(lo.begin(), lo.end(), run.problem.lo.begin());
+    std::copy(hi.begin(), hi.end(), run.problem.hi.begin());
+  }
+}
+
+void read_material(Scene& scene, const std::string& stiffness_file, const std::string& tensor, ColumnRun& run) {
+  bool has_box = false;
+  if (!stiffness_file.empty()) {
+    read_stiffness_file(stiffness_file, tensor, run, &has_box);
+  } else {
+    if (!scene.has("continuum.isotropic.lambda"))
+      scene.fail("continuum.isotropic", "no material: pass --stiffness stiffness.h5 or set [continuum.isotropic]");
+    const double lambda = scene.require_double("continuum.isotropic.lambda", Range(), "Pa");
+    const double mu = scene.require_double("continuum.isotropic.mu", Range::positive(), "Pa");
+    run.problem.rho = scene.require_double("continuum.isotropic.rho", Range::positive(), "kg/m^3");
+    run.problem.stiffness = VoigtStiffness::isotropic(lambda, mu);
+    run.material_source = "scene";
+  }
+  if (!run.problem.stiffness.is_positive_definite())
+    throw InputError(stiffness_file.empty() ? scene.file() : stiffness_file, "C_voigt",
+                     "stiffness tensor is not positive definite");
+  if (scene.has("continuum.box.lo") || !has_box) {
+    run.problem.lo = read_point(scene, "continuum.box.lo");
+    run.problem.hi = read_point(scene, "continuum.box.hi");
+  }
+}
+
+void read_discretization(Scene& scene, ColumnRun& run) {
+  ColumnProblem& p = run.problem;
+  p.degree = static_cast<unsigned>(scene.get_int("continuum.degree", 4, 1, 4));
+  if (p.degree == 3) scene.fail("continuum.degree", "degree 3 is not built (1, 2 or 4)");
+  p.scheme = scene.get_string("continuum.scheme", "fourth_order", {"leapfrog", "fourth_order"}) == "leapfrog"
+                 ? TimeScheme::kLeapfrog
+                 : TimeScheme::kFourthOrder;
+  p.cfl_safety = scene.get_double("continuum.cfl_safety", 0.5, {0.0, 1.0, true, false}, "1");
+  p.dt = scene.get_double("continuum.dt", 0.0, Range::non_negative(), "s");
+  p.far_end = scene.get_string("continuum.far_end", "fixed", {"fixed", "free"}) == "free" ? FarEnd::kFree : FarEnd::kFixed;
+  const auto n_lat = static_cast<unsigned>(scene.get_int("continuum.n_lateral", 1, 1, 1024));
+  run.speeds = p.stiffness.speeds_z(p.rho);
+  const double length = p.hi[2] - p.lo[2];
+  if (!(length > 0.0)) scene.fail("continuum.box", "hi must exceed lo along z");
+  // Nodes per wavelength N = p lambda_min / h with lambda_min = c_min / f_max (a degree-p element
+  // carries p node spacings).
+  double nz = 0.0;
+  if (scene.has("continuum.elements_per_length")) {
+    nz = std::ceil(length * scene.require_double("continuum.elements_per_length", Range::positive(), "1/m"));
+  } else {
+    const double n = scene.get_double("continuum.nodes_per_wavelength", 10.0, Range::positive(), "1");
+    nz = std::ceil(length * run.max_frequency * n / (p.degree * run.speeds[0]));
+  }
+  p.n_cells = {{n_lat, n_lat, static_cast<unsigned>(std::max(1.0, nz))}};
+  run.nodes_per_wavelength = p.degree * run.speeds[0] / (run.max_frequency * length / p.n_cells[2]);
+  if (run.nodes_per_wavelength < 5.0) {
+    std::ostringstream msg;
+    msg << "mesh too coarse for the pulse: " << run.nodes_per_wavelength << " nodes per wavelength of the slowest "
+        << "wave at " << run.max_frequency << " Hz (want >= 5)";
+    run.warnings.push_back(msg.str());
+  }
+}
+
+}  // namespace
+
+ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor) {
+  ColumnRun run;
+  read_material(scene, stiffness_file, tensor, run);
+  const std::string fallback = scene.has("perturbation.pulse") ? "perturbation.pulse" : "walls.bottom.motion";
+  const std::string drive = scene.get_string("continuum.drive", fallback);
+  const Pulse pulse = Pulse::from_scene(scene, drive, "m");
+  run.max_frequency = pulse.max_frequency();
+  run.problem.drive = [pulse](double t) { return pulse.value(t); };
+  const std::string axis = scene.get_string("continuum.drive_direction", "z", {"x", "y", "z"});
+  run.problem.drive_direction = {{axis == "x" ? 1.0 : 0.0, axis == "y" ? 1.0 : 0.0, axis == "z" ? 1.0 : 0.0}};
+  read_discretization(scene, run);
+  run.problem.probe_z = scene.get_double_list("probes.positions", {}, Range(), "m");
+  run.duration = scene.require_double("time.duration", Range::positive(), "s");
+  run.probe_interval = scene.get_double("continuum.probe_interval", 0.0, Range::non_negative(), "s");
+  return run;
+}
+
+void check_continuum_keys(Scene& scene) {
+  // Scene::check_unknown_keys reports the first unknown key of the whole document; keys outside
+  // [continuum] belong to other tools, so declare them and look again until none or ours is left.
+  std::string previous;
+  for (;;) {
+    try {
+      scene.check_unknown_keys();
+      return;
+    } catch (const InputError& e) {
+      if (e.key().rfind("continuum", 0) == 0) throw;
+      if (e.key() == previous) return;  // cannot be declared away: not ours to report
+      previous = e.key();
+      scene.declare(e.key());
+    }
+  }
+}
+
+}  // namespace gw::continuum

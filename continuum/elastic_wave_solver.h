@@ -1,0 +1,117 @@
+#pragma once
+/// \file elastic_wave_solver.h
+/// Explicit, matrix-free elastodynamics of a box column (design.md §4): rho u_tt = div(C : grad u) on
+/// [lo, hi], periodic in x and y, a wall at z = lo driven by u = g(t) e_drive (all components
+/// prescribed), the far wall z = hi fixed (u = 0) or traction-free. Vector FE_Q(p) on Gauss–Lobatto
+/// points with Gauss–Lobatto quadrature (diagonal mass), p in {1, 2, 4}; central differences or the
+/// fourth-order modified-equation scheme. This header holds no deal.II types (pimpl), so apps and tests
+/// include it without deal.II's compile cost.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "continuum/voigt_stiffness.h"
+
+namespace gw::continuum {
+
+/// Time integrator.
+enum class TimeScheme {
+  kLeapfrog,    ///< u+ = 2u - u- - z u, z = dt^2 M^-1 K; stable for dt^2 lambda_max <= 4
+  kFourthOrder  ///< u+ = 2u - u- - z u + z^2 u / 12 (modified equation); stable for dt^2 lambda_max <= 12
+};
+
+/// Condition at z = hi.
+enum class FarEnd { kFixed, kFree };
+
+/// Everything that defines one column run (SI units).
+struct ColumnProblem {
+  std::array<double, 3> lo{{0.0, 0.0, 0.0}};  ///< box corner [m]
+  std::array<double, 3> hi{{1.0, 1.0, 1.0}};  ///< box corner [m]
+  std::array<unsigned, 3> n_cells{{1, 1, 16}};  ///< elements per axis
+  unsigned degree = 2;                       ///< polynomial degree p (1, 2 or 4)
+  VoigtStiffness stiffness;                  ///< C [Pa]
+  double rho = 1.0;                          ///< density [kg/m^3]
+  TimeScheme scheme = TimeScheme::kLeapfrog;
+  FarEnd far_end = FarEnd::kFixed;
+  double cfl_safety = 0.5;  ///< dt = cfl_safety * dt_critical when dt == 0
+  double dt = 0.0;          ///< prescribed step [s]; 0 selects it from the CFL estimate
+  std::function<double(double)> drive;       ///< wall displacement g(t) [m]
+  std::array<double, 3> drive_direction{{0.0, 0.0, 1.0}};  ///< e_drive (unit vector)
+  std::vector<double> probe_z;               ///< probe plane positions [m]
+};
+
+/// The probe values at one time, on every rank (compression positive, schema grainwave-1).
+struct ProbeSample {
+  double time = 0.0;                             ///< [s]
+  std::vector<double> wall_sigma_n;              ///< normal stress per wall [Pa]
+  std::vector<double> wall_position;             ///< wall position along z [m]
+  std::vector<std::array<double, 6>> stress;     ///< plane-averaged -sigma, Voigt order [Pa]
+  std::vector<std::array<double, 3>> displacement;  ///< plane-averaged u [m]
+  std::vector<std::array<double, 3>> velocity;      ///< plane-averaged du/dt [m/s]
+};
+
+/// Initializes MPI (and deal.II's MPI-dependent libraries) for the lifetime of the object; apps create
+/// one at the start of main. Solvers created without one initialize MPI on first use (tests).
+class MpiSession {
+public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  /// This process's rank in MPI_COMM_WORLD.
+  static unsigned rank();
+  /// The number of processes in MPI_COMM_WORLD.
+  static unsigned size();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// An exact field u(x) [m] for error norms.
+using VectorField = std::function<std::array<double, 3>(const std::array<double, 3>& x)>;
+
+/// The column solver. Time levels: after construction u^0 = 0 at t = 0 (at rest); each step() advances
+/// t_n -> t_{n+1}. Every public member is collective over MPI_COMM_WORLD.
+class ElasticWaveSolver {
+public:
+  /// Builds mesh, DoFs, constraints, lumped mass and the time step; throws gw::InputError for a bad
+  /// problem (unknown degree, non-positive-definite C, probe outside the box, dt above the limit).
+  explicit ElasticWaveSolver(const ColumnProblem& problem);
+  ~ElasticWaveSolver();
+  ElasticWaveSolver(const ElasticWaveSolver&) = delete;
+  ElasticWaveSolver& operator=(const ElasticWaveSolver&) = delete;
+
+  double dt() const;            ///< time step [s]
+  double dt_critical() const;   ///< stability limit of the scheme from lambda_max [s]
+  double lambda_max() const;    ///< power-iteration estimate of the largest eigenvalue of M^-1 K [1/s^2]
+  double time() const;          ///< t_n [s]
+  std::uint64_t n_dofs() const; ///< number of degrees of freedom (before constraints)
+  double total_mass() const;    ///< sum of the lumped mass over one component [kg] (= rho V)
+  /// Wall names, in the column order of ProbeSample::wall_sigma_n ("z_lo", and "z_hi" when fixed).
+  std::vector<std::string> wall_names() const;
+
+  /// Advances one step; when `sample` is non-null fills it with the probes at the step's start time t_n
+  /// (velocity and wall reaction need u^{n+1}, so they are known only during the step).
+  void step(ProbeSample* sample = nullptr);
+
+  /// Discrete energy E^{n-1/2} of the scheme (exactly conserved without drive): kinetic
+  /// (1/2) |(u^n - u^{n-1})/dt|_M^2 plus (1/2) u^n . K_eff u^{n-1} [J].
+  double energy() const;
+  /// Cumulative discrete work of the walls sum_n (1/2)(u^{n+1} - u^{n-1})_B . f_B^n [J].
+  double wall_work() const;
+  /// L2 norm over the box of u^n - exact and of exact [m * m^(3/2)], Gauss quadrature of order p + 2.
+  std::array<double, 2> l2_error(const VectorField& exact) const;
+  /// L2 norm of u^n - other.u^n over the box for a solver on the same mesh and degree (e.g. the same
+  /// problem with another dt); throws gw::InputError when the discretizations differ.
+  double l2_difference(const ElasticWaveSolver& other) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gw::continuum

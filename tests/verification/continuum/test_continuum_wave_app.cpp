@@ -1,0 +1,76 @@
+/// \file test_continuum_wave_app.cpp
+/// The continuum_wave app end to end: the /probes schema of its output, exit codes for bad input,
+/// and `mpirun -np 2` reproducing the serial probe series (1e-12 relative: the two runs differ only in
+/// the order of the MPI sums, i.e. roundoff ~1e-16 per operation, amplified by at most a few thousand
+/// steps of a stable, non-chaotic linear scheme).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "common/h5_file.h"
+
+namespace {
+
+const std::string kExe = GW_CONTINUUM_WAVE_EXE;
+const std::string kScene = std::string(GW_SOURCE_DIR) + "/tests/verification/continuum/column_isotropic.toml";
+const std::string kFast = " --set continuum.degree=2 --set time.duration=0.3 -q";
+
+int run(const std::string& cmd) {
+  const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double scale = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    scale = std::max(scale, std::abs(a[i]));
+    diff = std::max(diff, std::abs(a[i] - b[i]));
+  }
+  return diff / scale;
+}
+
+}  // namespace
+
+TEST_CASE("continuum_wave writes the shared probe schema and rejects bad input", "[continuum][app]") {
+  REQUIRE(run(kExe + " " + kScene + " -o serial.h5" + kFast) == 0);
+  gw::h5::File f("serial.h5", gw::h5::File::Mode::kRead);
+  std::vector<std::size_t> dims;
+  const auto time = f.read_double("probes/time", &dims);
+  const std::size_t n_t = dims[0];
+  CHECK(n_t > 100);
+  f.read_double("probes/layers/stress", &dims);
+  CHECK(dims == std::vector<std::size_t>{n_t, 3, 6});
+  f.read_double("probes/walls/sigma_n", &dims);
+  CHECK(dims == std::vector<std::size_t>{n_t, 2});
+  CHECK(f.get_attr_string("probes/walls/sigma_n", "names") == "z_lo,z_hi");
+  CHECK(f.get_attr_string("probes/layers/stress", "units") == "Pa");
+  CHECK(f.get_attr_string("probes", "axis") == "z");
+  CHECK(f.get_attr_string("/", "tool") == "continuum_wave");
+  CHECK(run(kExe + " " + kScene + " -o bad.h5 --set continuum.degre=2") == 2);      // unknown key in [continuum]
+  CHECK(run(kExe + " " + kScene + " -o bad.h5 --set 'probes.positions=[2.0]'") == 2);  // probe outside the box
+  CHECK(run(kExe + " " + kScene + " -o bad.h5 --stiffness missing.h5") == 3);        // unreadable file
+}
+
+TEST_CASE("continuum_wave under mpirun -np 2 equals the serial run", "[continuum][app][mpi]") {
+  if (run("command -v mpirun") != 0) {
+    WARN("mpirun not found: parallel equality not checked");
+    return;
+  }
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root (design.md §7)
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  REQUIRE(run(kExe + " " + kScene + " -o serial.h5" + kFast) == 0);
+  REQUIRE(run("mpirun -np 2 " + kExe + " " + kScene + " -o parallel.h5" + kFast) == 0);
+  gw::h5::File a("serial.h5", gw::h5::File::Mode::kRead), b("parallel.h5", gw::h5::File::Mode::kRead);
+  for (const char* name : {"probes/walls/sigma_n", "probes/layers/stress", "probes/layers/displacement",
+                           "probes/layers/velocity"}) {
+    const auto x = a.read_double(name), y = b.read_double(name);
+    REQUIRE(x.size() == y.size());
+    const double d = max_rel_diff(x, y);
+    INFO(name << ": max relative difference " << d);
+    CHECK(d < 1e-12);
+  }
+  CHECK(a.get_attr_double("continuum", "dt") == Approx(b.get_attr_double("continuum", "dt")).epsilon(1e-14));
+}

@@ -88,7 +88,7 @@ TEST_CASE("frictional disordered network: LDLT and CG agree, correction PSD", "[
   CHECK(a.relaxed(0, 2, 0, 2) < 0.9 * a.affine(0, 2, 0, 2));
 }
 
-TEST_CASE("sub-isostatic frictionless network is floppy; rattlers removed", "[stiffness][relaxed]") {
+TEST_CASE("sub-isostatic frictionless network is floppy and its rattlers are removed", "[stiffness][relaxed]") {
   const Fabric fab = random_network(300, 1.2, 0.0, 5);  // z ≈ 5
   REQUIRE(2.0 * fab.n_contacts() / fab.n_particles() < 6.0);
   const RelaxedStiffness r = relaxed_stiffness(fab, {});

@@ -41,7 +41,7 @@ TEST_CASE("scene errors name the file, the key and the range", "[scene]") {
   }
 }
 
-TEST_CASE("overrides replace and add keys; syntax errors are reported with a line", "[scene]") {
+TEST_CASE("overrides replace and add keys, and syntax errors are reported with a line", "[scene]") {
   Scene s = Scene::from_string("[a]\nx = 1.0\n", "o.toml", {"a.x=2.5", "b.c.name=word", "b.n=3"});
   CHECK(s.require_double("a.x", Range{}, "") == 2.5);
   CHECK(s.get_string("b.c.name", "") == "word");

@@ -139,7 +139,7 @@ TEST_CASE("the run driver reports a blow-up with the step, seed parameters", "[v
   CHECK(r.message.find("at step " + std::to_string(r.steps_done)) != std::string::npos);
 }
 
-TEST_CASE("the seed's normal dashpot lowers the stability limit; the damped prediction is safe and tight",
+TEST_CASE("the seed's normal dashpot lowers the stability limit, and the damped prediction is safe and tight",
           "[verification][dem]") {
   const Probe p = probe(kGamma);
   CHECK(p.st.dt_critical < 0.9 * p.st.dt_critical_undamped);  // ζ_max = 0.068: 0.874 × 2/ω_max

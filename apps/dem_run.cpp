@@ -1,13 +1,14 @@
-// dem_run: runs one DEM scene and writes run.h5 (docs/hdf5_schema.md).
-//   dem_run SCENE.toml -o run.h5 [--set key=value ...] [--summary FILE.json] [--progress|--quiet]
+// dem_run: runs one DEM scene (or a sweep of one key over a list of values) and writes run.h5
+// (docs/hdf5_schema.md; a sweep writes one group per value under /sweep).
+//   dem_run SCENE.toml -o run.h5 [--set key=value ...] [--sweep key=v1,v2,...] [--summary FILE.json]
 // Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up (the output written so far is kept).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <iostream>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -23,31 +24,24 @@
 namespace {
 
 struct Options {
-  std::string scene, output = "run.h5", summary;
+  std::string scene, output = "run.h5", summary, sweep;
   std::vector<std::string> sets;
   bool progress = false, quiet = false, allow_unstable = false;
 };
 
-void print_progress(std::int64_t k, std::int64_t n, double t, double dt, double elapsed) {
-  const double eta = k > 0 ? elapsed * double(n - k) / double(k) : 0.0;
-  std::fprintf(stderr, "\r  step %lld/%lld  t = %.4e s  %5.1f%%  ETA %.1f s   ", static_cast<long long>(k),
-               static_cast<long long>(n), t + 0 * dt, 100.0 * double(k) / double(n), eta);
-  if (k == n) std::fputc('\n', stderr);
-}
-
-int run(const Options& o) {
-  gw::Scene scene = gw::Scene::from_file(o.scene, o.sets);
+/// Runs the scene with `sets` and writes it under `group` of `file`; returns the summary.
+nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, gw::h5::File& file,
+                       const std::string& group, std::string* scene_text) {
+  gw::Scene scene = gw::Scene::from_file(o.scene, sets);
+  *scene_text = scene.text();
   gw::dem::System sys;
   gw::dem::RunSettings rs;
   gw::dem::setup_from_scene(scene, sys, rs);
   if (o.allow_unstable) rs.allow_unstable_dt = true;
-
   const double m_ref = *std::min_element(sys.particles.mass.begin(), sys.particles.mass.end());
   const double t_c = gw::dem::contact_time(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
   const double r = gw::dem::restitution(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
-  {
-    gw::dem::Engine prepare(sys, rs.dt);  // builds the contact network that the estimate reads
-  }
+  { gw::dem::Engine prepare(sys, rs.dt); }  // builds the contact network that the estimate reads
   const gw::dem::StabilityReport st = gw::dem::estimate_stability(sys);
   if (!o.quiet)
     std::printf("scene %s: %zu particles, t_c = %.4e s, r = %.4f, omega_max = %.4e rad/s (translations %.4e, "
@@ -64,67 +58,108 @@ int run(const Options& o) {
                   st.omega_rotation, t_c);
     throw gw::InputError(o.scene, "time.dt", msg);
   }
-
   const bool show = !o.quiet && (o.progress || isatty(STDERR_FILENO));
-  const auto t_start = std::chrono::steady_clock::now();
-  gw::dem::RunRecord rec;
+  const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&](std::int64_t k, std::int64_t n) {
-    print_progress(k, n, sys.time, rs.dt, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\r  step %lld/%lld  t = %.4e s  %5.1f%%  ETA %.1f s   ", static_cast<long long>(k),
+                 static_cast<long long>(n), sys.time, 100.0 * double(k) / double(n), el * double(n - k) / double(k));
+    if (k == n) std::fputc('\n', stderr);
   };
+  gw::dem::RunRecord rec;
   const gw::dem::RunResult res = gw::dem::run_simulation(sys, rs, rec, show ? gw::dem::ProgressFn(progress) : nullptr);
-
-  const std::string tmp = o.output + ".tmp" + std::to_string(getpid());
-  {
-    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
-    std::string sets;
-    for (const auto& s : o.sets) sets += s + "\n";
-    gw::write_provenance(f, "dem_run", o.scene, scene.text(), sets);
-    gw::dem::write_run(f, sys, rs, rec, res, t_c, r);
-  }
-  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
-
-  const double ns = res.steps_done ? 1e9 * res.wall_seconds / (double(res.steps_done) * double(sys.particles.size())) : 0;
+  gw::dem::write_run(file, sys, rs, rec, res, t_c, r, group);
+  const double ns =
+      res.steps_done ? 1e9 * res.wall_seconds / (double(res.steps_done) * double(sys.particles.size())) : 0;
   nlohmann::json j = {{"scene", rs.name}, {"t_c", t_c}, {"restitution", r}, {"dt", rs.dt},
                       {"dt_critical", st.dt_critical}, {"dt_critical_undamped", st.dt_critical_undamped},
-                      {"omega_max", st.omega_max},
-                      {"omega_translation", st.omega_translation}, {"omega_rotation", st.omega_rotation},
-                      {"n_particles", sys.particles.size()}, {"n_contacts", sys.counters.n_contacts},
-                      {"n_wall_contacts", sys.counters.n_wall_contacts}, {"n_steps", res.steps_done},
-                      {"wall_seconds", res.wall_seconds}, {"ns_per_particle_step", ns},
-                      {"n_neighbour_builds", res.n_rebuilds},
-                      {"contacts_opened", res.n_contacts_initial - res.n_contacts_min},
+                      {"omega_max", st.omega_max}, {"omega_translation", st.omega_translation},
+                      {"omega_rotation", st.omega_rotation}, {"n_particles", sys.particles.size()},
+                      {"n_contacts", sys.counters.n_contacts}, {"n_wall_contacts", sys.counters.n_wall_contacts},
+                      {"n_steps", res.steps_done}, {"wall_seconds", res.wall_seconds}, {"ns_per_particle_step", ns},
+                      {"n_neighbour_builds", res.n_rebuilds}, {"contacts_opened", res.n_contacts_initial - res.n_contacts_min},
                       {"contacts_max_sliding", res.n_sliding_max}, {"energy_initial", res.energy_initial},
-                      {"energy_final", res.energy_final}, {"completed", !res.blew_up}, {"output", o.output}};
+                      {"energy_final", res.energy_final}, {"completed", !res.blew_up}, {"kernel", "velocity Verlet"}};
   j["wave_speeds"] = wave_speeds_json(wave_probe_pairs(sys, rs, rec));
-  if (!o.summary.empty()) {
-    std::ofstream js(o.summary);
-    if (!js) throw gw::IoError("cannot write summary " + o.summary);
-    js << j.dump(2) << "\n";
-  }
+  if (res.blew_up) j["stop_reason"] = res.message;
   if (!o.quiet) {
     std::printf("%lld steps in %.3f s: %.1f ns per particle-step; contacts %zu (particle) + %zu (wall); "
-                "neighbour builds %zu\n",
+                "neighbour rebuilds %zu\nlinear response: %zu contacts opened, at most %zu at the Coulomb limit; "
+                "energy %.6e -> %.6e J\n",
                 static_cast<long long>(res.steps_done), res.wall_seconds, ns, sys.counters.n_contacts,
-                sys.counters.n_wall_contacts, res.n_rebuilds);
-    std::printf("linear response: %zu contacts opened (fewest during the run vs initial), at most %zu at the "
-                "Coulomb limit; energy %.6e -> %.6e J\nwrote %s\n",
-                res.n_contacts_initial - res.n_contacts_min, res.n_sliding_max, res.energy_initial,
-                res.energy_final, o.output.c_str());
+                sys.counters.n_wall_contacts, res.n_rebuilds, res.n_contacts_initial - res.n_contacts_min,
+                res.n_sliding_max, res.energy_initial, res.energy_final);
     for (const auto& w : j["wave_speeds"]) {
       if (w.contains("error")) {
-        std::printf("wave speed %-40s %-18s failed: %s\n", w["signal"].get<std::string>().c_str(),
+        std::printf("  wave speed %-34s %-18s failed: %s\n", w["signal"].get<std::string>().c_str(),
                     w["method"].get<std::string>().c_str(), w["error"].get<std::string>().c_str());
         continue;
       }
-      std::printf("wave speed %-40s %-18s z %.4f -> %.4f m, t %.4e -> %.4e s: %.2f +- %.2f m/s\n",
+      std::printf("  wave speed %-34s %-18s z %.4f -> %.4f m, t %.4e -> %.4e s: %.2f +- %.2f m/s\n",
                   w["signal"].get<std::string>().c_str(), w["method"].get<std::string>().c_str(),
                   w["position0"].get<double>(), w["position1"].get<double>(), w["time0"].get<double>(),
                   w["time1"].get<double>(), w["speed"].get<double>(), w["speed_uncertainty"].get<double>());
     }
   }
-  if (res.blew_up) {
-    std::fprintf(stderr, "dem_run: %s; the output up to that step was kept in %s\n", res.message.c_str(),
-                 o.output.c_str());
+  return j;
+}
+
+/// "key=v1,v2,..." -> key and values (each a TOML value).
+std::pair<std::string, std::vector<std::string>> parse_sweep(const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw gw::InputError("", "--sweep", "expected key=v1,v2,... (e.g. material.mu=0,0.001,0.01)");
+  std::vector<std::string> values;
+  std::string rest = arg.substr(eq + 1), item;
+  std::stringstream ss(rest);
+  while (std::getline(ss, item, ',')) values.push_back(item);
+  return {arg.substr(0, eq), values};
+}
+
+int run(const Options& o) {
+  const std::string tmp = o.output + ".tmp" + std::to_string(getpid());
+  nlohmann::json summary;
+  bool blew_up = false;
+  {
+    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
+    std::string text, sets;
+    for (const auto& s : o.sets) sets += s + "\n";
+    if (o.sweep.empty()) {
+      summary = run_one(o, o.sets, f, "", &text);
+      blew_up = !summary["completed"].get<bool>();
+    } else {
+      const auto [key, values] = parse_sweep(o.sweep);
+      f.set_attr("sweep", "key", key);
+      std::string joined;
+      summary = {{"sweep_key", key}, {"runs", nlohmann::json::array()}};
+      for (std::size_t k = 0; k < values.size() && !blew_up; ++k) {
+        std::vector<std::string> run_sets = o.sets;
+        run_sets.push_back(key + "=" + values[k]);
+        char group[32];
+        std::snprintf(group, sizeof group, "sweep/%03zu", k);
+        if (!o.quiet) std::printf("--- sweep %s = %s\n", key.c_str(), values[k].c_str());
+        nlohmann::json j = run_one(o, run_sets, f, group, &text);
+        f.set_attr(group, "sweep_value", values[k]);
+        j["sweep_value"] = values[k];
+        blew_up = !j["completed"].get<bool>();
+        summary["runs"].push_back(j);
+        joined += (joined.empty() ? "" : ",") + values[k];
+      }
+      f.set_attr("sweep", "values", joined);
+      sets += "--sweep " + o.sweep + "\n";
+    }
+    gw::write_provenance(f, "dem_run", o.scene, text, sets);
+  }
+  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
+  summary["output"] = o.output;
+  if (!o.summary.empty()) {
+    std::ofstream js(o.summary);
+    if (!js) throw gw::IoError("cannot write summary " + o.summary);
+    js << summary.dump(2) << "\n";
+  }
+  if (!o.quiet) std::printf("wrote %s\n", o.output.c_str());
+  if (blew_up) {
+    std::fprintf(stderr, "dem_run: numerical blow-up; the output up to that step was kept in %s\n", o.output.c_str());
     return gw::kExitNumerical;
   }
   return gw::kExitOk;
@@ -138,6 +173,7 @@ int main(int argc, char** argv) {
   app.add_option("scene", o.scene, "scene file (TOML, see docs/scene_keys.md)")->required();
   app.add_option("-o,--output", o.output, "output HDF5 file (written atomically)");
   app.add_option("--set", o.sets, "override a scene key: key=value (TOML value), repeatable");
+  app.add_option("--sweep", o.sweep, "run once per value of a key, into one file: key=v1,v2,... (e.g. material.mu=0,0.01)");
   app.add_option("--summary", o.summary, "write the summary as JSON to this file");
   app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
@@ -148,12 +184,15 @@ int main(int argc, char** argv) {
     return run(o);
   } catch (const gw::InputError& e) {
     std::fprintf(stderr, "dem_run: error: %s\n", e.what());
-    return gw::kExitInput;
   } catch (const gw::IoError& e) {
     std::fprintf(stderr, "dem_run: I/O error: %s\n", e.what());
+    std::remove((o.output + ".tmp" + std::to_string(getpid())).c_str());
     return gw::kExitIo;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_run: error: %s\n", e.what());
+    std::remove((o.output + ".tmp" + std::to_string(getpid())).c_str());
     return gw::kExitOther;
   }
+  std::remove((o.output + ".tmp" + std::to_string(getpid())).c_str());
+  return gw::kExitInput;
 }

@@ -6,14 +6,23 @@ namespace {
 
 using gw::analysis::ProbePair;
 
-/// Layer signal (Voigt stress component or angular velocity component) at one layer, over time.
+/// A layer signal: which series and which component.
+struct Signal {
+  enum class Kind { kStress, kVelocity, kAngularVelocity } kind = Kind::kStress;
+  int component = 2;  // Voigt index for stress (xx,yy,zz,yz,xz,xy), axis for vectors
+  std::string name;
+};
+
+/// The signal at one layer over time.
 std::vector<double> layer_series(const gw::dem::RunRecord& r, std::size_t n_layers, std::size_t layer,
-                                 bool stress, int component) {
+                                 const Signal& sig) {
   std::vector<double> out;
   const std::size_t nt = r.probe_time.size();
-  for (std::size_t t = 0; t < nt; ++t)
-    out.push_back(stress ? r.layer_stress[(t * n_layers + layer) * 6 + component]
-                         : r.layer_angular_velocity[(t * n_layers + layer) * 3 + component]);
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (sig.kind == Signal::Kind::kStress) out.push_back(r.layer_stress[(t * n_layers + layer) * 6 + sig.component]);
+    else if (sig.kind == Signal::Kind::kVelocity) out.push_back(r.layer_velocity[(t * n_layers + layer) * 3 + sig.component]);
+    else out.push_back(r.layer_angular_velocity[(t * n_layers + layer) * 3 + sig.component]);
+  }
   return out;
 }
 
@@ -24,19 +33,27 @@ std::size_t nearest_layer(const gw::dem::Slabs& slabs, double z) {
   return best;
 }
 
-/// Which signal: the scene's probes.signal, or from the perturbation (P: σ_zz, S: σ_xz/σ_yz, spin: ω).
-void choose_signal(const gw::dem::RunSettings& rs, bool* stress, int* comp, std::string* name) {
-  std::string sig = rs.probe_signal;
-  if (sig == "auto") {
+/// Which signal: the scene's probes.signal, or from the perturbation: the layer velocity along the shift or
+/// kick (P: v_z, S: v_x or v_y), the angular velocity about the spin axis. The layer-averaged stress at the
+/// perturbed layer itself is a poor sender signal: its contacts above and below change with opposite
+/// signs and cancel to first order, while its velocity carries the pulse.
+Signal choose_signal(const gw::dem::RunSettings& rs) {
+  std::string name = rs.probe_signal;
+  if (name == "auto") {
     const auto& p = rs.perturbation;
-    const int d = p.direction;
-    if (p.kind == gw::dem::LayerPerturbation::Kind::kSpin) sig = std::string("omega_") + "xyz"[d];
-    else sig = d == 2 ? "sigma_zz" : (d == 0 ? "sigma_xz" : "sigma_yz");
+    const char axis = "xyz"[p.direction];
+    name = (p.kind == gw::dem::LayerPerturbation::Kind::kSpin ? "omega_" : "v_") + std::string(1, axis);
   }
-  *name = sig;
-  *stress = sig.rfind("sigma_", 0) == 0;
-  if (*stress) *comp = sig == "sigma_zz" ? 2 : (sig == "sigma_xz" ? 4 : 3);  // Voigt xx,yy,zz,yz,xz,xy
-  else *comp = sig.back() - 'x';
+  Signal sig;
+  sig.name = name;
+  if (name.rfind("sigma_", 0) == 0) {
+    sig.kind = Signal::Kind::kStress;
+    sig.component = name == "sigma_zz" ? 2 : (name == "sigma_xz" ? 4 : 3);  // Voigt xx,yy,zz,yz,xz,xy
+  } else {
+    sig.kind = name.rfind("omega_", 0) == 0 ? Signal::Kind::kAngularVelocity : Signal::Kind::kVelocity;
+    sig.component = name.back() - 'x';
+  }
+  return sig;
 }
 
 }  // namespace
@@ -64,22 +81,19 @@ std::vector<ProbePair> wave_probe_pairs(const gw::dem::System& s, const gw::dem:
     out.push_back(p);
   }
   if (rs.probe_positions.size() == 2 && rs.slabs.size() > 0 && !r.layer_stress.empty()) {
-    bool stress = true;
-    int comp = 2;
-    std::string name;
-    choose_signal(rs, &stress, &comp, &name);
+    const Signal sig = choose_signal(rs);
     const std::size_t l0 = nearest_layer(rs.slabs, rs.probe_positions[0]);
     const std::size_t l1 = nearest_layer(rs.slabs, rs.probe_positions[1]);
     ProbePair p;
-    p.s0 = layer_series(r, rs.slabs.size(), l0, stress, comp);
-    p.s1 = layer_series(r, rs.slabs.size(), l1, stress, comp);
+    p.s0 = layer_series(r, rs.slabs.size(), l0, sig);
+    p.s1 = layer_series(r, rs.slabs.size(), l1, sig);
     p.sampling = {r.probe_time[0], dt_probe};
     p.position0 = rs.slabs.centre(l0);
     p.position1 = rs.slabs.centre(l1);
     const double d = std::abs(p.position1 - p.position0), L = s.box.length(rs.slabs.axis);
     // Periodic column: the pulse running the other way arrives after L − d; between walls, the echo.
     p.extra_path = s.box.periodic[rs.slabs.axis] ? L - 2.0 * d : 2.0 * d;
-    p.signal = name + " (layers " + std::to_string(l0) + " -> " + std::to_string(l1) + ")";
+    p.signal = sig.name + " (layers " + std::to_string(l0) + " -> " + std::to_string(l1) + ")";
     if (p.extra_path > 0) out.push_back(p);
   }
   return out;

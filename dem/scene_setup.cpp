@@ -150,7 +150,8 @@ void read_perturbation_and_probes(Scene& sc, const System& s, RunSettings& rs) {
   }
   if (rs.probe_positions.size() == 1) sc.fail("probes.positions", "give two positions (sender, receiver) or none");
   rs.probe_signal = sc.get_string("probes.signal", "auto",
-                                  {"auto", "sigma_zz", "sigma_xz", "sigma_yz", "omega_x", "omega_y", "omega_z"});
+                                  {"auto", "sigma_zz", "sigma_xz", "sigma_yz", "v_x", "v_y", "v_z", "omega_x", "omega_y",
+                                   "omega_z"});
 }
 
 }  // namespace

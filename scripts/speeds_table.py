@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""Prints the wave-speed table of dem_run summaries (JSON written by --summary); stdlib only.
+
+usage: speeds_table.py SUMMARY.json [...]
+Each summary is one run or a sweep (with "runs"); one line per run and estimator.
+"""
+import json
+import sys
+
+
+def rows(path):
+    with open(path) as f:
+        d = json.load(f)
+    runs = d.get("runs", [d])
+    for r in runs:
+        label = r.get("scene", "?")
+        if "sweep_value" in r:
+            label += " [%s=%s]" % (d.get("sweep_key", "?"), r["sweep_value"])
+        speeds = r.get("wave_speeds", [])
+        if not speeds:
+            yield label, "-", "-", "no wave speed (no probes)", r
+        for w in speeds:
+            if "error" in w:
+                yield label, w["signal"], w["method"], "failed: " + w["error"][:60], r
+            else:
+                yield label, w["signal"], w["method"], "%8.2f +- %5.2f m/s  (dz = %.4f m)" % (
+                    w["speed"], w["speed_uncertainty"], abs(w["position1"] - w["position0"])), r
+
+
+def main(paths):
+    print("%-40s %-34s %-18s %-36s %s" % ("scene", "signal", "method", "speed", "sliding/opened"))
+    for p in paths:
+        for label, signal, method, text, r in rows(p):
+            print("%-40s %-34s %-18s %-36s %d/%d" % (label, signal, method, text,
+                                                     r.get("contacts_max_sliding", 0), r.get("contacts_opened", 0)))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -15,7 +15,7 @@ run() {  # name scene [--set ...]
   "$bin/dem_run" "$scenes/$scene.toml" -o "$out/$name.h5" --summary "$out/$name.json" -q "$@"
 }
 run fig2_walls seed_fig2_walls
-run fig3_friction seed_fig3_friction
+run fig3_friction seed_fig3_friction --sweep material.mu=0,0.001,0.01,0.1,0.5
 run fig4_P seed_fig4_periodic --set 'perturbation.direction="z"'
 run fig4_S seed_fig4_periodic --set 'perturbation.direction="x"'
 run rotational seed_rotational

@@ -47,7 +47,8 @@ void pair_forces(System& s, double dt, StepCounters& c) {
   // Dashpots see the predicted velocities when the engine provides them (damped scenes), else the same ones.
   const bool pred = P.velocity_pred.size() == P.size();
   const Vec3* __restrict u = pred ? P.velocity_pred.data() : P.velocity.data();
-  [[maybe_unused]] const Vec3* __restrict q = kFriction ? (pred ? P.omega_pred.data() : P.omega.data()) : nullptr;
+  [[maybe_unused]] const Vec3* __restrict q =
+      kFriction ? (P.omega_pred.size() == P.size() ? P.omega_pred.data() : P.omega.data()) : nullptr;
   [[maybe_unused]] Vec3* __restrict spring = kFriction ? s.pair_spring.data() : nullptr;
   Vec3* __restrict f = P.force.data();
   [[maybe_unused]] Vec3* __restrict t = kFriction ? P.torque.data() : nullptr;
@@ -184,7 +185,7 @@ void wall_forces(System& s, double dt, StepCounters& c) {
       if constexpr (kFriction) {
         const double arm = P.radius[i] - 0.5 * delta;
         const Vec3 vc = dv - cross(arm * P.omega[i], nrm);
-        const Vec3 uc = du - cross(arm * (pred ? P.omega_pred[i] : P.omega[i]), nrm);
+        const Vec3 uc = du - cross(arm * (P.omega_pred.size() == P.size() ? P.omega_pred[i] : P.omega[i]), nrm);
         const Vec3 vt = vc - dot(vc, nrm) * nrm, ut = uc - dot(uc, nrm) * nrm;
         const double nn[3] = {nrm.x, nrm.y, nrm.z}, vv[3] = {vt.x, vt.y, vt.z}, uu[3] = {ut.x, ut.y, ut.z};
         double sp[3] = {s.wall_spring[wi][i].x, s.wall_spring[wi][i].y, s.wall_spring[wi][i].z}, ft[3];

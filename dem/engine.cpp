@@ -85,7 +85,8 @@ void predict_velocities(Particles& P, double half_dt) {
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) P.velocity_pred[i] = P.velocity[i] + (half_dt * P.inv_mass[i]) * P.force[i];
   if constexpr (kFriction)
-    for (std::size_t i = 0; i < n; ++i) P.omega_pred[i] = P.omega[i] + (half_dt * P.inv_inertia[i]) * P.torque[i];
+    if (P.omega_pred.size() == n)
+      for (std::size_t i = 0; i < n; ++i) P.omega_pred[i] = P.omega[i] + (half_dt * P.inv_inertia[i]) * P.torque[i];
 }
 
 template <bool kFriction, bool kWalls>
@@ -122,7 +123,9 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   s.particles.enable_rotation(fr);
   const bool damped = s.params.gamma_n > 0 || (fr && s.params.gamma_t > 0);
   s.particles.velocity_pred.assign(damped ? s.particles.size() : 0, Vec3{});
-  s.particles.omega_pred.assign(damped && fr ? s.particles.size() : 0, Vec3{});
+  // The predicted angular velocity only matters for a tangential dashpot (the normal relative velocity
+  // does not depend on ω), so a scene with γ_t = 0 (the seed's) neither stores nor gathers it.
+  s.particles.omega_pred.assign(fr && s.params.gamma_t > 0 ? s.particles.size() : 0, Vec3{});
   s.pair_spring.clear();
   s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
   rebuild(s, fr);

@@ -16,7 +16,7 @@ struct Particles {
   std::vector<Vec3> torque;            ///< [N m] (rotating scenes only)
   std::vector<Vec3> rotation;          ///< accumulated rotation vector ∫ω dt [rad] (rotating scenes only)
   std::vector<Vec3> velocity_pred;     ///< predicted end-of-step velocity for the dashpots (damped scenes only)
-  std::vector<Vec3> omega_pred;        ///< predicted end-of-step angular velocity (damped rotating scenes only)
+  std::vector<Vec3> omega_pred;        ///< predicted end-of-step angular velocity (scenes with γ_t > 0 only)
   std::vector<double> radius;          ///< a [m]
   std::vector<double> mass;            ///< m = ρ (4/3) π a³ [kg]
   std::vector<double> inv_mass;        ///< 1/m [1/kg]

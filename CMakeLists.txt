@@ -24,6 +24,9 @@ if(GW_SANITIZE)
   target_compile_options(gw_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                             -fno-sanitize-recover=undefined)
   target_link_options(gw_flags INTERFACE -fsanitize=address,undefined)
+  # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ (std::regex, std::function)
+  # once ASan instruments the code; the warning stays on (and an error in CI) in the normal build.
+  target_compile_options(gw_flags INTERFACE -Wno-maybe-uninitialized)
   # The deal.II solver is not part of the sanitizer tiers (deal.II itself is not instrumented).
   set(GW_WITH_CONTINUUM OFF)
 endif()

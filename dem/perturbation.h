@@ -3,6 +3,9 @@
 /// Layer perturbations of a periodic column (seed §3, Fig. 4 and abstract): at t = 0 one layer of particles
 /// is displaced (P: along the propagation axis z, S: along x or y), given a velocity, or spun about an
 /// axis (rotational mode). Wall agitation is a moving wall instead (walls.<name>.motion).
+/// With half_width W > 0 the layers l0 − W .. l0 + W are perturbed with a Hann profile (band-limited
+/// pulse): layer l0 + j gets A cos²(π j / (2W + 2)), so the spectrum is confined to wavelengths ≳ (W+1) h
+/// and the lattice's dispersion acts little on it (docs/seed_experiments.md).
 #include <string>
 
 #include "dem/diagnostics.h"
@@ -17,15 +20,19 @@ struct LayerPerturbation {
   int layer = 0;          ///< slab index of the perturbed layer
   int direction = 2;      ///< axis of the displacement / velocity / spin (0, 1, 2 = x, y, z)
   double amplitude = 0;   ///< m (shift), m/s (kick), rad/s (spin)
+  int half_width = 0;     ///< W [layers]: 0 = the single layer, else the Hann profile over 2W + 1 layers
+  /// Profile factor of slab `slab` of `n_slabs` (periodic distance to `layer`): cos²(π j / (2W + 2)) for
+  /// |j| ≤ W, else 0.
+  double weight(int slab, int n_slabs) const;
 };
 
 /// Largest relative overlap change max_c |Δδ_c| / δ_c that the perturbation imposes on the contacts of the
-/// layer at t = 0 (shift: Δδ = A |e·n|; kick: the displacement scale A / ω_c with ω_c = sqrt(k_n / m_ij),
+/// layers at t = 0 (shift: Δδ = A |w_i − w_j| |e·n| with the profile weights w; kick: the displacement scale A / ω_c with ω_c = sqrt(k_n / m_ij),
 /// the amplitude of a kicked contact oscillator; spin: 0, a spin only stretches tangential springs).
 /// Above 1 some contact would open: the response is not linear.
 double opening_ratio(const System& s, const Slabs& slabs, const LayerPerturbation& p);
 
-/// Applies the perturbation to the particles whose centres lie in the layer's slab.
+/// Applies the perturbation (times the profile weight) to the particles whose centres lie in the perturbed slabs.
 /// Returns the number of particles perturbed.
 std::size_t apply_perturbation(System& s, const Slabs& slabs, const LayerPerturbation& p);
 

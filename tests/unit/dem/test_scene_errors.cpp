@@ -4,8 +4,11 @@
 // message names the scene file and the offending key (and says what is wrong): an unknown key (with the
 // closest valid name), a negative stiffness, a zero radius (regular and list packings), particles
 // overlapping beyond packing.max_initial_overlap, a box too small for the neighbour cutoff, a missing
-// duration, an unknown pulse shape. Each bad scene is a one-line edit of a valid base scene, and the
-// base scenes themselves are checked to pass, so a failure is attributable to the edit. No numerical
+// duration, an unknown pulse shape; and the wave keys of issue 3: a layer perturbation between walls, a
+// spin without friction, a perturbation profile wider than the column, a probe outside the box, and an
+// amplitude (of either sign) that would open contacts in a linear run. Each bad scene is a one-line edit
+// of a valid base scene, and the base scenes themselves are checked to pass, so a failure is attributable
+// to the edit. No numerical
 // tolerances are involved; overlaps are placed well away from the threshold (0.2 radii vs 0.05
 // allowed, and 0.01 radii accepted).
 #include <catch2/catch.hpp>
@@ -14,6 +17,7 @@
 
 #include "common/errors.h"
 #include "common/scene.h"
+#include "dem/run_driver.h"
 #include "dem/scene_setup.h"
 
 using namespace gw;
@@ -121,4 +125,60 @@ TEST_CASE("unknown pulse shape is rejected with the allowed names", "[unit][dem]
                              "[walls.bottom]\nkind = \"moving\"\nmotion = { shape = \"sqaure\", amplitude = 1.0e-7, "
                              "duration = 1.0e-5 }\n"),
                "walls.bottom.motion.shape", "allowed: ");
+}
+
+namespace {
+
+/// A periodic regular column (3 × 3 × 4 layers at 62 kPa: overlaps δ0 = 8.8e-7 m) with `extra` appended.
+std::string column_scene(const std::string& extra, const std::string& mu = "0.5") {
+  return "[material]\ndensity = 2000.0\nk_n = 1.0e5\nmu = " + mu +
+         "\n[packing]\ntype = \"regular\"\nradius = 1.0e-3\nn_x = 3\nn_y = 3\nn_layers = 4\npressure = 62.0e3\n"
+         "[boundary]\nz = \"periodic\"\n[time]\nn_steps = 2\n" + extra;
+}
+
+std::string shift(const std::string& amplitude, const std::string& more = "") {
+  return "[perturbation]\ntype = \"layer_shift\"\nlayer = 1\ndirection = \"z\"\namplitude = " + amplitude + "\n" + more;
+}
+
+/// setup_from_scene and run_simulation; the linearity check happens at t = 0 of the run.
+void setup_and_run(const std::string& text) {
+  Scene sc = Scene::from_string(text, kFile);
+  System s;
+  RunSettings rs;
+  setup_from_scene(sc, s, rs);
+  RunRecord rec;
+  run_simulation(s, rs, rec);
+}
+
+}  // namespace
+
+TEST_CASE("layer perturbation keys are validated", "[unit][dem][scene]") {
+  CHECK_NOTHROW(setup_and_run(column_scene(shift("1.0e-7"))));
+  CHECK_NOTHROW(setup_and_run(column_scene(shift("1.0e-7", "half_width = 1\n"))));
+  // Between walls there is no layer to shift: the wall is moved instead.
+  expect_error(regular_scene() + shift("1.0e-7"), "perturbation.type", "periodic regular column");
+  // A spin without friction is not transmitted.
+  expect_error(column_scene("[perturbation]\ntype = \"layer_spin\"\namplitude = 1.0\n", "0.0"), "perturbation.type",
+               "layer_spin needs friction");
+  // The Hann profile must fit the column (2W + 1 ≤ n_layers = 4).
+  expect_error(column_scene(shift("1.0e-7", "half_width = 2\n")), "perturbation.half_width",
+               "outside the allowed range");
+  expect_error(column_scene(shift("1.0e-7") + "[probes]\npositions = [0.001, 0.02]\n"), "probes.positions[1]",
+               "lies outside the box");
+}
+
+TEST_CASE("an amplitude that would open contacts is refused in a linear run", "[unit][dem][scene]") {
+  // A z-shift A changes the overlaps of the tilted contacts (n_z = 1/√2) by A/√2: 2e-6 m gives 1.4e-6 m,
+  // 1.6 δ0 (opens); 1e-6 m gives 0.8 δ0 (does not). Run-time check: the InputError names the key.
+  for (const char* amp : {"2.0e-6", "-2.0e-6"}) {
+    try {
+      setup_and_run(column_scene(shift(amp)));
+      FAIL("no InputError for amplitude " << amp);
+    } catch (const InputError& e) {
+      CHECK(e.key() == "perturbation.amplitude");
+      CHECK(std::string(e.what()).find("would open contacts") != std::string::npos);
+    }
+  }
+  CHECK_NOTHROW(setup_and_run(column_scene(shift("1.0e-6"))));
+  CHECK_NOTHROW(setup_and_run(column_scene(shift("2.0e-6", "linear = false\n"))));
 }

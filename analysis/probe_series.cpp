@@ -1,0 +1,91 @@
+#include "analysis/probe_series.h"
+
+#include <cmath>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+
+namespace gw::analysis {
+namespace {
+
+/// Reads `name` and checks that its shape is `dims`.
+std::vector<double> read_shaped(const h5::File& f, const std::string& name, const std::vector<std::size_t>& dims) {
+  if (!f.exists(name)) throw InputError(f.path(), name, "missing dataset (required by docs/hdf5_schema.md)");
+  std::vector<std::size_t> got;
+  std::vector<double> v = f.read_double(name, &got);
+  if (got != dims) throw InputError(f.path(), name, "unexpected shape");
+  return v;
+}
+
+/// True when the values are uniformly spaced to `rel` of the spacing; returns the spacing in `step`.
+bool uniform(const std::vector<double>& x, double rel, double* step) {
+  if (x.size() < 2) return false;
+  *step = (x.back() - x.front()) / static_cast<double>(x.size() - 1);
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (std::abs(x[i] - x[i - 1] - *step) > rel * std::abs(*step)) return false;
+  return *step > 0;
+}
+
+}  // namespace
+
+ProbeSeries read_probe_series(const std::string& path, const std::string& group) {
+  const h5::File f(path, h5::File::Mode::kRead);
+  const std::string p = group.empty() ? "probes" : group + "/probes";
+  if (!f.exists(p + "/layers/z")) throw InputError(path, p + "/layers", "the file has no layer probes");
+  ProbeSeries s;
+  const std::string axis = f.get_attr_string(p, "axis");
+  if (axis != "x" && axis != "y" && axis != "z") throw InputError(path, p + ".axis", "axis must be x, y or z");
+  s.axis = axis[0] - 'x';
+  std::vector<std::size_t> dims;
+  s.time = f.read_double(p + "/time", &dims);
+  s.z = f.read_double(p + "/layers/z", &dims);
+  const std::size_t nt = s.n_t(), nl = s.n_l();
+  s.thickness = read_shaped(f, p + "/layers/thickness", {nl});
+  s.stress = read_shaped(f, p + "/layers/stress", {nt, nl, 6});
+  s.displacement = read_shaped(f, p + "/layers/displacement", {nt, nl, 3});
+  s.velocity = read_shaped(f, p + "/layers/velocity", {nt, nl, 3});
+  if (f.exists(p + "/layers/angular_velocity"))
+    s.angular_velocity = read_shaped(f, p + "/layers/angular_velocity", {nt, nl, 3});
+  return s;
+}
+
+LayerSignals layer_signals(const ProbeSeries& pr, ProbeField field, int component) {
+  const std::vector<double>* src = nullptr;
+  int width = 3;
+  switch (field) {
+    case ProbeField::kStress: src = &pr.stress; width = 6; break;
+    case ProbeField::kDisplacement: src = &pr.displacement; break;
+    case ProbeField::kVelocity: src = &pr.velocity; break;
+    case ProbeField::kAngularVelocity: src = &pr.angular_velocity; break;
+  }
+  if (component < 0 || component >= width) throw InputError("", "component", "component out of range");
+  const std::size_t nt = pr.n_t(), nl = pr.n_l(), w = static_cast<std::size_t>(width);
+  if (src->size() != nt * nl * w) throw InputError("", "probes", "the field is missing or has the wrong size");
+  LayerSignals s;
+  s.n_t = nt;
+  s.n_l = nl;
+  if (!uniform(pr.time, 1e-6, &s.dt)) throw InputError("", "probes/time", "the probe times are not uniform");
+  if (!uniform(pr.z, 1e-6, &s.dz)) throw InputError("", "probes/layers/z", "the layers are not uniformly spaced");
+  s.z0 = pr.z.front();
+  s.values.resize(nt * nl);
+  for (std::size_t i = 0; i < nt; ++i)
+    for (std::size_t l = 0; l < nl; ++l) s.values[i * nl + l] = (*src)[(i * nl + l) * w + static_cast<std::size_t>(component)];
+  return s;
+}
+
+BranchFits fit_branches(const ProbeSeries& pr, const std::vector<int>& modes, int n_coupled,
+                        const SinusoidFitOptions& options) {
+  BranchFits out;
+  out.transverse = pr.axis == 0 ? 1 : 0;
+  SinusoidFitOptions one = options;
+  one.n_components = 1;
+  SinusoidFitOptions coupled = options;
+  coupled.n_components = n_coupled;
+  out.p = fit_modes(layer_signals(pr, ProbeField::kDisplacement, pr.axis), modes, one);
+  out.s = fit_modes(layer_signals(pr, ProbeField::kDisplacement, out.transverse), modes, coupled);
+  if (!pr.angular_velocity.empty())
+    out.rotational = fit_modes(layer_signals(pr, ProbeField::kAngularVelocity, out.transverse), modes, coupled);
+  return out;
+}
+
+}  // namespace gw::analysis

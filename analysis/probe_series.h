@@ -1,0 +1,59 @@
+#pragma once
+/// \file probe_series.h
+/// The layer probes of a run.h5 or continuum.h5 (docs/hdf5_schema.md, `/probes`) in memory, their
+/// conversion to the layer signals of dispersion.h, and the mode-by-mode dispersion fit of the three
+/// branches seen along the propagation axis: P from the axial displacement, S from the first
+/// transverse displacement, rotational from the angular velocity about that transverse axis.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "analysis/dispersion.h"
+
+namespace gw::analysis {
+
+/// The `/probes/layers` series (DEM and continuum alike).
+struct ProbeSeries {
+  int axis = 2;                           ///< propagation axis (0, 1, 2 = x, y, z)
+  std::vector<double> time;               ///< t_i [s], n_t
+  std::vector<double> z;                  ///< layer centres along the axis at t = 0 [m], n_l
+  std::vector<double> thickness;          ///< layer thicknesses [m], n_l
+  std::vector<double> stress;             ///< n_t × n_l × 6, Voigt, compression positive [Pa]
+  std::vector<double> displacement;       ///< n_t × n_l × 3 [m]
+  std::vector<double> velocity;           ///< n_t × n_l × 3 [m/s]
+  std::vector<double> angular_velocity;   ///< n_t × n_l × 3 [rad/s]; empty when the file has none (continuum)
+  /// Number of samples.
+  std::size_t n_t() const { return time.size(); }
+  /// Number of layers.
+  std::size_t n_l() const { return z.size(); }
+};
+
+/// Reads `<group>/probes` of `path` (group "" = the root, or e.g. "sweep/000"). Throws gw::InputError
+/// when the file has no layer probes or inconsistent shapes, gw::IoError when it cannot be read.
+ProbeSeries read_probe_series(const std::string& path, const std::string& group = "");
+
+/// Which probed field a layer signal comes from.
+enum class ProbeField { kStress, kDisplacement, kVelocity, kAngularVelocity };
+
+/// Component `component` (0–5 for stress in Voigt order, 0–2 otherwise) of `field` as layer signals.
+/// Needs uniform sampling and uniformly spaced layers (relative tolerance 1e-6, the float round-off of
+/// written times); throws gw::InputError otherwise or for a missing field. The column is taken as
+/// periodic with period n_l Δz.
+LayerSignals layer_signals(const ProbeSeries& probes, ProbeField field, int component);
+
+/// Mode fits of the three branches of a periodic column.
+struct BranchFits {
+  std::vector<ModeFit> p;           ///< axial displacement u_axis (one component: the P branch)
+  std::vector<ModeFit> s;           ///< transverse displacement u_t (the S branch and the rotation it couples to)
+  std::vector<ModeFit> rotational;  ///< angular velocity ω_t about the same transverse axis (rotation and S)
+  int transverse = 0;               ///< the transverse axis t: the first axis ≠ the propagation axis
+};
+
+/// fit_modes() on u_axis with one sinusoid, and on u_t and ω_t with `n_coupled` sinusoids each (about
+/// the propagation axis z, u_x couples with θ_y and θ_x with u_y, so each signal carries the S and the
+/// rotational frequency of its coupled pair). The rotational fit is skipped (empty) without angular
+/// velocities.
+BranchFits fit_branches(const ProbeSeries& probes, const std::vector<int>& modes, int n_coupled = 2,
+                        const SinusoidFitOptions& options = {});
+
+}  // namespace gw::analysis

@@ -1,0 +1,179 @@
+// Cross-model: the DEM dispersion of the seed's regular packing against Bloch-wave lattice dynamics.
+//
+// Scene: the seed's grains and contacts (a = 1 mm, ρ = 2000 kg/m³, k_n = 1e5 N/m, k_t = 0.2 k_n,
+// μ = 0.5, no dashpots) in a periodic 4 × 4 × 32-layer column at P0 = 62 kPa. At t = 0 layer 0 gets a
+// small velocity kick along z and x and a spin about x (displacements ~1e-10 m ≪ δ ≈ 9e-7 m: no contact
+// opens, |f_t| ≪ μ f_n, so the response is linear with sticking springs). The layer-averaged u_z, u_x
+// and ω_x are projected on the column's Fourier modes k_n = 2πn/L and fitted with damped sinusoids
+// (analysis/dispersion.h); n = 1 … 8 is up to half the zone edge π/h (h the layer spacing).
+//
+// Prediction: the one-particle primitive cell of the DEM's own contact network (same overlap, arms
+// a − δ/2), modes along z seen by u_z (P), u_x (S, coupled to θ_y) and θ_x (rotational, coupled to u_y),
+// mapped through velocity Verlet's discrete dispersion ω_dt = (2/Δt) asin(ω Δt/2) (harmonic oscillator
+// under kick–drift–kick; ≤ 2e-4 here).
+//
+// Tolerance 1 % (issue 6) for the default lattice, which neglects the prestress (geometric) stiffness
+// f_n/ℓ ≈ δ k_n/ℓ = 4e-4 k_n = 2e-3 k_t like the relaxed tensor; it shifts the frequencies by a few 1e-4
+// (measured: P 1.8e-4, S 5.5e-4, rotational 5.9e-5), and the fit itself is exact to round-off for
+// linear data (unit tests), so 1 % has a 20× margin. With LatticeOptions::prestress the lattice is the
+// exact linearization of the DEM's forces: measured P 1.4e-8, S 1.3e-6, rotational 2.1e-7; tolerance
+// 1e-4, a fifth of the prestress effect it must resolve and far above what is left (the DEM's
+// O(u/ℓ) ≈ 1e-7 geometric nonlinearity and round-off).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "analysis/fabric.h"
+#include "analysis/lattice_dynamics.h"
+#include "analysis/probe_series.h"
+#include "dem/diagnostics.h"
+#include "dem/engine.h"
+#include "dem/perturbation.h"
+#include "dem/regular_packing.h"
+
+namespace an = gw::analysis;
+namespace dem = gw::dem;
+
+namespace {
+
+constexpr int kLayers = 32;
+
+/// The analysis fabric of the DEM's current contact network (k_n, k_t from the contact parameters).
+an::Fabric fabric_of(const dem::System& s) {
+  an::Fabric fab;
+  for (std::size_t p = 0; p < s.particles.size(); ++p) {
+    const gw::Vec3& x = s.particles.position[p];
+    fab.position.emplace_back(x.x, x.y, x.z);
+  }
+  fab.radius = s.particles.radius;
+  fab.mass = s.particles.mass;
+  fab.lo = Eigen::Vector3d(s.box.lo.x, s.box.lo.y, s.box.lo.z);
+  fab.hi = Eigen::Vector3d(s.box.hi.x, s.box.hi.y, s.box.hi.z);
+  fab.periodic = s.box.periodic;
+  for (const dem::FabricContact& c : dem::extract_fabric(s).contacts) {
+    an::Contact k;
+    k.i = c.i;
+    k.j = c.j;
+    k.branch = Eigen::Vector3d(c.branch.x, c.branch.y, c.branch.z);
+    k.normal = Eigen::Vector3d(c.normal.x, c.normal.y, c.normal.z);
+    k.overlap = c.overlap;
+    k.f_n = c.f_n;
+    k.f_t = Eigen::Vector3d(c.f_t.x, c.f_t.y, c.f_t.z);
+    k.k_n = s.params.k_n;
+    k.k_t = s.params.k_t;
+    k.sliding = c.sliding;
+    fab.contacts.push_back(k);
+  }
+  return fab;
+}
+
+/// Relative distance of `omega` to the nearest of `candidates`.
+double nearest(const std::vector<double>& candidates, double omega) {
+  double best = 1e300;
+  for (double c : candidates) best = std::min(best, std::abs(omega / c - 1));
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within 1 %", "[cross_model][dispersion]") {
+  dem::System sys;
+  sys.density = 2000;
+  sys.params.k_n = 1e5;
+  sys.params.k_t = 0.2e5;
+  sys.params.mu = 0.5;
+  dem::RegularPackingSpec spec;
+  spec.n_x = spec.n_y = 4;
+  spec.n_layers = kLayers;
+  spec.radius = 1e-3;
+  spec.density = sys.density;
+  spec.pressure = 62e3;
+  spec.periodic_z = true;
+  dem::build_regular_packing(spec, sys.params.k_n, sys);
+  sys.list = dem::NeighbourList(0.2 * spec.radius);
+  const double dt = 2e-7;
+  dem::Engine engine(sys, dt);
+  REQUIRE(engine.kernel_name() == "frictional+periodic");
+
+  dem::Slabs slabs;
+  slabs.axis = 2;
+  const double h = (sys.box.hi.z - sys.box.lo.z) / kLayers;
+  for (int l = 0; l <= kLayers; ++l) slabs.edges.push_back(sys.box.lo.z + l * h);
+  slabs.cross_section = (sys.box.hi.x - sys.box.lo.x) * (sys.box.hi.y - sys.box.lo.y);
+  const std::vector<gw::Vec3> position0 = sys.particles.position;
+  const an::Fabric fab = fabric_of(sys);  // the static network the lattice sees
+  REQUIRE(fab.n_contacts() == 6 * fab.n_particles());
+
+  for (auto [kind, dir, amp] : {std::tuple{dem::LayerPerturbation::Kind::kKick, 2, 1e-5},
+                                std::tuple{dem::LayerPerturbation::Kind::kKick, 0, 1e-5},
+                                std::tuple{dem::LayerPerturbation::Kind::kSpin, 0, 1e-2}}) {
+    dem::LayerPerturbation pert;
+    pert.kind = kind;
+    pert.direction = dir;
+    pert.amplitude = amp;
+    REQUIRE(dem::opening_ratio(sys, slabs, pert) < 1e-3);
+    REQUIRE(dem::apply_perturbation(sys, slabs, pert) == 16);
+  }
+
+  an::ProbeSeries probes;
+  for (int l = 0; l < kLayers; ++l) probes.z.push_back(slabs.centre(static_cast<std::size_t>(l)));
+  probes.thickness.assign(kLayers, h);
+  const int n_samples = 2000, stride = 5;  // record 2 ms ≈ 7 periods of the slowest mode (S, n = 1)
+  for (int i = 0; i < n_samples; ++i) {
+    const dem::SlabAverages avg = dem::slab_averages(sys, slabs, position0);
+    probes.time.push_back(sys.time);
+    for (int l = 0; l < kLayers; ++l)
+      for (int a = 0; a < 3; ++a) {
+        probes.displacement.push_back(avg.displacement[static_cast<std::size_t>(l)][a]);
+        probes.velocity.push_back(avg.velocity[static_cast<std::size_t>(l)][a]);
+        probes.angular_velocity.push_back(avg.angular_velocity[static_cast<std::size_t>(l)][a]);
+      }
+    engine.run(stride);
+  }
+  REQUIRE(sys.counters.n_sliding == 0);
+
+  std::vector<int> modes;
+  for (int n = 1; n <= kLayers / 4; ++n) modes.push_back(n);
+  const an::BranchFits fits = an::fit_branches(probes, modes);
+  const auto verlet = [dt](double w) { return 2 / dt * std::asin(w * dt / 2); };
+  for (bool prestress : {false, true}) {
+    an::LatticeOptions lopt;
+    lopt.prestress = prestress;
+    const an::LatticeCell cell = an::primitive_cell(fab, 0, lopt);
+    const double tol = prestress ? 1e-4 : 1e-2;
+    double worst_p = 0, worst_s = 0, worst_r = 0;
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      const double k = fits.p[m].k;
+      const std::vector<an::BlochMode> bloch = an::bloch_modes(cell, Eigen::Vector3d(0, 0, k));
+      std::vector<double> seen_uz, seen_ux, seen_rx, rot;
+      for (double w : an::frequencies_seen_by(bloch, 2)) seen_uz.push_back(verlet(w));
+      for (double w : an::frequencies_seen_by(bloch, 0)) seen_ux.push_back(verlet(w));
+      for (double w : an::frequencies_seen_by(bloch, 3)) seen_rx.push_back(verlet(w));
+      for (const an::BlochMode& b : bloch)
+        if (b.kind == an::ModeKind::kRotational && b.dof_share[3] > 1e-6) rot.push_back(verlet(b.omega));
+      REQUIRE(seen_uz.size() == 1);  // P is decoupled along z
+      REQUIRE(seen_ux.size() == 2);  // S and the θ_y rotation
+      REQUIRE(rot.size() == 1);
+      const an::SinusoidFit& fp = fits.p[m].fit;
+      const an::SinusoidFit& fs = fits.s[m].fit;
+      const an::SinusoidFit& fr = fits.rotational[m].fit;
+      const double e_p = std::abs(fp.omega[0] / seen_uz[0] - 1);
+      const double e_s = std::abs(fs.omega[0] / seen_ux[0] - 1);  // the acoustic S: lowest in u_x
+      double e_r = 1e300;
+      for (double w : fr.omega) e_r = std::min(e_r, std::abs(w / rot[0] - 1));
+      INFO("prestress " << prestress << ", n " << modes[m] << ", k " << k << " rad/m: P dem " << fp.omega[0]
+                        << " lattice " << seen_uz[0] << "; S dem " << fs.omega[0] << " lattice " << seen_ux[0]
+                        << "; rotational lattice " << rot[0] << ", errors " << e_p << " " << e_s << " " << e_r);
+      CHECK(e_p < tol);
+      CHECK(e_s < tol);
+      CHECK(e_r < tol);
+      for (double w : fs.omega) CHECK(nearest(seen_ux, w) < tol);  // every fitted line is a lattice branch
+      for (double w : fr.omega) CHECK(nearest(seen_rx, w) < tol);
+      worst_p = std::max(worst_p, e_p);
+      worst_s = std::max(worst_s, e_s);
+      worst_r = std::max(worst_r, e_r);
+    }
+    WARN("prestress " << prestress << ": largest relative DEM-lattice differences P " << worst_p << ", S " << worst_s
+                      << ", rotational " << worst_r);
+  }
+}

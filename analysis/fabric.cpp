@@ -74,6 +74,46 @@ void read_contacts(const h5::File& f, Fabric& fab) {
   }
 }
 
+/// A /material attribute, or `fallback` when the file has none.
+double material_or(const h5::File& f, const char* name, double fallback) {
+  return f.exists("material") ? f.get_attr_double("material", name) : fallback;
+}
+
+/// /fabric/walls (optional): wall contacts; stiffnesses per contact when written, else from /material.
+void read_wall_contacts(const h5::File& f, Fabric& fab) {
+  if (!f.exists("fabric/walls/particle")) return;
+  std::size_t n = 0, n_chk = 0;
+  const std::vector<double> wp = read_table(f, "fabric/walls/particle", 0, &n);
+  auto col = [&](const std::string& name, std::size_t n_cols) {
+    std::vector<double> v = read_table(f, "fabric/walls/" + name, n_cols, &n_chk);
+    if (n_chk != n) throw InputError(f.path(), "fabric/walls/" + name, "length differs from /fabric/walls/particle");
+    return v;
+  };
+  const auto ww = col("wall", 0), nn = col("normal", 3), ov = col("overlap", 0), fn = col("f_n", 0);
+  const bool has_k = f.exists("fabric/walls/k_n");
+  std::vector<double> kn, kt, sl;
+  if (has_k) kn = col("k_n", 0), kt = col("k_t", 0), sl = col("sliding", 0);
+  if (!has_k && n > 0 && !f.exists("material"))
+    throw InputError(f.path(), "material", "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
+  // The run's pair law (dem/contact_params.h: frictional ⇔ μ > 0 and k_t > 0).
+  const double k_n = has_k ? 0.0 : material_or(f, "k_n", 0.0);
+  const double k_t = has_k || !(material_or(f, "mu", 0.0) > 0) ? 0.0 : material_or(f, "k_t", 0.0);
+  fab.wall_contacts.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    WallContact& w = fab.wall_contacts[c];
+    w.particle = static_cast<std::int64_t>(wp[c]);
+    w.wall = static_cast<std::int64_t>(ww[c]);
+    w.normal = row3(nn, c);
+    w.overlap = ov[c];
+    w.f_n = fn[c];
+    w.k_n = has_k ? kn[c] : k_n;
+    w.k_t = has_k ? kt[c] : k_t;
+    w.sliding = has_k && sl[c] != 0.0;
+    const auto p = static_cast<std::size_t>(w.particle);
+    w.arm = p < fab.radius.size() ? fab.radius[p] - w.overlap : 0.0;  // checked by validate_fabric
+  }
+}
+
 std::vector<double> flatten(const std::vector<Eigen::Vector3d>& v) {
   std::vector<double> out;
   out.reserve(3 * v.size());
@@ -127,6 +167,17 @@ void validate_fabric(const Fabric& fab, const std::string& source) {
     if (!(k.k_n >= 0) || !(k.k_t >= 0) || !std::isfinite(k.k_n) || !std::isfinite(k.k_t))
       throw InputError(source, "fabric/k_n", where + "stiffness negative or not finite");
   }
+  for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
+    const WallContact& w = fab.wall_contacts[c];
+    const std::string where = "wall contact " + std::to_string(c) + ": ";
+    if (w.particle < 0 || w.particle >= n) throw InputError(source, "fabric/walls", where + "particle id out of range");
+    const Eigen::Vector3d a = w.normal.cwiseAbs();
+    if (std::abs(w.normal.norm() - 1.0) > 1e-6 || a.maxCoeff() < 1.0 - 1e-9)
+      throw InputError(source, "fabric/walls/normal", where + "not a unit vector along a box axis");
+    if (!(w.arm > 0)) throw InputError(source, "fabric/walls/overlap", where + "overlap exceeds the radius");
+    if (!(w.k_n >= 0) || !(w.k_t >= 0) || !std::isfinite(w.k_n) || !std::isfinite(w.k_t))
+      throw InputError(source, "fabric/walls/k_n", where + "stiffness negative or not finite");
+  }
 }
 
 Fabric read_fabric(const std::string& run_h5) {
@@ -137,6 +188,7 @@ Fabric read_fabric(const std::string& run_h5) {
   read_box(f, fab);
   read_particles(f, fab);
   read_contacts(f, fab);
+  read_wall_contacts(f, fab);
   validate_fabric(fab, run_h5);
   return fab;
 }
@@ -171,6 +223,24 @@ void write_fabric(h5::File& f, const Fabric& fab) {
   f.write("fabric/k_n", kn, {n_c}, "N/m");
   f.write("fabric/k_t", kt, {n_c}, "N/m");
   f.write("fabric/sliding", sl, {n_c});
+  if (fab.wall_contacts.empty()) return;
+  const std::size_t n_w = fab.wall_contacts.size();
+  std::vector<std::int64_t> wp, ww;
+  std::vector<std::uint8_t> wsl;
+  std::vector<Eigen::Vector3d> wn;
+  std::vector<double> wov, wfn, wkn, wkt;
+  for (const WallContact& w : fab.wall_contacts) {
+    wp.push_back(w.particle), ww.push_back(w.wall), wsl.push_back(w.sliding ? 1 : 0), wn.push_back(w.normal);
+    wov.push_back(w.overlap), wfn.push_back(w.f_n), wkn.push_back(w.k_n), wkt.push_back(w.k_t);
+  }
+  f.write("fabric/walls/particle", wp, {n_w});
+  f.write("fabric/walls/wall", ww, {n_w});
+  f.write("fabric/walls/normal", flatten(wn), {n_w, 3}, "1");
+  f.write("fabric/walls/overlap", wov, {n_w}, "m");
+  f.write("fabric/walls/f_n", wfn, {n_w}, "N");
+  f.write("fabric/walls/k_n", wkn, {n_w}, "N/m");
+  f.write("fabric/walls/k_t", wkt, {n_w}, "N/m");
+  f.write("fabric/walls/sliding", wsl, {n_w});
 }
 
 Fabric simple_cubic_fabric(const LatticeSpec& spec) {

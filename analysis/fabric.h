@@ -27,6 +27,22 @@ struct Contact {
   bool sliding = false;       ///< at the Coulomb limit: carries no tangential stiffness
 };
 
+/// One particle–wall contact (schema `/fabric/walls`). A wall is a contact partner of infinite mass
+/// (design.md §3); its contact point x_c lies on the wall plane, at distance a − δ from the centre.
+struct WallContact {
+  std::int64_t particle = 0;  ///< particle id
+  std::int64_t wall = 0;      ///< wall index
+  Eigen::Vector3d normal;     ///< unit normal from the wall into the particle (along a box axis) [1]
+  double overlap = 0;         ///< δ = a − distance from the centre to the wall plane [m]
+  double f_n = 0;             ///< normal force on the particle, positive = repulsive [N]
+  double k_n = 0;             ///< normal stiffness [N/m]
+  double k_t = 0;             ///< tangential stiffness [N/m]
+  bool sliding = false;       ///< at the Coulomb limit: carries no tangential stiffness
+  double arm = 0;             ///< a − δ: distance from the centre to the contact point on the plane [m]
+  /// Branch l = x_p − x_c = (a − δ) n from the contact point to the particle centre [m].
+  Eigen::Vector3d branch() const { return arm * normal; }
+};
+
 /// A packing's contact network with its particles and box (SI units throughout).
 struct Fabric {
   std::vector<Eigen::Vector3d> position;  ///< particle centres, wrapped into the box [m]
@@ -35,7 +51,8 @@ struct Fabric {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero();  ///< box lower corner [m]
   Eigen::Vector3d hi = Eigen::Vector3d::Zero();  ///< box upper corner [m]
   std::array<bool, 3> periodic{{false, false, false}};  ///< periodic flag per axis
-  std::vector<Contact> contacts;          ///< particle–particle contacts (wall contacts are not kept)
+  std::vector<Contact> contacts;          ///< particle–particle contacts
+  std::vector<WallContact> wall_contacts; ///< particle–wall contacts (empty for periodic packings)
 
   /// Number of particles.
   std::size_t n_particles() const { return radius.size(); }
@@ -49,13 +66,17 @@ struct Fabric {
 /// naming `source` (a file name or "fabric") and the first offending contact.
 void validate_fabric(const Fabric& fabric, const std::string& source);
 
-/// Reads /box, /particles (final positions, radius, mass) and /fabric from a run.h5 file.
+/// Reads /box, /particles (final positions, radius, mass) and /fabric from a run.h5 file, with the
+/// wall contacts of /fabric/walls when present. Wall contacts take k_n, k_t and sliding from
+/// /fabric/walls/{k_n,k_t,sliding} when written, else k_n from /material and k_t = /material k_t when
+/// /material mu > 0 (the pair law of the run), sticking (the schema records no wall sliding flag).
 /// Throws gw::InputError for a file without /fabric, a packing with no contacts or inconsistent
 /// arrays, gw::IoError when the file cannot be read.
 Fabric read_fabric(const std::string& run_h5);
 
 /// Writes the /box, /particles (position and position0 = the current positions, radius, mass) and
-/// /fabric subset of the run.h5 schema; used by tests and tools that fabricate run files.
+/// /fabric subset of the run.h5 schema (with /fabric/walls including k_n, k_t, sliding when there are
+/// wall contacts); used by tests and tools that fabricate run files.
 void write_fabric(h5::File& file, const Fabric& fabric);
 
 /// Parameters of the test lattices and random fabrics below.

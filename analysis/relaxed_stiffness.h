@@ -23,6 +23,11 @@
 ///
 /// For a slab the stress response is averaged over the slab with the contact weights w_c of
 /// select_volume(): C = (A_w − Ξ_wᵀ H⁺ Ξ)/V, symmetrized (for the box, w = 1 and it is exact).
+///
+/// Wall contacts (walls of infinite mass that follow the affine strain, contact point on the wall plane
+/// at arm a − δ) always enter H and Ξ with B_w q = u_p + (a − δ) n×θ_p; they enter A_w and Ξ_w with the
+/// weights of select_volume() (1 for a `walls` volume, else 0). The walls pin the rigid translations
+/// along their normals, so a walled packing relaxes non-trivially even when its interior is a lattice.
 #include "analysis/fabric.h"
 #include "analysis/stiffness_tensor.h"
 #include "analysis/tensor4.h"
@@ -30,10 +35,10 @@
 namespace gw::analysis {
 
 /// Linear solver for H x = Ξ.
-/// CG is the default: on a 6400-particle periodic packing it takes 2.4 s against 530 s for the
-/// simplicial LDLᵀ, whose fill-in on a 3-D contact network is nearly dense.
+/// CG is the default: the simplicial LDLᵀ fill-in on a 3-D contact network is nearly dense (530 s on a
+/// 6400-particle packing); timings of CG in docs/benchmarks.md ("Stiffness from fabric").
 enum class RelaxSolver {
-  kConjugateGradient,  ///< Jacobi-preconditioned conjugate gradients on H (consistent singular system)
+  kConjugateGradient,  ///< block-Jacobi (6×6 per particle) preconditioned CG on H, six columns in lock step
   kLdlt                ///< sparse LDLᵀ (Eigen SimplicialLDLT, AMD ordering) of H + η diag(H); small packings only
 };
 
@@ -42,7 +47,7 @@ struct RelaxOptions {
   bool normal_only = false;               ///< drop the tangential springs
   RelaxSolver solver = RelaxSolver::kConjugateGradient;  ///< linear solver
   double regularization = 1e-12;          ///< η of kLdlt: relative diagonal shift that regularizes zero modes [1]
-  double tolerance = 1e-12;               ///< kConjugateGradient relative residual ‖r‖/‖b‖ [1]
+  double tolerance = 1e-12;               ///< kConjugateGradient: stop at ‖r_c‖ ≤ tolerance · s_c, s_c = √(Σ_contacts ‖Ξ_c col‖²) [1]
 };
 
 /// Affine and relaxed tensors and the solver diagnostics.
@@ -55,8 +60,8 @@ struct RelaxedStiffness {
   std::size_t n_dof = 0;     ///< degrees of freedom kept in H
   std::size_t n_rattlers = 0;  ///< particles without a stiff contact (all 6 DOFs removed)
   std::size_t n_dropped = 0;   ///< DOFs removed in total (zero rows of H)
-  int iterations = 0;        ///< CG iterations (largest over the 6 right-hand sides; 0 for LDLᵀ)
-  double residual = 0;       ///< largest relative residual ‖H x − Ξ‖/‖Ξ‖ over the 6 columns [1]
+  int iterations = 0;        ///< CG iterations (the six columns run in lock step; 0 for LDLᵀ)
+  double residual = 0;       ///< largest ‖H x − Ξ_c‖/s_c over the 6 columns (s_c: see RelaxOptions::tolerance) [1]
 };
 
 /// Relaxed stiffness of `fabric` over `vol`. Throws gw::InputError for a fabric without contacts or an

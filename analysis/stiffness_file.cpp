@@ -54,10 +54,17 @@ StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& v
   opt.normal_only = normal_only;
   r.relaxed = relaxed_stiffness(fabric, volume, opt);
   r.directions = quarter_sphere_directions(7, 4);
+  r.box_lo = fabric.lo;
+  r.box_hi = fabric.hi;
+  r.periodic = fabric.periodic;
   return r;
 }
 
 void write_stiffness(h5::File& f, const StiffnessResult& r) {
+  f.set_attr("box", "lo", std::vector<double>{r.box_lo[0], r.box_lo[1], r.box_lo[2]});
+  f.set_attr("box", "hi", std::vector<double>{r.box_hi[0], r.box_hi[1], r.box_hi[2]});
+  f.set_attr("box", "periodic", std::vector<double>{r.periodic[0] ? 1.0 : 0.0, r.periodic[1] ? 1.0 : 0.0,
+                                                    r.periodic[2] ? 1.0 : 0.0});
   write_tensor(f, "stiffness/affine", r.affine.total);
   write_tensor(f, "stiffness/affine_normal", r.affine.normal);
   write_tensor(f, "stiffness/affine_tangential", r.affine.tangential);
@@ -65,7 +72,7 @@ void write_stiffness(h5::File& f, const StiffnessResult& r) {
   f.write("stiffness/correction_mandel", flat(r.relaxed.correction), {6, 6}, "Pa");
   f.set_attr("stiffness", "volume", r.affine.volume);
   f.set_attr("stiffness", "rho_bulk", r.affine.rho_bulk);
-  f.set_attr("stiffness", "volume_kind", r.volume.slab ? "slab" : "box");
+  f.set_attr("stiffness", "volume_kind", r.volume.slab ? "slab" : r.volume.walls ? "walls" : "box");
   f.set_attr("stiffness", "z_range", std::vector<double>{r.volume.z_lo, r.volume.z_hi});
   f.set_attr("stiffness", "normal_only", r.normal_only ? 1.0 : 0.0);
   f.set_attr("stiffness", "n_particles", static_cast<double>(r.n_particles));

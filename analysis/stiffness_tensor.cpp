@@ -31,11 +31,49 @@ void add_contact(const Eigen::Vector3d& n, double len2_w_kn, double len2_w_kt, T
         }
 }
 
+/// The wall-enclosed volume: box extents, replaced on each wall's axis by the mean plane position of
+/// its contacts x_c = x_p − (a − δ) n (lower walls have n along +axis).
+void select_walls(const Fabric& fab, VolumeSelection& s) {
+  if (fab.wall_contacts.empty())
+    throw InputError("", "volume", "'walls' volume but the fabric has no wall contacts (use box or layers:i..j)");
+  std::vector<double> sum, count;
+  std::vector<int> axis;
+  for (const WallContact& w : fab.wall_contacts) {
+    const auto k = static_cast<std::size_t>(w.wall);
+    if (k >= sum.size()) sum.resize(k + 1, 0.0), count.resize(k + 1, 0.0), axis.resize(k + 1, 0);
+    Eigen::Index a = 0;
+    w.normal.cwiseAbs().maxCoeff(&a);
+    axis[k] = (w.normal[a] > 0 ? 1 : -1) * (static_cast<int>(a) + 1);  // +: lower wall, −: upper wall
+    sum[k] += fab.position[static_cast<std::size_t>(w.particle)][a] - w.arm * w.normal[a];
+    count[k] += 1;
+  }
+  for (std::size_t k = 0; k < sum.size(); ++k) {
+    if (count[k] == 0) continue;
+    const int a = std::abs(axis[k]) - 1;
+    (axis[k] > 0 ? s.lo : s.hi)[a] = sum[k] / count[k];
+  }
+  s.wall_weight.assign(fab.wall_contacts.size(), 1.0);
+}
+
 }  // namespace
 
 VolumeSelection select_volume(const Fabric& fab, const AveragingVolume& vol) {
   VolumeSelection s;
   s.weight.assign(fab.n_contacts(), 0.0);
+  s.wall_weight.assign(fab.wall_contacts.size(), 0.0);
+  s.lo = fab.lo;
+  s.hi = fab.hi;
+  if (vol.walls && !vol.slab) {
+    select_walls(fab, s);
+    s.volume = (s.hi - s.lo).prod();
+    if (!(s.volume > 0)) throw InputError("", "volume", "the walls enclose no volume");
+    for (std::size_t p = 0; p < fab.n_particles(); ++p)
+      if ((fab.position[p].array() >= s.lo.array()).all() && (fab.position[p].array() <= s.hi.array()).all())
+        s.mass += fab.mass[p];
+    std::fill(s.weight.begin(), s.weight.end(), 1.0);
+    s.n_contacts = fab.n_contacts();
+    return s;
+  }
   if (!vol.slab) {
     s.volume = fab.box_volume();
     for (double m : fab.mass) s.mass += m;
@@ -48,6 +86,8 @@ VolumeSelection select_volume(const Fabric& fab, const AveragingVolume& vol) {
   if (!(hi > lo))
     throw InputError("", "volume", "empty slab: z in [" + std::to_string(vol.z_lo) + ", " + std::to_string(vol.z_hi) +
                                        ") does not intersect the box");
+  s.lo[2] = lo;
+  s.hi[2] = hi;
   s.volume = (fab.hi[0] - fab.lo[0]) * (fab.hi[1] - fab.lo[1]) * (hi - lo);
   for (std::size_t p = 0; p < fab.n_particles(); ++p)
     if (fab.position[p][2] >= lo && fab.position[p][2] < hi) s.mass += fab.mass[p];
@@ -78,9 +118,31 @@ AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, 
     const double k_t = (normal_only || k.sliding) ? 0.0 : k.k_t;  // sliding contacts: no tangential stiffness
     add_contact(k.normal, len2_w * k.k_n, len2_w * k_t, out.normal, out.tangential);
   }
+  for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
+    if (sel.wall_weight[c] <= 0) continue;
+    const WallContact& w = fab.wall_contacts[c];
+    const double len2_w = w.arm * w.arm * sel.wall_weight[c] / sel.volume;  // l = (a − δ) n
+    const double k_t = (normal_only || w.sliding) ? 0.0 : w.k_t;
+    add_contact(w.normal, len2_w * w.k_n, len2_w * k_t, out.normal, out.tangential);
+    ++out.n_wall_contacts;
+  }
   out.total = out.normal;
   out.total += out.tangential;
   return out;
+}
+
+Eigen::Matrix3d fabric_stress(const Fabric& fab, const AveragingVolume& vol) {
+  const VolumeSelection sel = select_volume(fab, vol);
+  Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();
+  for (std::size_t c = 0; c < fab.n_contacts(); ++c) {
+    const Contact& k = fab.contacts[c];
+    sigma += sel.weight[c] * (k.f_n * k.normal + k.f_t) * k.branch.transpose();  // σ = (1/V) Σ w f ⊗ l
+  }
+  for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
+    const WallContact& w = fab.wall_contacts[c];
+    sigma += sel.wall_weight[c] * w.f_n * w.normal * w.branch().transpose();
+  }
+  return sigma / sel.volume;
 }
 
 AveragingVolume slab_from_layers(const std::vector<double>& z, const std::vector<double>& thickness, int i, int j) {

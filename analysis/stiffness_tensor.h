@@ -23,11 +23,20 @@
 
 namespace gw::analysis {
 
-/// The averaging volume: the whole box, or a slab z_lo ≤ z < z_hi spanning the box in x and y.
+/// The averaging volume: the whole box, a slab z_lo ≤ z < z_hi spanning the box in x and y, or the
+/// volume enclosed by the walls.
+///
+/// Wall contacts (a wall is a partner of infinite mass, its contact point on the wall plane) always
+/// take part in the relaxation (they hold the particles); they count in the average only for `walls`.
+/// With `walls`, V spans the box on the axes without walls and the wall planes x_c = x_p − (a − δ) n on
+/// the others, and the wall contacts enter with the branch l = (a − δ) n: then σ = (1/V) Σ f ⊗ l over pair
+/// and wall contacts is exactly the static stress of the enclosed packing (virial theorem with the wall
+/// tractions as the boundary forces), whereas the box of a wall-bounded run adds the wall gaps.
 struct AveragingVolume {
-  bool slab = false;  ///< false: whole box
-  double z_lo = 0;    ///< slab bottom [m]
-  double z_hi = 0;    ///< slab top [m]
+  bool slab = false;   ///< true: the slab [z_lo, z_hi), pair contacts only
+  double z_lo = 0;     ///< slab bottom [m]
+  double z_hi = 0;     ///< slab top [m]
+  bool walls = false;  ///< true (and slab false): the volume enclosed by the walls, wall contacts included
 };
 
 /// Contact weights, volume and mass of an averaging volume.
@@ -36,12 +45,16 @@ struct VolumeSelection {
   double mass = 0;              ///< Σ m of particles whose centre lies in V [kg]
   std::vector<double> weight;   ///< per contact: fraction of its branch segment x_j → x_i inside V [1]
   std::size_t n_contacts = 0;   ///< contacts with a positive weight
+  std::vector<double> wall_weight;  ///< per wall contact: 1 for a `walls` volume, else 0 [1]
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero();  ///< lower corner of V [m]
+  Eigen::Vector3d hi = Eigen::Vector3d::Zero();  ///< upper corner of V [m]
 };
 
 /// Weights and volume of `vol`: for the box every weight is 1; for a slab, the fraction of the z-extent
 /// of the branch segment from x_i − l to x_i inside [z_lo, z_hi) (a contact with l_z = 0 counts fully
 /// when z_i is inside), cf. the branch-vector share of Luding 2004 / Weinhart et al. 2012.
-/// Throws gw::InputError for an empty slab or one without contacts.
+/// For `walls`, see AveragingVolume. Throws gw::InputError for an empty slab or one without contacts,
+/// and for a `walls` volume of a fabric without wall contacts.
 VolumeSelection select_volume(const Fabric& fabric, const AveragingVolume& vol);
 
 /// The affine tensor with its normal and tangential parts.
@@ -52,11 +65,17 @@ struct AffineStiffness {
   double volume = 0;   ///< averaging volume V [m³]
   double rho_bulk = 0; ///< bulk density Σ m / V [kg/m³]
   std::size_t n_contacts = 0;  ///< contacts that contributed
+  std::size_t n_wall_contacts = 0;  ///< wall contacts that contributed
 };
 
 /// Affine stiffness of the fabric over `vol`; `normal_only` drops the tangential springs (the seed's
 /// comparison). Throws gw::InputError for a fabric without contacts or an empty volume.
 AffineStiffness affine_stiffness(const Fabric& fabric, const AveragingVolume& vol, bool normal_only = false);
+
+/// The static stress of the fabric over `vol`, σ = (1/V) Σ_c w_c f^c ⊗ l^c over pair contacts
+/// (f = f_n n + f_t) and, for a `walls` volume, wall contacts (f = f_n n, l = (a − δ) n), compression
+/// positive (docs/hdf5_schema.md; Luding 2004, Eq. 8 without the kinetic part) [Pa].
+Eigen::Matrix3d fabric_stress(const Fabric& fabric, const AveragingVolume& vol);
 
 /// The slab from layer i to layer j (inclusive) of layers with centres `z` and thicknesses
 /// `thickness` (run.h5 /probes/layers): [z_i − t_i/2, z_j + t_j/2). Throws gw::InputError on bad indices.

@@ -1,19 +1,22 @@
 // stiffness_from_fabric: the rank-four stiffness tensor of a DEM packing from its contact fabric
-// (issue 4). Reads run.h5 (/fabric, /particles, /box; /probes/layers for --volume layers:i..j), writes
-// stiffness.h5 (docs/hdf5_schema.md) atomically (temporary name, then rename), prints a summary and
-// optionally writes it as JSON. Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
+// (issue 4). Reads run.h5 (/fabric with /fabric/walls, /particles, /box; /probes/layers for
+// --volume layers:i..j), writes stiffness.h5 (docs/hdf5_schema.md) atomically (temporary name, then
+// rename), prints a summary and optionally writes it as JSON (apps/stiffness_summary.h).
+// Volume: `auto` = `walls` when the run has wall contacts, else `box` (analysis/stiffness_tensor.h).
+// Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "analysis/christoffel.h"
 #include "analysis/fabric.h"
 #include "analysis/stiffness_file.h"
+#include "apps/stiffness_summary.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
@@ -23,8 +26,10 @@ namespace {
 using namespace gw::analysis;
 
 struct Options {
-  std::string input, output = "stiffness.h5", volume = "box", summary;
+  std::string input, output = "stiffness.h5", volume = "auto", summary;
   bool normal_only = false;
+  std::vector<std::string> speeds;  ///< dem_run summary JSON files
+  double v_p = 0, v_s = 0;          ///< measured speeds from the command line [m/s]
 };
 
 /// A root or group string attribute, empty when absent.
@@ -36,12 +41,16 @@ std::string attr_or_empty(const gw::h5::File& f, const std::string& object, cons
   }
 }
 
-/// "box" or "layers:i..j" (layers of /probes/layers, inclusive).
-AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f) {
-  if (spec == "box") return {};
+/// "auto", "box", "walls" or "layers:i..j" (layers of /probes/layers, inclusive); sets `kind`.
+AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, const Fabric& fab, std::string& kind) {
+  kind = spec == "auto" ? (fab.wall_contacts.empty() ? "box" : "walls") : spec;
+  AveragingVolume v;
+  v.walls = kind == "walls";
+  if (kind == "box" || kind == "walls") return v;
+  kind = "slab";
   std::smatch m;
   if (!std::regex_match(spec, m, std::regex(R"(layers:(\d+)\.\.(\d+))")))
-    throw gw::InputError("", "--volume", "expected 'box' or 'layers:i..j', got '" + spec + "'");
+    throw gw::InputError("", "--volume", "expected auto, box, walls or layers:i..j, got '" + spec + "'");
   if (!f.exists("probes/layers/z") || !f.exists("probes/layers/thickness"))
     throw gw::InputError(f.path(), "probes/layers", "--volume layers:i..j needs /probes/layers/z and thickness");
   return slab_from_layers(f.read_double("probes/layers/z"), f.read_double("probes/layers/thickness"),
@@ -55,68 +64,16 @@ Eigen::Vector3d scene_axis(const gw::h5::File& f) {
   return Eigen::Vector3d::UnitZ();
 }
 
-nlohmann::json voigt_json(const Tensor4& c) {
-  const Matrix6 v = to_voigt(c);
-  nlohmann::json rows = nlohmann::json::array();
-  for (int a = 0; a < 6; ++a) rows.push_back({v(a, 0), v(a, 1), v(a, 2), v(a, 3), v(a, 4), v(a, 5)});
-  return rows;
-}
-
-nlohmann::json speeds_json(const Tensor4& c, double rho, const Eigen::Vector3d& dir) {
-  const ChristoffelWaves w = christoffel(c, rho, dir);
-  return {{"P", w.waves[0].speed}, {"S1", w.waves[1].speed}, {"S2", w.waves[2].speed}};
-}
-
-nlohmann::json summary_json(const StiffnessResult& r) {
-  const Tensor4& ca = r.affine.total;
-  const Tensor4& cn = r.affine.normal;
-  return {{"C_voigt_affine", voigt_json(ca)},
-          {"C_voigt_relaxed", voigt_json(r.relaxed.relaxed)},
-          {"C_voigt_affine_normal", voigt_json(cn)},
-          {"rho_bulk", r.affine.rho_bulk},
-          {"volume", r.affine.volume},
-          {"normal_only", r.normal_only},
-          {"n_particles", r.n_particles},
-          {"n_contacts", r.affine.n_contacts},
-          {"n_rattlers", r.relaxed.n_rattlers},
-          {"scene_direction", {r.scene_direction[0], r.scene_direction[1], r.scene_direction[2]}},
-          {"speeds", {{"affine", speeds_json(ca, r.affine.rho_bulk, r.scene_direction)},
-                      {"relaxed", speeds_json(r.relaxed.relaxed, r.affine.rho_bulk, r.scene_direction)}}},
-          // The seed's comparison (§3): C_zzzz / C_zzxx from the normal contributions only.
-          {"seed_ratio_Czzzz_over_Czzxx_normal", cn(2, 2, 2, 2) / cn(2, 2, 0, 0)},
-          {"symmetry_affine", {{"isotropic", symmetry_report(ca).rel_dist_isotropic},
-                               {"transverse_z", symmetry_report(ca).rel_dist_transverse_z},
-                               {"cubic", symmetry_report(ca).rel_dist_cubic}}}};
-}
-
-void print_summary(const nlohmann::json& j) {
-  std::printf("stiffness_from_fabric: %d particles, %d contacts, V = %.6g m^3, rho_bulk = %.6g kg/m^3\n",
-              j["n_particles"].get<int>(), j["n_contacts"].get<int>(), j["volume"].get<double>(),
-              j["rho_bulk"].get<double>());
-  for (const char* key : {"C_voigt_affine", "C_voigt_relaxed"}) {
-    std::printf("%s [Pa] (xx yy zz yz xz xy):\n", key);
-    for (const auto& row : j[key]) {
-      for (const auto& v : row) std::printf(" %12.5e", v.get<double>());
-      std::printf("\n");
-    }
-  }
-  for (const char* kind : {"affine", "relaxed"}) {
-    const auto& s = j["speeds"][kind];
-    std::printf("speeds along the scene axis (%s): P %.4g, S1 %.4g, S2 %.4g m/s\n", kind, s["P"].get<double>(),
-                s["S1"].get<double>(), s["S2"].get<double>());
-  }
-  std::printf("seed ratio C_zzzz/C_zzxx (normal contributions) = %.6g\n",
-              j["seed_ratio_Czzzz_over_Czzxx_normal"].get<double>());
-}
-
 int run(const Options& o) {
   const Fabric fabric = read_fabric(o.input);
   StiffnessResult r;
-  std::string scene_file, scene_text, overrides;
+  std::string scene_file, scene_text, overrides, kind;
+  Eigen::Matrix3d stress;
   {
     gw::h5::File in(o.input, gw::h5::File::Mode::kRead);
-    const AveragingVolume vol = parse_volume(o.volume, in);
+    const AveragingVolume vol = parse_volume(o.volume, in, fabric, kind);
     r = compute_stiffness(fabric, vol, o.normal_only);
+    stress = fabric_stress(fabric, vol);
     r.scene_direction = scene_axis(in);
     scene_file = attr_or_empty(in, "/", "scene_file");
     scene_text = attr_or_empty(in, "/", "scene_text");
@@ -127,15 +84,20 @@ int run(const Options& o) {
     gw::h5::File out(tmp, gw::h5::File::Mode::kCreate);
     gw::write_provenance(out, "stiffness_from_fabric", scene_file, scene_text, overrides);
     out.set_attr("/", "input_file", o.input);
-    out.set_attr("/", "volume_spec", o.volume);
+    out.set_attr("/", "volume_spec", o.volume == "auto" ? "auto:" + kind : o.volume);
     write_stiffness(out, r);
   } catch (...) {
     std::remove(tmp.c_str());  // never leave a half-written file behind
     throw;
   }
   if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
-  const nlohmann::json j = summary_json(r);
-  print_summary(j);
+  Eigen::Index axis = 2;
+  r.scene_direction.cwiseAbs().maxCoeff(&axis);
+  gw::apps::MeasuredSpeeds measured = gw::apps::read_measured_speeds(o.speeds, "xyz"[axis]);
+  if (o.v_p > 0) measured.v_p = o.v_p, measured.source += measured.source.empty() ? "--vp" : ", --vp";
+  if (o.v_s > 0) measured.v_s = o.v_s, measured.source += measured.source.empty() ? "--vs" : ", --vs";
+  const nlohmann::json j = gw::apps::summary_json(r, stress, kind, measured, !fabric.wall_contacts.empty());
+  gw::apps::print_summary(j);
   if (!o.summary.empty()) {
     std::ofstream js(o.summary);
     if (!(js << j.dump(2) << "\n")) throw gw::IoError("cannot write summary " + o.summary);
@@ -150,9 +112,19 @@ int main(int argc, char** argv) {
   Options o;
   app.add_option("run", o.input, "run.h5 written by dem_run (needs /fabric)")->required();
   app.add_option("-o,--output", o.output, "output stiffness.h5 (written atomically)");
-  app.add_option("--volume", o.volume, "averaging volume: box | layers:i..j (from /probes/layers)");
+  app.add_option("--volume", o.volume,
+                 "averaging volume: auto (default: walls if the run has wall contacts, else box) | box (the /box "
+                 "volume, pair contacts only: exact for periodic runs, includes the wall gaps otherwise) | walls "
+                 "(the volume between the wall planes, wall contacts included with l = (a - delta) n; its fabric "
+                 "stress is the run's P0) | layers:i..j (slab of /probes/layers i..j, pair contacts weighted by "
+                 "their branch share; interior layers avoid the walls)");
   app.add_flag("--normal-only", o.normal_only, "drop the tangential springs (the seed's comparison)");
   app.add_option("--summary", o.summary, "write the summary as JSON to this file");
+  app.add_option("--speeds", o.speeds,
+                 "dem_run --summary JSON file(s) with measured wave_speeds (repeatable: e.g. the P run and the S run); "
+                 "velocity along the scene axis or wall stress = v_P, across it = v_S, cross-correlation preferred");
+  app.add_option("--vp", o.v_p, "measured P speed [m/s] (overrides --speeds), for the seed's (v_P/v_S)^2 comparison");
+  app.add_option("--vs", o.v_s, "measured S speed [m/s] (overrides --speeds)");
   app.set_version_flag("--version",
                        std::string("stiffness_from_fabric ") + gw::version_string() + " (" + gw::git_describe() + ")");
   CLI11_PARSE(app, argc, argv);

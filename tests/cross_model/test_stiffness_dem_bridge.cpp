@@ -1,0 +1,116 @@
+// Cross-model: the DEM → run.h5 → stiffness bridge. A regular packing is built with gw_dem at the seed's
+// P0 = 62 kPa, written with dem's write_run (the schema dem_run writes), read back with analysis'
+// read_fabric, and its tensor compared with closed forms, so that a change of the DEM writer or of the
+// reader cannot silently break the bridge.
+//
+// Closed forms (derivation in tests/unit/analysis/test_stiffness_affine.cpp) with the DEM's equilibrium
+// overlap δ (dem/regular_packing.h), centre distance d = 2a − δ, layer height h = d/√2, c = √2 k/d:
+// periodic, with k_t:  C_zzzz = c_n + c_t, C_xxxx = (5/4) c_n + (3/4) c_t, C_xxzz = (c_n − c_t)/2,
+//   C_xzxz = (c_n + c_t)/2; relaxed = affine (Bravais lattice, Ξ = 0); the fabric stress is P0 I.
+// Between frictionless walls (δ_w = 2√2 δ, arm ℓ_w = a − δ_w, n_L layers, `walls` volume of height
+// H = (n_L − 1) h + 2 ℓ_w), per particle column: n_L − 1 layer interfaces of 4 contacts (Σ n_z⁴ = 1,
+// Σ n_x²n_z² = 1/2, Σ n_x⁴ = 1/4), n_L in-plane pairs (Σ n_x⁴ = 1), two wall contacts (n = ±e_z):
+//   C_zzzz = k [(n_L − 1) d² + 2 ℓ_w²] / (d² H),  C_xxzz = k (n_L − 1) / (2H),
+//   C_xxxx = k [n_L + (n_L − 1)/4] / H,          σ_zz = P0 (virial with the wall tractions).
+// Tolerance 1e-10: the packing is built from d by exact lattice arithmetic, the forces from δ; what is
+// left is round-off (~1e-15) in positions, overlaps and sums over ~10³ contacts.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "analysis/fabric.h"
+#include "analysis/relaxed_stiffness.h"
+#include "analysis/stiffness_tensor.h"
+#include "common/h5_file.h"
+#include "dem/engine.h"
+#include "dem/regular_packing.h"
+#include "dem/run_writer.h"
+
+namespace an = gw::analysis;
+namespace dem = gw::dem;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+constexpr double kA = 1e-3, kK = 1e5, kP0 = 62e3;
+constexpr int kX = 0, kZ = 2;
+
+/// Builds the packing with gw_dem, writes it with dem::write_run and reads it back with an::read_fabric.
+an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::string& path) {
+  dem::System sys;
+  sys.density = 2000;
+  sys.params.k_n = kK;
+  sys.params.k_t = 0.2 * kK;
+  sys.params.mu = mu;
+  dem::RegularPackingSpec spec;
+  spec.n_x = spec.n_y = 4;
+  spec.n_layers = n_layers;
+  spec.radius = kA;
+  spec.density = sys.density;
+  spec.pressure = kP0;
+  spec.periodic_z = periodic_z;
+  dem::build_regular_packing(spec, sys.params.k_n, sys);
+  sys.list = dem::NeighbourList(0.2 * kA);
+  dem::Engine engine(sys, 2e-7);  // builds the neighbour list (and the wall candidates)
+  dem::RunSettings rs;
+  rs.dt = 2e-7;
+  dem::RunRecord rec;
+  rec.position0 = sys.particles.position;
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    dem::write_run(f, sys, rs, rec, dem::RunResult{}, 0.0, 1.0);
+  }
+  an::Fabric fab = an::read_fabric(path);
+  std::remove(path.c_str());
+  return fab;
+}
+
+}  // namespace
+
+TEST_CASE("DEM periodic regular packing through run.h5: closed forms, relaxed = affine", "[cross_model][stiffness]") {
+  const an::Fabric fab = dem_round_trip(true, 0.5, 8, "test_bridge_periodic.h5");
+  REQUIRE(fab.n_contacts() == 6 * fab.n_particles());
+  REQUIRE(fab.wall_contacts.empty());
+  const double delta = dem::regular_packing_overlap(kA, kK, kP0), d = 2 * kA - delta;
+  const double c_n = std::sqrt(2.0) * kK / d, c_t = 0.2 * c_n;
+  const an::RelaxedStiffness r = an::relaxed_stiffness(fab, {});
+  const an::Tensor4& c = r.affine;
+  CHECK_THAT(c(kZ, kZ, kZ, kZ), WithinRel(c_n + c_t, 1e-10));
+  CHECK_THAT(c(kX, kX, kX, kX), WithinRel(1.25 * c_n + 0.75 * c_t, 1e-10));
+  CHECK_THAT(c(kX, kX, kZ, kZ), WithinRel(0.5 * (c_n - c_t), 1e-10));
+  CHECK_THAT(c(kX, kZ, kX, kZ), WithinRel(0.5 * (c_n + c_t), 1e-10));
+  CHECK((r.relaxed - r.affine).norm() < 1e-10 * r.affine.norm());
+  const Eigen::Matrix3d sigma = an::fabric_stress(fab, {});
+  CHECK((sigma - kP0 * Eigen::Matrix3d::Identity()).norm() < 1e-10 * kP0);
+}
+
+TEST_CASE("DEM regular packing between walls through run.h5: wall contacts and the enclosed volume",
+          "[cross_model][stiffness]") {
+  const int n_l = 6;
+  const an::Fabric fab = dem_round_trip(false, 0.0, n_l, "test_bridge_walls.h5");
+  const std::size_t per_layer = 16;
+  REQUIRE(fab.wall_contacts.size() == 2 * per_layer);
+  REQUIRE(fab.n_contacts() == per_layer * (2 * n_l + 4 * (n_l - 1)));
+  CHECK(fab.wall_contacts[0].k_n == kK);  // from /material: walls reuse the pair law
+  CHECK(fab.wall_contacts[0].k_t == 0.0);  // μ = 0: frictionless
+  const double delta = dem::regular_packing_overlap(kA, kK, kP0), d = 2 * kA - delta, h = d / std::sqrt(2.0);
+  const double arm = kA - 2 * std::sqrt(2.0) * delta, height = (n_l - 1) * h + 2 * arm;
+  an::AveragingVolume walls;
+  walls.walls = true;
+  const an::AffineStiffness c = an::affine_stiffness(fab, walls);
+  CHECK(c.n_wall_contacts == 2 * per_layer);
+  CHECK_THAT(c.volume, WithinRel(16 * d * d * height, 1e-12));
+  CHECK_THAT(c.total(kZ, kZ, kZ, kZ), WithinRel(kK * ((n_l - 1) * d * d + 2 * arm * arm) / (d * d * height), 1e-10));
+  CHECK_THAT(c.total(kX, kX, kZ, kZ), WithinRel(kK * (n_l - 1) / (2 * height), 1e-10));
+  CHECK_THAT(c.total(kX, kX, kX, kX), WithinRel(kK * (n_l + 0.25 * (n_l - 1)) / height, 1e-10));
+  CHECK_THAT(an::fabric_stress(fab, walls)(kZ, kZ), WithinRel(kP0, 1e-10));
+  // The /box volume of a walled run adds the gaps and a margin of one radius at each end: σ_zz < P0.
+  CHECK(an::fabric_stress(fab, {})(kZ, kZ) < 0.95 * kP0);
+  // Relaxation: wall springs enter H; the correction is positive semidefinite (affine = upper bound).
+  const an::RelaxedStiffness r = an::relaxed_stiffness(fab, walls);
+  CHECK((r.affine - c.total).norm() < 1e-12 * c.total.norm());
+  CHECK(an::mandel_eigenvalues(an::from_mandel(r.correction)).minCoeff() > -1e-10 * c.total.norm());
+  CHECK(r.relaxed(kZ, kZ, kZ, kZ) < c.total(kZ, kZ, kZ, kZ));  // boundary layers are not balanced
+}

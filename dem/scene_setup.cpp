@@ -6,6 +6,7 @@
 #include "common/pulse.h"
 #include "dem/contact_params.h"
 #include "dem/regular_packing.h"
+#include "dem/random_scene.h"  // issue 7: random and file packings
 
 namespace gw::dem {
 namespace {
@@ -135,6 +136,8 @@ void read_perturbation_and_probes(Scene& sc, const System& s, RunSettings& rs) {
     const char* unit = p.kind == Kind::kShift ? "m" : (p.kind == Kind::kKick ? "m/s" : "rad/s");
     p.amplitude = sc.require_double("perturbation.amplitude", {-1.0, 1.0, false, false}, unit);
     if (p.amplitude == 0.0) sc.fail("perturbation.amplitude", "must not be zero");
+    const long long max_w = (static_cast<long long>(rs.slabs.size()) - 1) / 2;  // 2W + 1 layers fit the column
+    p.half_width = static_cast<int>(sc.get_int("perturbation.half_width", 0, 0, max_w));
     if (p.kind == Kind::kSpin && !s.frictional())
       sc.fail("perturbation.type", "layer_spin needs friction (material.mu > 0 and k_t > 0): without tangential "
                                    "forces a spin is not transmitted");
@@ -161,14 +164,29 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
   rs.scene_file = sc.file();
   sc.declare("scene.description");
   s.density = sc.require_double("material.density", kPos, "kg/m^3");
-  const std::string type = sc.get_string("packing.type", "regular", {"regular", "list"});
+  const std::string type = sc.get_string("packing.type", "regular", {"regular", "list", "random", "file"});
   const double a_ref = type == "regular" ? sc.require_double("packing.radius", kPos, "m") : 0.0;
   double ref_mass = s.density * (4.0 / 3.0) * M_PI * a_ref * a_ref * a_ref;
   if (type == "list") {
     read_list_packing(sc, s);
     ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
   }
+  // --- issue 7: random packings (prepared here) and saved packings (loaded) ---
+  std::optional<RandomPackingScene> random;
+  if (type == "random") {
+    random.emplace(sc, s.density);
+    ref_mass = random->reference_mass();
+  }
+  if (type == "file") {
+    load_packing_from_scene(sc, s);
+    ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
+  }
+  // --- end issue 7 ---
   s.params = read_contact(sc, ref_mass);
+  // --- issue 7 ---
+  if (random) rs.pressure = random->build(sc, s);
+  if (type == "random" || type == "file") read_walls(sc, s);
+  // --- end issue 7 ---
   if (type == "regular") {
     RegularPackingSpec spec;
     spec.radius = a_ref;

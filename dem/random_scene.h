@@ -1,0 +1,39 @@
+#pragma once
+/// \file random_scene.h
+/// Scene keys of `packing.type = "random"` and `packing.type = "file"` (docs/scene_keys.md): the only
+/// place where those strings become a RadiusDistribution, PlacementSpec and PreparationSpec.
+#include <cstdint>
+#include <vector>
+
+#include "common/scene.h"
+#include "dem/packing_preparation.h"
+#include "dem/random_packing.h"
+
+namespace gw::dem {
+
+/// A random packing read from a scene in two steps: the radii first (the contact law's reference mass
+/// depends on them), then placement and preparation once the contact law is known.
+class RandomPackingScene {
+public:
+  /// Reads [packing] n_particles, seed and [packing.radii] and samples the radii.
+  RandomPackingScene(Scene& sc, double density);
+  /// Mass of the smallest sphere [kg] (the reference for t_c and the default dt).
+  double reference_mass() const { return reference_mass_; }
+  /// Places, compresses and relaxes into `s` (whose params and density are set); saves it when
+  /// packing.save is given; prints the summary. Returns the target pressure P0 (0 for a φ target).
+  /// A preparation that misses its criteria within max_steps is a gw::InputError naming the numbers.
+  double build(Scene& sc, System& s);
+
+private:
+  std::vector<double> radii_;
+  std::uint64_t seed_ = 1;
+  double reference_mass_ = 0;
+};
+
+/// Reads `packing.file` (relative paths are relative to the scene file's directory) into `s`.
+void load_packing_from_scene(Scene& sc, System& s);
+
+/// One-line summary of a preparation (printed by build()).
+std::string preparation_summary(const PreparationReport& r);
+
+}  // namespace gw::dem

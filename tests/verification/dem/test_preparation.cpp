@@ -1,0 +1,130 @@
+// Verification of the random packing preparation (dem/packing_preparation.h) through scenes.
+//
+// What is checked and why the tolerances are what they are:
+// - Relaxation meets its criteria, re-measured independently after the preparation (forces recomputed
+//   read-only, the pressure from packing_stats): kinetic and force ratios below the scene's tolerances,
+//   every σ_aa within tol_pressure = 2 % of P0 (the scene's tolerance, nothing looser).
+// - Frictionless equal spheres compressed to a low pressure jam near random close packing: φ_J ≈ 0.64 and
+//   isostatic Z ≈ 2d = 6 without rattlers (O'Hern, Silbert, Liu & Nagel 2003, PRE 68:011306). At
+//   P0 = 4 kPa the overlaps are δ/a ≈ 6e-5, so φ − φ_J ~ 1e-4 and Z − 6 ≈ 3.5 (φ − φ_J)^½ ≲ 0.1 (their
+//   Fig. for z − z_c); with N = 500 the sample-to-sample spread of φ_J is ≈ 0.005 (their N^−0.55 width) and
+//   the protocol dependence ±0.01, hence φ in [0.62, 0.66]; isostaticity counts N' − 1 free bodies, so
+//   Z' ≥ 6 − 6/N' and Z' ≤ 6.25.
+// - Same seed → bit-identical packing after the whole preparation; different seeds → statistically
+//   equivalent: three seeds' φ within ±0.01 of their mean (4× the expected spread at N = 500).
+// - Damped dynamics reaches the same criteria, and FIRE needs fewer steps (the speed-up is the point of
+//   FIRE; measured, not assumed).
+// - A stress anisotropy σ_zz = 1.5 σ_xx is reached per axis within the tolerance.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "common/scene.h"
+#include "dem/engine.h"
+#include "dem/packing_preparation.h"
+#include "dem/random_packing.h"
+#include "dem/scene_setup.h"
+
+using namespace gw;
+using namespace gw::dem;
+
+namespace {
+
+std::string scene(int n, double p0, const std::string& radii, const std::string& prep, long seed = 7) {
+  return "[material]\ndensity = 2000.0\nk_n = 1.0e5\ngamma_n = 0.04\nk_t_ratio = 0.2\n[packing]\ntype = \"random\"\n"
+         "n_particles = " + std::to_string(n) + "\nseed = " + std::to_string(seed) + "\n[packing.radii]\n" + radii +
+         "[packing.preparation]\npressure = " + std::to_string(p0) + "\n" + prep + "[time]\nn_steps = 0\n";
+}
+
+const std::string kMono = "distribution = \"uniform\"\nmin = 1.0e-3\n";
+const std::string kPoly = "distribution = \"uniform\"\nmin = 0.9e-3\nmax = 1.1e-3\n";
+
+System build(const std::string& text) {
+  Scene sc = Scene::from_string(text, "prep.toml");
+  System s;
+  RunSettings rs;
+  setup_from_scene(sc, s, rs);
+  { Engine e(s, 1e-7); }  // the scene leaves an empty neighbour list: build it for the measurements
+  return s;
+}
+
+/// Re-measures the equilibrium independently: forces from scratch, max |F| / ⟨f_n⟩.
+double force_ratio(System& s) {
+  evaluate_forces_readonly(s, 0.0);
+  double f_max = 0;
+  for (const Vec3& f : s.particles.force) f_max = std::max(f_max, norm(f));
+  return f_max / packing_stats(s, 4).mean_normal_force;
+}
+
+}  // namespace
+
+TEST_CASE("frictionless equal spheres jam near RCP, isostatic, at P0 with the criteria met", "[preparation]") {
+  const double p0 = 4e3;
+  System s = build(scene(500, p0, kMono, "method = \"fire\"\n"));
+  const PackingStats st = packing_stats(s, 4);
+  INFO("phi " << st.volume_fraction << " Z' " << st.coordination_no_rattlers << " rattlers " << st.n_rattlers);
+  CHECK(st.volume_fraction > 0.62);
+  CHECK(st.volume_fraction < 0.66);
+  const double n_kept = double(st.n_particles - st.n_rattlers);
+  CHECK(st.coordination_no_rattlers >= 6.0 - 6.0 / n_kept);
+  CHECK(st.coordination_no_rattlers < 6.25);
+  for (int a = 0; a < 3; ++a) CHECK(std::abs(st.stress[a] - p0) <= 0.02 * p0);
+  CHECK(force_ratio(s) < 1e-3);
+}
+
+TEST_CASE("same seed gives the same packing bit for bit; other seeds the same volume fraction", "[preparation]") {
+  const System a = build(scene(300, 62e3, kPoly, "", 3)), b = build(scene(300, 62e3, kPoly, "", 3));
+  bool same = a.box.hi.x == b.box.hi.x;
+  for (std::size_t i = 0; i < a.particles.size(); ++i)
+    same = same && a.particles.position[i].x == b.particles.position[i].x &&
+           a.particles.position[i].y == b.particles.position[i].y && a.particles.position[i].z == b.particles.position[i].z;
+  CHECK(same);
+  double phi[3], mean = 0;
+  for (int k = 0; k < 3; ++k) {
+    System s = build(scene(500, 62e3, kPoly, "", 11 + k));
+    phi[k] = packing_stats(s, 4).volume_fraction;
+    mean += phi[k] / 3;
+  }
+  for (double p : phi) CHECK(std::abs(p - mean) < 0.01);
+}
+
+TEST_CASE("damped dynamics reaches the same criteria; FIRE takes fewer steps", "[preparation]") {
+  std::int64_t steps[2] = {0, 0};
+  for (int m = 0; m < 2; ++m) {
+    System s;
+    s.density = 2000;
+    s.params.k_n = 1e5;
+    s.params.gamma_n = 0.04;
+    s.params.k_t = 2e4;
+    s.list = NeighbourList(0.18e-3);
+    RadiusDistribution d;
+    d.a_min = 0.9e-3;
+    d.a_max = 1.1e-3;
+    PackingRng rng(5);
+    place_random(sample_radii(d, 150, rng), PlacementSpec{}, s.density, rng, s);
+    PreparationSpec sp;
+    sp.method = m ? PreparationSpec::Method::kDamped : PreparationSpec::Method::kFire;
+    sp.pressure = 62e3;
+    sp.dt = 4e-7;             // t_c / 50
+    sp.strain_rate = 500;     // 0.01 / t_c
+    sp.background_damping = 2e4;  // 0.4 / t_c
+    const PreparationReport rep = prepare_packing(s, sp);
+    INFO(rep.method << ": " << rep.n_steps << " steps");
+    CHECK(rep.converged);
+    const PackingStats st = packing_stats(s, 4);
+    for (int a = 0; a < 3; ++a) CHECK(std::abs(st.stress[a] - 62e3) <= sp.tol_pressure * 62e3);
+    CHECK(force_ratio(s) < sp.tol_force);
+    steps[m] = rep.n_steps;
+  }
+  CHECK(steps[0] < steps[1]);
+}
+
+TEST_CASE("a stress anisotropy is reached per axis", "[preparation]") {
+  System s = build(scene(300, 62e3, kPoly, "stress_ratio = [1.0, 1.0, 1.5]\n"));
+  const PackingStats st = packing_stats(s, 4);
+  const double sx = 3 * 62e3 / 3.5, sz = 1.5 * sx;  // normalised: mean 62 kPa
+  CHECK(std::abs(st.stress[0] - sx) <= 0.02 * 62e3);
+  CHECK(std::abs(st.stress[1] - sx) <= 0.02 * 62e3);
+  CHECK(std::abs(st.stress[2] - sz) <= 0.02 * 62e3);
+}

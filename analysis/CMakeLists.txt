@@ -11,6 +11,9 @@ add_library(gw_analysis STATIC
   relaxed_stiffness.cpp
   christoffel.cpp
   stiffness_file.cpp
+  lattice_dynamics.cpp
+  dispersion.cpp
+  probe_series.cpp
 )
 add_library(gw::analysis ALIAS gw_analysis)
 target_include_directories(gw_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -47,8 +47,10 @@ gc::ProbeRecorder integrate(gc::ElasticWaveSolver& solver, const gc::ColumnRun& 
     const bool probe = solver.time() >= next_probe - 0.5 * solver.dt();
     solver.step(probe ? &sample : nullptr);
     if (probe) {
-      if (!std::isfinite(sample.wall_sigma_n[0]))
-        throw gw::NumericalError("non-finite wall stress at t = " + std::to_string(sample.time) + " s");
+      const double probe_value = sample.wall_sigma_n.empty() ? sample.stress.empty() ? 0.0 : sample.stress[0][2]
+                                                               : sample.wall_sigma_n[0];
+      if (!std::isfinite(probe_value))
+        throw gw::NumericalError("non-finite probe stress at t = " + std::to_string(sample.time) + " s");
       rec.add(sample);
       next_probe += run.probe_interval;
     }
@@ -68,7 +70,7 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     const auto& p = run.problem;
     f.set_attr("box", "lo", std::vector<double>(p.lo.begin(), p.lo.end()));
     f.set_attr("box", "hi", std::vector<double>(p.hi.begin(), p.hi.end()));
-    f.set_attr("box", "periodic", std::vector<double>{1.0, 1.0, 0.0});
+    f.set_attr("box", "periodic", std::vector<double>{1.0, 1.0, p.periodic_z ? 1.0 : 0.0});
     f.set_attr("continuum", "degree", static_cast<double>(p.degree));
     f.set_attr("continuum", "scheme", std::string(p.scheme == gc::TimeScheme::kLeapfrog ? "leapfrog" : "fourth_order"));
     f.set_attr("continuum", "n_cells", std::vector<double>(p.n_cells.begin(), p.n_cells.end()));

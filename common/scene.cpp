@@ -237,18 +237,27 @@ std::size_t Scene::array_size(const std::string& key) {
   return a->size();
 }
 
-void Scene::check_unknown_keys() const {
+void Scene::check_unknown_keys() const { check_unknown_keys(""); }
+
+void Scene::check_unknown_keys(const std::string& prefix) const {
+  // A leaf is in scope when it is `prefix` or starts with `prefix.` / `prefix[` (an array of tables).
+  const auto in_scope = [&prefix](const std::string& key) {
+    if (prefix.empty() || key == prefix) return true;
+    return key.size() > prefix.size() && key.compare(0, prefix.size(), prefix) == 0 &&
+           (key[prefix.size()] == '.' || key[prefix.size()] == '[');
+  };
   std::vector<std::string> leaves;
   collect_leaves(impl_->root, "", leaves);
   for (const auto& leaf : leaves) {
     std::string norm = normalize(leaf);
-    if (known_.count(norm)) continue;
+    if (!in_scope(norm) || known_.count(norm)) continue;
     // A list-valued key shows up as "key"; an element as "key[]" — both are known if "key" is.
     if (norm.size() > 2 && norm.compare(norm.size() - 2, 2, "[]") == 0 && known_.count(norm.substr(0, norm.size() - 2)))
       continue;
     std::string best;
     std::size_t best_d = std::string::npos;
     for (const auto& k : known_) {
+      if (!in_scope(k)) continue;
       std::size_t d = edit_distance(norm, k);
       if (d < best_d) { best_d = d; best = k; }
     }

@@ -65,6 +65,10 @@ public:
   /// Throws InputError for the first key in the document that was never asked for,
   /// suggesting the closest known key.
   void check_unknown_keys() const;
+  /// The same check restricted to the keys under `prefix.` (and `prefix` itself): for a tool that reads
+  /// only its own table of a scene shared with other tools. Suggestions come from the known keys
+  /// under the same prefix.
+  void check_unknown_keys(const std::string& prefix) const;
 
   /// Raises an InputError about `key` in this scene's file.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;

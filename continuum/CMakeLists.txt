@@ -4,6 +4,7 @@ add_library(gw_continuum STATIC
   voigt_stiffness.cpp
   elastic_operator.cpp
   elastic_wave_solver.cpp
+  solver_fields.cpp
   probe_writer.cpp
   column_setup.cpp
 )

@@ -6,6 +6,10 @@
 ///     far_end ("fixed"|"free", default fixed), drive (pulse table, default "perturbation.pulse",
 ///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
 ///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
+///   [continuum.viscosity] voigt (36 numbers, row-major) or lambda, mu [Pa s]: Kelvin–Voigt damping
+///   [boundary] z ("walls"|"periodic", as dem_run); periodic: [perturbation] type ("layer_shift"|
+///     "layer_kick"), layer, direction, amplitude [m or m/s] and [packing] n_layers (default 60), mapped
+///     to an initial field (column_setup.h)
 ///   [continuum.box] lo, hi [m]                            (required without a box in the stiffness file)
 ///   [probes] positions [m]; [time] duration [s] (required)
 #include "continuum/column_setup.h"
@@ -70,6 +74,51 @@ void read_material(Scene& scene, const std::string& stiffness_file, const std::s
   }
 }
 
+/// [continuum.viscosity]: a Voigt 6x6 (36 entries) or an isotropic (lambda, mu) viscosity [Pa s].
+void read_viscosity(Scene& scene, ColumnRun& run) {
+  if (scene.has("continuum.viscosity.voigt")) {
+    const auto v = scene.get_double_list("continuum.viscosity.voigt", {}, Range(), "Pa s");
+    if (v.size() != 36) scene.fail("continuum.viscosity.voigt", "expected 36 numbers (6x6, row-major) [Pa s]");
+    run.problem.viscosity = VoigtStiffness::from_row_major(v.data(), scene.file());
+  } else if (scene.has("continuum.viscosity.mu")) {
+    const double lambda = scene.get_double("continuum.viscosity.lambda", 0.0, Range(), "Pa s");
+    const double mu = scene.require_double("continuum.viscosity.mu", Range::positive(), "Pa s");
+    run.problem.viscosity = VoigtStiffness::isotropic(lambda, mu);
+  } else {
+    return;
+  }
+  if (!run.problem.viscosity->is_positive_definite())
+    scene.fail("continuum.viscosity", "viscosity tensor is not positive definite");
+}
+
+/// A periodic DEM column: its layer shift / kick as an initial box field (column_setup.h).
+void read_layer_perturbation(Scene& scene, ColumnRun& run) {
+  ColumnProblem& p = run.problem;
+  const std::string type = scene.get_string("perturbation.type", "none", {"none", "layer_shift", "layer_kick", "layer_spin"});
+  if (type == "none") scene.fail("perturbation.type", "a periodic column needs layer_shift or layer_kick to start a wave");
+  if (type == "layer_spin")
+    scene.fail("perturbation.type", "layer_spin has no continuum equivalent (a Cauchy continuum has no rotations)");
+  const auto n_layers = scene.get_int("packing.n_layers", 60, 2, 1000000);
+  const double h = (p.hi[2] - p.lo[2]) / static_cast<double>(n_layers);  // layer l owns [lo + l h, lo + (l+1) h)
+  const auto layer = scene.get_int("perturbation.layer", 0, 0, n_layers - 1);
+  const std::string dir = scene.get_string("perturbation.direction", "z", {"x", "y", "z"});
+  const bool shift = type == "layer_shift";
+  const double amplitude = scene.require_double("perturbation.amplitude", {-1.0, 1.0, false, false}, shift ? "m" : "m/s");
+  const double z_lo = p.lo[2] + static_cast<double>(layer) * h, z_hi = z_lo + h;
+  std::array<double, 3> value{};
+  value[static_cast<std::size_t>(dir[0] - 'x')] = amplitude;
+  const VectorField box = [z_lo, z_hi, value](const std::array<double, 3>& x) {
+    return x[2] >= z_lo && x[2] < z_hi ? value : std::array<double, 3>{};
+  };
+  (shift ? p.initial.displacement : p.initial.velocity) = box;
+  p.initial.z_breaks = {z_lo, z_hi};
+  p.periodic_z = true;
+  run.layer_height = h;
+  // The box's spectrum h sinc(kh/2) reaches the lattice's Brillouin-zone edge k = pi/h; that
+  // wavelength 2h of the slowest wave sets the mesh (finer structure is not the continuum's).
+  run.max_frequency = run.problem.stiffness.speeds_z(p.rho)[0] / (2.0 * h);
+}
+
 void read_discretization(Scene& scene, ColumnRun& run) {
   ColumnProblem& p = run.problem;
   p.degree = static_cast<unsigned>(scene.get_int("continuum.degree", 4, 1, 4));
@@ -93,6 +142,12 @@ void read_discretization(Scene& scene, ColumnRun& run) {
     const double n = scene.get_double("continuum.nodes_per_wavelength", 10.0, Range::positive(), "1");
     nz = std::ceil(length * run.max_frequency * n / (p.degree * run.speeds[0]));
   }
+  if (run.layer_height > 0.0) {
+    // Whole elements per DEM layer: the layer slabs (and the perturbed layer's box) are unions of
+    // elements, so the box's projection stays symmetric about the layer centre (no source offset).
+    const double n_layers = std::round(length / run.layer_height);
+    nz = n_layers * std::ceil(std::max(1.0, nz) / n_layers);
+  }
   p.n_cells = {{n_lat, n_lat, static_cast<unsigned>(std::max(1.0, nz))}};
   run.nodes_per_wavelength = p.degree * run.speeds[0] / (run.max_frequency * length / p.n_cells[2]);
   if (run.nodes_per_wavelength < 5.0) {
@@ -108,35 +163,34 @@ void read_discretization(Scene& scene, ColumnRun& run) {
 ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor) {
   ColumnRun run;
   read_material(scene, stiffness_file, tensor, run);
-  const std::string fallback = scene.has("perturbation.pulse") ? "perturbation.pulse" : "walls.bottom.motion";
-  const std::string drive = scene.get_string("continuum.drive", fallback);
-  const Pulse pulse = Pulse::from_scene(scene, drive, "m");
-  run.max_frequency = pulse.max_frequency();
-  run.problem.drive = [pulse](double t) { return pulse.value(t); };
-  const std::string axis = scene.get_string("continuum.drive_direction", "z", {"x", "y", "z"});
-  run.problem.drive_direction = {{axis == "x" ? 1.0 : 0.0, axis == "y" ? 1.0 : 0.0, axis == "z" ? 1.0 : 0.0}};
+  read_viscosity(scene, run);
+  if (scene.get_string("boundary.z", "walls", {"walls", "periodic"}) == "periodic") {
+    read_layer_perturbation(scene, run);
+  } else {
+    const std::string fallback = scene.has("perturbation.pulse") ? "perturbation.pulse" : "walls.bottom.motion";
+    const std::string drive = scene.get_string("continuum.drive", fallback);
+    const Pulse pulse = Pulse::from_scene(scene, drive, "m");
+    run.max_frequency = pulse.max_frequency();
+    run.problem.drive = [pulse](double t) { return pulse.value(t); };
+    const std::string axis = scene.get_string("continuum.drive_direction", "z", {"x", "y", "z"});
+    run.problem.drive_direction = {{axis == "x" ? 1.0 : 0.0, axis == "y" ? 1.0 : 0.0, axis == "z" ? 1.0 : 0.0}};
+  }
   read_discretization(scene, run);
   run.problem.probe_z = scene.get_double_list("probes.positions", {}, Range(), "m");
+  for (std::size_t k = 0; k < run.problem.probe_z.size(); ++k) {
+    const double z = run.problem.probe_z[k];
+    if (z < run.problem.lo[2] || z > run.problem.hi[2]) {
+      std::ostringstream msg;
+      msg << "probe plane z = " << z << " m lies outside the column [" << run.problem.lo[2] << ", "
+          << run.problem.hi[2] << "] m";
+      scene.fail("probes.positions[" + std::to_string(k) + "]", msg.str());
+    }
+  }
   run.duration = scene.require_double("time.duration", Range::positive(), "s");
   run.probe_interval = scene.get_double("continuum.probe_interval", 0.0, Range::non_negative(), "s");
   return run;
 }
 
-void check_continuum_keys(Scene& scene) {
-  // Scene::check_unknown_keys reports the first unknown key of the whole document; keys outside
-  // [continuum] belong to other tools, so declare them and look again until none or ours is left.
-  std::string previous;
-  for (;;) {
-    try {
-      scene.check_unknown_keys();
-      return;
-    } catch (const InputError& e) {
-      if (e.key().rfind("continuum", 0) == 0) throw;
-      if (e.key() == previous) return;  // cannot be declared away: not ours to report
-      previous = e.key();
-      scene.declare(e.key());
-    }
-  }
-}
+void check_continuum_keys(Scene& scene) { scene.check_unknown_keys("continuum"); }
 
 }  // namespace gw::continuum

@@ -3,6 +3,24 @@
 /// Maps a scene file (and optionally stiffness.h5) to a ColumnProblem: the keys of the `[continuum]`
 /// table, the drive pulse, probe planes and duration (see the key list in column_setup.cpp).
 /// No deal.II types; used by apps/continuum_wave.cpp and its tests.
+///
+/// Periodic DEM columns (boundary.z = "periodic"): dem_run starts the wave by shifting (layer_shift,
+/// amplitude A [m]) or kicking (layer_kick, A [m/s]) every particle of one layer l along e. Layer l
+/// (centre (l + 1/2) h, h = (2a - delta)/sqrt(2), dem/regular_packing.cpp) owns the slab
+/// [l h, (l + 1) h) of the periodic box, whose height is n_layers h; its mass is rho_bulk A_xy h. The
+/// continuum equivalent is a box function of one layer thickness centred at the layer:
+///   shift: u(x, 0) = A e on the slab, du/dt = 0;   kick: u = 0, du/dt(x, 0) = A e on the slab,
+/// on a column periodic in z. Why: (i) it carries the same momentum int rho v dV = M_layer A (kick) and
+/// the same first moment int rho u dV = M_layer A (shift) as the DEM perturbation, and the solver's
+/// lumped projection keeps these integrals exactly; (ii) its spectrum A h sinc(kh/2) equals the discrete
+/// layer field's spectrum A h up to O((kh)^2) in the long-wave range where the continuum is meant to
+/// match the DEM (the chain's dispersion differs at kh ~ 1 anyway); (iii) each half of it travels
+/// unchanged (d'Alembert), so the centroid of the pulse at z1 arrives at (z1 - z_l)/c, as in the DEM.
+/// The layer height is taken as the box height over packing.n_layers (exact for dem_run's periodic box);
+/// the mesh then has a whole number of elements per layer (rounded up from nodes_per_wavelength), so
+/// the projected box stays symmetric about the layer centre: with a slab edge inside an element the
+/// lumped projection shifts the pulse's centroid by a fraction of an element (measured: 1e-3 of a
+/// 15-layer travel time).
 #include <array>
 #include <string>
 #include <vector>
@@ -21,13 +39,15 @@ struct ColumnRun {
   double max_frequency = 0.0;         ///< the pulse's 1 % spectral extent [Hz]
   double nodes_per_wavelength = 0.0;  ///< p lambda_min / h for the slowest wave at max_frequency
   std::array<double, 3> speeds{};     ///< phase speeds along z, ascending (S, S, P) [m/s]
+  double layer_height = 0.0;          ///< DEM layer height h of a periodic column [m] (0: wall-driven)
   std::string material_source;        ///< "scene" or "<file>:/stiffness/<tensor>"
   std::vector<std::string> warnings;  ///< e.g. a mesh too coarse for the pulse
 };
 
 /// Reads the run from `scene`; when `stiffness_file` is non-empty, C and rho come from
 /// /stiffness/<tensor>/C_voigt and /stiffness attr rho_bulk of that file. Throws gw::InputError
-/// (bad or missing keys, non-positive-definite C) and gw::IoError (unreadable file).
+/// (bad or missing keys, missing or non-positive-definite C, probe outside the column) and gw::IoError
+/// (unreadable file); a mesh below 5 nodes per wavelength is a warning in ColumnRun::warnings.
 ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor);
 
 /// Reports unknown keys inside `[continuum]` only: the DEM's tables share the scene file.

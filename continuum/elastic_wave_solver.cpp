@@ -1,7 +1,8 @@
 /// \file elastic_wave_solver.cpp
-/// The degree-independent part of the column solver: mesh with periodic lateral faces, DoFs and
-/// periodicity constraints, lumped mass, power-iteration time step, the two explicit schemes, the wall
-/// reaction, plane probes, discrete energy and L2 errors. The cell kernels live in elastic_operator.cpp.
+/// The degree-independent part of the column solver: mesh with periodic lateral (and optionally z)
+/// faces, DoFs and periodicity constraints, lumped mass, power-iteration time step, the two explicit
+/// schemes with optional Kelvin–Voigt damping, and the wall reaction. Probes, initial field, energy and
+/// L2 errors live in solver_fields.cpp, the cell kernels in elastic_operator.cpp.
 #include "continuum/elastic_wave_solver.h"
 
 #include <deal.II/base/mpi.h>
@@ -20,11 +21,12 @@
 
 #include "common/errors.h"
 #include "continuum/elastic_operator.h"
+#include "continuum/solver_impl.h"
 
 namespace gw::continuum {
 
 using internal::Vector;
-constexpr unsigned kDim = 3;
+using internal::WallDof;
 
 struct MpiSession::Impl {
   Impl(int& argc, char**& argv) : session(argc, argv, 1) {}
@@ -72,7 +74,9 @@ void validate(const ColumnProblem& p) {
     throw InputError("", "C_voigt", "stiffness tensor is not positive definite");
   if (!(p.cfl_safety > 0.0 && p.cfl_safety <= 1.0))
     throw InputError("", key + ".cfl_safety", "must lie in (0, 1]");
-  if (!p.drive) throw InputError("", "perturbation.pulse", "no wall drive given");
+  if (p.viscosity && !p.viscosity->is_positive_definite())
+    throw InputError("", "continuum.viscosity", "viscosity tensor is not positive definite");
+  if (!p.drive && !p.periodic_z) throw InputError("", "perturbation.pulse", "no wall drive given");
   const double n = std::hypot(p.drive_direction[0], p.drive_direction[1], p.drive_direction[2]);
   if (std::abs(n - 1.0) > 1e-12) throw InputError("", "drive_direction", "must be a unit vector");
   for (double z : p.probe_z) {
@@ -84,62 +88,20 @@ void validate(const ColumnProblem& p) {
   }
 }
 
-/// A Dirichlet degree of freedom: local index in the owned range and its vector component.
-struct WallDof {
-  unsigned local;
-  unsigned component;
-};
-
-/// One cell's share of a probe plane: FEValues on points (xi, eta, zeta_plane) and area weights.
-struct PlanePiece {
-  dealii::DoFHandler<kDim>::active_cell_iterator cell;
-  std::unique_ptr<dealii::FEValues<kDim>> values;
-  std::vector<double> weights;  // Gauss weight times the cell's lateral area [m^2]
-};
-
 /// Boundary ids of a colorized hyper-rectangle: 2a on the low and 2a + 1 on the high face of axis a.
 constexpr dealii::types::boundary_id kZLo = 4, kZHi = 5;
 
 }  // namespace
-
-struct ElasticWaveSolver::Impl {
-  explicit Impl(const ColumnProblem& p);
-  void make_mesh();
-  void setup_dofs();
-  std::vector<WallDof> wall_dofs(dealii::types::boundary_id id) const;
-  void setup_planes();
-  void estimate_lambda_max();
-  void choose_dt();
-  void set_wall_values(Vector& v, double t) const;
-  void ghosted_copy(Vector& ghosted, const Vector& v) const;
-  void fill_sample(ProbeSample& s, const std::array<double, 2>& wall_force) const;
-  double interior_dot(const Vector& a, const Vector& b, const Vector& weight) const;
-  /// {||ghost_a - exact||, ||exact||} in L2 with QGauss(p + 2).
-  std::array<double, 2> l2_norm_of_ghosted(const VectorField& exact) const;
-
-  ColumnProblem problem;
-  MPI_Comm comm = MPI_COMM_WORLD;
-  dealii::parallel::distributed::Triangulation<kDim> tria;
-  dealii::FESystem<kDim> fe;
-  dealii::MappingQ<kDim> mapping{1};
-  dealii::DoFHandler<kDim> dof_handler;
-  dealii::AffineConstraints<double> constraints;
-  dealii::IndexSet owned, relevant;
-  std::unique_ptr<internal::ElasticOperator> op;
-  Vector u_prev, u, u_next, r, w, s, mass, minv;  // minv: 1/m on free rows, 0 on Dirichlet/constrained
-  mutable Vector ghost_a, ghost_b, tmp_a, tmp_b;
-  std::vector<WallDof> drive_dofs, fixed_dofs;
-  std::vector<std::vector<PlanePiece>> planes;
-  double area = 0.0, lambda = 0.0, dt_crit = 0.0, dt = 0.0, t = 0.0, work = 0.0;
-};
 
 ElasticWaveSolver::Impl::Impl(const ColumnProblem& p)
     : problem(p), tria(MPI_COMM_WORLD), fe(dealii::FE_Q<kDim>(dealii::QGaussLobatto<1>(p.degree + 1)), kDim) {
   make_mesh();
   setup_dofs();
   setup_planes();
-  estimate_lambda_max();
+  lambda = power_iteration(*op);
+  if (visc) lambda_d = power_iteration(*visc);
   choose_dt();
+  apply_initial_field();
 }
 
 void ElasticWaveSolver::Impl::make_mesh() {
@@ -152,6 +114,7 @@ void ElasticWaveSolver::Impl::make_mesh() {
       pairs;
   dealii::GridTools::collect_periodic_faces(tria, 0, 1, 0, pairs);
   dealii::GridTools::collect_periodic_faces(tria, 2, 3, 1, pairs);
+  if (problem.periodic_z) dealii::GridTools::collect_periodic_faces(tria, kZLo, kZHi, 2, pairs);
   tria.add_periodicity(pairs);
   area = (problem.hi[0] - problem.lo[0]) * (problem.hi[1] - problem.lo[1]);
 }
@@ -164,16 +127,19 @@ void ElasticWaveSolver::Impl::setup_dofs() {
   constraints.reinit(relevant);
   dealii::DoFTools::make_periodicity_constraints(dof_handler, 0, 1, 0, constraints);
   dealii::DoFTools::make_periodicity_constraints(dof_handler, 2, 3, 1, constraints);
+  if (problem.periodic_z) dealii::DoFTools::make_periodicity_constraints(dof_handler, kZLo, kZHi, 2, constraints);
   constraints.close();
   op = internal::make_elastic_operator(problem.degree, dof_handler, constraints, problem.stiffness, problem.rho);
-  for (Vector* v : {&u_prev, &u, &u_next, &r, &w, &s, &mass, &minv, &tmp_a, &tmp_b}) op->initialize_dof_vector(*v);
+  if (problem.viscosity)
+    visc = internal::make_elastic_operator(problem.degree, dof_handler, constraints, *problem.viscosity, problem.rho);
+  for (Vector* v : {&u_prev, &u, &u_next, &r, &w, &s, &mass, &minv, &vel, &tmp_a, &tmp_b}) op->initialize_dof_vector(*v);
   ghost_a.reinit(owned, relevant, comm);
   ghost_b.reinit(owned, relevant, comm);
   op->lumped_mass(mass);
   for (unsigned i = 0; i < mass.locally_owned_size(); ++i)
     minv.local_element(i) = mass.local_element(i) > 0.0 ? 1.0 / mass.local_element(i) : 0.0;
-  drive_dofs = wall_dofs(kZLo);
-  if (problem.far_end == FarEnd::kFixed) fixed_dofs = wall_dofs(kZHi);
+  if (!problem.periodic_z) drive_dofs = wall_dofs(kZLo);
+  if (!problem.periodic_z && problem.far_end == FarEnd::kFixed) fixed_dofs = wall_dofs(kZHi);
   for (const auto* list : {&drive_dofs, &fixed_dofs})
     for (const WallDof& d : *list) minv.local_element(d.local) = 0.0;
 }
@@ -190,47 +156,23 @@ std::vector<WallDof> ElasticWaveSolver::Impl::wall_dofs(dealii::types::boundary_
   return out;
 }
 
-void ElasticWaveSolver::Impl::setup_planes() {
-  const dealii::QGauss<1> gauss(problem.degree + 1);  // exact for the degree-p lateral polynomials
-  const double tol = 1e-10 * (problem.hi[2] - problem.lo[2]);
-  planes.resize(problem.probe_z.size());
-  for (std::size_t k = 0; k < problem.probe_z.size(); ++k) {
-    const double z0 = problem.probe_z[k];
-    for (const auto& cell : dof_handler.active_cell_iterators()) {
-      if (!cell->is_locally_owned()) continue;
-      const dealii::Point<kDim> a = cell->vertex(0), b = cell->vertex(7);
-      if (z0 < a[2] - tol || z0 > b[2] + tol) continue;
-      const double zeta = std::min(1.0, std::max(0.0, (z0 - a[2]) / (b[2] - a[2])));
-      std::vector<dealii::Point<kDim>> points;
-      PlanePiece piece;
-      for (unsigned j = 0; j < gauss.size(); ++j)
-        for (unsigned i = 0; i < gauss.size(); ++i) {
-          points.emplace_back(gauss.point(i)[0], gauss.point(j)[0], zeta);
-          piece.weights.push_back(gauss.weight(i) * gauss.weight(j) * (b[0] - a[0]) * (b[1] - a[1]));
-        }
-      piece.cell = cell;
-      piece.values = std::make_unique<dealii::FEValues<kDim>>(mapping, fe, dealii::Quadrature<kDim>(points),
-                                                              dealii::update_values | dealii::update_gradients);
-      planes[k].push_back(std::move(piece));
-    }
-  }
-}
-
-void ElasticWaveSolver::Impl::estimate_lambda_max() {
-  // Power iteration on A = M^-1 K restricted to the free rows; the Rayleigh quotient x.Kx / x.Mx is a
-  // lower bound of lambda_max converging like (lambda_2/lambda_1)^(2k) (Golub & Van Loan §8.2.1).
+double ElasticWaveSolver::Impl::power_iteration(const internal::ElasticOperator& a) {
+  // Power iteration on M^-1 A restricted to the free rows; the Rayleigh quotient x.Ax / x.Mx is a
+  // lower bound of the largest eigenvalue converging like (lambda_2/lambda_1)^(2k) (Golub & Van Loan
+  // §8.2.1).
   constexpr int kIterations = 100;
   Vector& x = tmp_a;
   Vector& y = tmp_b;
   for (unsigned i = 0; i < x.locally_owned_size(); ++i)
     x.local_element(i) = minv.local_element(i) * mass.local_element(i) * hash_unit(owned.nth_index_in_set(i));
+  double quotient = 0.0;
   for (int it = 0; it < kIterations; ++it) {
-    op->apply_stiffness(y, x);
+    a.apply_stiffness(y, x);
     y.scale(minv);
-    const double xmx = interior_dot(x, x, mass), xmy = interior_dot(x, y, mass);
-    lambda = xmy / xmx;
+    quotient = interior_dot(x, y, mass) / interior_dot(x, x, mass);
     x.equ(1.0 / std::sqrt(interior_dot(y, y, mass)), y);
   }
+  return quotient;
 }
 
 void ElasticWaveSolver::Impl::choose_dt() {
@@ -238,11 +180,14 @@ void ElasticWaveSolver::Impl::choose_dt() {
   // z <= 4 (leapfrog) and z <= 12 (fourth order) (Cohen 2002, §3.3). 5 % margin on the lower bound lambda.
   const double z_max = problem.scheme == TimeScheme::kLeapfrog ? 4.0 : 12.0;
   dt_crit = std::sqrt(z_max / (1.05 * lambda));
+  // Damping (add_damping_force): for a purely damped mode v' = -d v the predictor step multiplies v by
+  // 1 - x + x^2/2, x = dt d, stable for x <= 2; we keep x <= 1 (d <= lambda_d, 5 % margin as above).
+  if (visc) dt_crit = std::min(dt_crit, 1.0 / (1.05 * lambda_d));
   if (problem.dt > 0.0) {
     if (problem.dt > dt_crit) {
       std::ostringstream msg;
       msg << "dt = " << problem.dt << " s exceeds the stability limit " << dt_crit
-          << " s (lambda_max(M^-1 K) ~ " << lambda << " 1/s^2)";
+          << " s (lambda_max(M^-1 K) ~ " << lambda << " 1/s^2, lambda_max(M^-1 D) ~ " << lambda_d << " 1/s)";
       throw InputError("", "continuum.dt", msg.str());
     }
     dt = problem.dt;
@@ -261,7 +206,7 @@ double ElasticWaveSolver::Impl::interior_dot(const Vector& a, const Vector& b, c
 }
 
 void ElasticWaveSolver::Impl::set_wall_values(Vector& v, double time) const {
-  const double g = problem.drive(time);
+  const double g = problem.drive ? problem.drive(time) : 0.0;
   for (const WallDof& d : drive_dofs) v.local_element(d.local) = g * problem.drive_direction[d.component];
   for (const WallDof& d : fixed_dofs) v.local_element(d.local) = 0.0;
 }
@@ -271,6 +216,24 @@ void ElasticWaveSolver::Impl::ghosted_copy(Vector& ghosted, const Vector& v) con
   ghosted.copy_locally_owned_data_from(v);
   constraints.distribute(ghosted);
   ghosted.update_ghost_values();
+}
+
+void ElasticWaveSolver::Impl::add_damping_force() {
+  // Kelvin–Voigt force D v^n needs v^n = (u^{n+1} - u^{n-1}) / (2 dt), which is implicit. Predictor:
+  // v^n ~ v^{n-1/2} + (dt/2) a*, v^{n-1/2} = (u^n - u^{n-1}) / dt, a* = -M^-1 (K u^n + D v^{n-1/2}),
+  // second order in dt (the error of v^{n-1/2} + (dt/2) u_tt is O(dt^2)). Dirichlet rows use the
+  // prescribed motion, (g^{n+1} - g^{n-1}) / (2 dt).
+  const unsigned n = u.locally_owned_size();
+  vel.equ(1.0 / dt, u);
+  vel.add(-1.0 / dt, u_prev);
+  visc->apply_stiffness(s, vel);
+  for (unsigned i = 0; i < n; ++i)
+    vel.local_element(i) -= 0.5 * dt * minv.local_element(i) * (r.local_element(i) + s.local_element(i));
+  for (const auto* list : {&drive_dofs, &fixed_dofs})
+    for (const WallDof& d : *list)
+      vel.local_element(d.local) = (u_next.local_element(d.local) - u_prev.local_element(d.local)) / (2.0 * dt);
+  visc->apply_stiffness(s, vel);
+  r.add(1.0, s);
 }
 
 ElasticWaveSolver::ElasticWaveSolver(const ColumnProblem& problem) {
@@ -283,6 +246,7 @@ ElasticWaveSolver::~ElasticWaveSolver() = default;
 double ElasticWaveSolver::dt() const { return impl_->dt; }
 double ElasticWaveSolver::dt_critical() const { return impl_->dt_crit; }
 double ElasticWaveSolver::lambda_max() const { return impl_->lambda; }
+double ElasticWaveSolver::damping_max() const { return impl_->lambda_d; }
 double ElasticWaveSolver::time() const { return impl_->t; }
 std::uint64_t ElasticWaveSolver::n_dofs() const { return impl_->dof_handler.n_dofs(); }
 double ElasticWaveSolver::wall_work() const { return impl_->work; }
@@ -294,6 +258,7 @@ double ElasticWaveSolver::total_mass() const {
 }
 
 std::vector<std::string> ElasticWaveSolver::wall_names() const {
+  if (impl_->problem.periodic_z) return {};
   if (impl_->problem.far_end == FarEnd::kFixed) return {"z_lo", "z_hi"};
   return {"z_lo"};
 }
@@ -303,12 +268,14 @@ void ElasticWaveSolver::step(ProbeSample* sample) {
   Impl& m = *impl_;
   const double dt2 = m.dt * m.dt;
   const unsigned n = m.u.locally_owned_size();
-  m.op->apply_stiffness(m.r, m.u);
   m.set_wall_values(m.u_next, m.t + m.dt);
+  m.op->apply_stiffness(m.r, m.u);
+  if (m.visc) m.add_damping_force();  // r = K u^n + D v^n
   if (m.problem.scheme == TimeScheme::kFourthOrder) {
     // Modified equation (Shubin & Bell 1987; Cohen 2002 §4.1): u+ - 2u + u- = dt^2 u_tt + dt^4/12 u_tttt
     // with u_tt = w (w = -M^-1 K u on free rows, the wall's acceleration on Dirichlet rows) and
-    // u_tttt = -M^-1 K w on free rows.
+    // u_tttt = -M^-1 K w on free rows. With damping, r includes D v^n and the damping's share of
+    // u_tttt (-M^-1 D w_t) is dropped: a relative change of the attenuation of O((omega dt)^2 / 12).
     for (unsigned i = 0; i < n; ++i) m.w.local_element(i) = -m.minv.local_element(i) * m.r.local_element(i);
     for (const auto* list : {&m.drive_dofs, &m.fixed_dofs})
       for (const WallDof& d : *list)
@@ -325,7 +292,7 @@ void ElasticWaveSolver::step(ProbeSample* sample) {
                                   dt2 * m.minv.local_element(i) * m.r.local_element(i);
   }
   m.set_wall_values(m.u_next, m.t + m.dt);
-  // Nodal reaction of the prescribed rows, f_B = M_B (u+ - 2u + u-)_B / dt^2 + (K u)_B: the force the wall
+  // Nodal reaction of the prescribed rows, f_B = M_B (u+ - 2u + u-)_B / dt^2 + (K u + D v)_B: the force the wall
   // exerts on the column; its work (1/2)(u+ - u-)_B . f_B closes the discrete energy balance.
   std::array<double, 3> local{{0.0, 0.0, 0.0}};  // z force on z_lo, z force on z_hi, work
   for (int k = 0; k < 2; ++k)
@@ -344,124 +311,6 @@ void ElasticWaveSolver::step(ProbeSample* sample) {
   m.u_prev.swap(m.u);
   m.u.swap(m.u_next);
   m.t += m.dt;
-}
-
-void ElasticWaveSolver::Impl::fill_sample(ProbeSample& smp, const std::array<double, 2>& wall_force) const {
-  smp.time = t;
-  // Compression positive (docs/hdf5_schema.md): the z_lo wall pushes along +z, the z_hi wall along -z.
-  smp.wall_sigma_n = {wall_force[0] / area};
-  smp.wall_position = {problem.lo[2] + problem.drive(t) * problem.drive_direction[2]};
-  if (problem.far_end == FarEnd::kFixed) {
-    smp.wall_sigma_n.push_back(-wall_force[1] / area);
-    smp.wall_position.push_back(problem.hi[2]);
-  }
-  ghosted_copy(ghost_a, u);
-  tmp_a.equ(0.5 / dt, u_next);  // centred velocity (u^{n+1} - u^{n-1}) / (2 dt)
-  tmp_a.add(-0.5 / dt, u_prev);
-  ghosted_copy(ghost_b, tmp_a);
-  constexpr unsigned kStride = 13;  // area, strain (6), displacement (3), velocity (3)
-  const std::size_t n_planes = planes.size();
-  std::vector<double> local(n_planes * kStride, 0.0), global(n_planes * kStride, 0.0);
-  const dealii::FEValuesExtractors::Vector disp(0);
-  for (std::size_t k = 0; k < n_planes; ++k) {
-    double* acc = &local[k * kStride];
-    for (const PlanePiece& piece : planes[k]) {
-      dealii::FEValues<kDim>& fv = *piece.values;
-      fv.reinit(piece.cell);
-      const unsigned nq = fv.n_quadrature_points;
-      std::vector<dealii::Tensor<1, kDim>> uq(nq), vq(nq);
-      std::vector<dealii::SymmetricTensor<2, kDim>> eq(nq);
-      fv[disp].get_function_values(ghost_a, uq);
-      fv[disp].get_function_symmetric_gradients(ghost_a, eq);
-      fv[disp].get_function_values(ghost_b, vq);
-      for (unsigned q = 0; q < nq; ++q) {
-        const double wq = piece.weights[q];
-        acc[0] += wq;
-        const double e[6] = {eq[q][0][0], eq[q][1][1], eq[q][2][2], 2 * eq[q][1][2], 2 * eq[q][0][2], 2 * eq[q][0][1]};
-        for (int j = 0; j < 6; ++j) acc[1 + j] += wq * e[j];
-        for (unsigned c = 0; c < kDim; ++c) {
-          acc[7 + c] += wq * uq[q][c];
-          acc[10 + c] += wq * vq[q][c];
-        }
-      }
-    }
-  }
-  dealii::Utilities::MPI::sum(local, comm, global);
-  smp.stress.assign(n_planes, {});
-  smp.displacement.assign(n_planes, {});
-  smp.velocity.assign(n_planes, {});
-  for (std::size_t k = 0; k < n_planes; ++k) {
-    const double* acc = &global[k * kStride];
-    for (int i = 0; i < 6; ++i) {
-      double sigma = 0.0;  // sigma_I = C_IJ e_J of the plane-averaged strain (C is homogeneous)
-      for (int j = 0; j < 6; ++j) sigma += problem.stiffness.c[i][j] * acc[1 + j] / acc[0];
-      smp.stress[k][i] = -sigma;
-    }
-    for (unsigned c = 0; c < kDim; ++c) {
-      smp.displacement[k][c] = acc[7 + c] / acc[0];
-      smp.velocity[k][c] = acc[10 + c] / acc[0];
-    }
-  }
-}
-
-double ElasticWaveSolver::energy() const {
-  const Impl& m = *impl_;
-  m.tmp_a.equ(1.0 / m.dt, m.u);
-  m.tmp_a.add(-1.0 / m.dt, m.u_prev);
-  double kinetic = 0.0;
-  for (unsigned i = 0; i < m.tmp_a.locally_owned_size(); ++i)
-    kinetic += 0.5 * m.mass.local_element(i) * m.tmp_a.local_element(i) * m.tmp_a.local_element(i);
-  kinetic = dealii::Utilities::MPI::sum(kinetic, m.comm);
-  m.op->apply_stiffness(m.tmp_b, m.u_prev);
-  double potential = 0.5 * (m.u * m.tmp_b);
-  if (m.problem.scheme == TimeScheme::kFourthOrder) {
-    // K_eff = K - dt^2/12 K M^-1 K on the free rows: the leapfrog energy of the modified operator.
-    m.op->apply_stiffness(m.tmp_a, m.u);
-    potential -= m.dt * m.dt / 24.0 * m.interior_dot(m.tmp_a, m.tmp_b, m.minv);
-  }
-  return kinetic + potential;
-}
-
-double ElasticWaveSolver::l2_difference(const ElasticWaveSolver& other) const {
-  const Impl& m = *impl_;
-  const Impl& o = *other.impl_;
-  if (m.problem.degree != o.problem.degree || m.problem.n_cells != o.problem.n_cells || n_dofs() != other.n_dofs())
-    throw InputError("", "", "l2_difference needs two solvers on the same mesh and degree");
-  m.tmp_a.equ(1.0, m.u);
-  m.tmp_a.add(-1.0, o.u);
-  m.ghosted_copy(m.ghost_a, m.tmp_a);
-  return m.l2_norm_of_ghosted([](const std::array<double, 3>&) { return std::array<double, 3>{}; })[0];
-}
-
-std::array<double, 2> ElasticWaveSolver::l2_error(const VectorField& exact) const {
-  const Impl& m = *impl_;
-  m.ghosted_copy(m.ghost_a, m.u);
-  return m.l2_norm_of_ghosted(exact);
-}
-
-std::array<double, 2> ElasticWaveSolver::Impl::l2_norm_of_ghosted(const VectorField& exact) const {
-  const Impl& m = *this;
-  const dealii::QGauss<kDim> quadrature(m.problem.degree + 2);
-  dealii::FEValues<kDim> fv(m.mapping, m.fe, quadrature,
-                            dealii::update_values | dealii::update_quadrature_points | dealii::update_JxW_values);
-  std::vector<dealii::Tensor<1, kDim>> uq(quadrature.size());
-  const dealii::FEValuesExtractors::Vector disp(0);
-  double sums[2] = {0.0, 0.0};  // |u_h - u|^2, |u|^2 integrated
-  for (const auto& cell : m.dof_handler.active_cell_iterators()) {
-    if (!cell->is_locally_owned()) continue;
-    fv.reinit(cell);
-    fv[disp].get_function_values(m.ghost_a, uq);
-    for (unsigned q = 0; q < quadrature.size(); ++q) {
-      const dealii::Point<kDim>& x = fv.quadrature_point(q);
-      const std::array<double, 3> ex = exact({{x[0], x[1], x[2]}});
-      for (unsigned c = 0; c < kDim; ++c) {
-        sums[0] += (uq[q][c] - ex[c]) * (uq[q][c] - ex[c]) * fv.JxW(q);
-        sums[1] += ex[c] * ex[c] * fv.JxW(q);
-      }
-    }
-  }
-  return {{std::sqrt(dealii::Utilities::MPI::sum(sums[0], m.comm)),
-           std::sqrt(dealii::Utilities::MPI::sum(sums[1], m.comm))}};
 }
 
 }  // namespace gw::continuum

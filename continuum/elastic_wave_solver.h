@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,18 @@ enum class TimeScheme {
 /// Condition at z = hi.
 enum class FarEnd { kFixed, kFree };
 
+/// A vector field of position: u(x) [m], du/dt(x) [m/s], an exact solution for error norms.
+using VectorField = std::function<std::array<double, 3>(const std::array<double, 3>& x)>;
+
+/// The state at t = 0, projected onto the mesh with the lumped (Gauss–Lobatto) mass:
+/// u_i = (1/m_i) int rho phi_i u0 dx, so sum_i m_i u_i = int rho u0 dx (momentum and first moment of a
+/// layer perturbation are kept exactly; see column_setup.h for the DEM mapping).
+struct InitialField {
+  VectorField displacement;      ///< u(x, 0) [m]; empty: zero
+  VectorField velocity;          ///< du/dt(x, 0) [m/s]; empty: zero
+  std::vector<double> z_breaks;  ///< planes where the fields jump [m]: integrated piecewise (exactly)
+};
+
 /// Everything that defines one column run (SI units).
 struct ColumnProblem {
   std::array<double, 3> lo{{0.0, 0.0, 0.0}};  ///< box corner [m]
@@ -41,6 +54,15 @@ struct ColumnProblem {
   std::function<double(double)> drive;       ///< wall displacement g(t) [m]
   std::array<double, 3> drive_direction{{0.0, 0.0, 1.0}};  ///< e_drive (unit vector)
   std::vector<double> probe_z;               ///< probe plane positions [m]
+  bool periodic_z = false;  ///< periodic along z too (a periodic DEM column): no walls, no drive
+  InitialField initial;     ///< state at t = 0 (default at rest)
+  /// Kelvin–Voigt viscosity eta [Pa s] (Voigt 6x6, sigma = C : eps + eta : d eps/dt); empty: undamped.
+  /// A plane wave along z of angular frequency omega then decays in space at
+  ///   alpha = Im k,  k^2 = rho omega^2 / (C33 - i omega eta33)  =>  alpha ~ eta33 omega^2 / (2 rho c^3)
+  /// for omega eta33 << C33 (c = sqrt(C33/rho)): from rho u_tt = C33 u_zz + eta33 u_zzt with
+  /// u = exp(i(kz - omega t)), -rho omega^2 = -k^2 (C33 - i omega eta33); expanding the square root,
+  /// k = (omega/c)(1 + i omega eta33 / (2 C33) + O(eta^2)). The same for S waves with C55, eta55.
+  std::optional<VoigtStiffness> viscosity;
 };
 
 /// The probe values at one time, on every rank (compression positive, schema grainwave-1).
@@ -71,9 +93,6 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// An exact field u(x) [m] for error norms.
-using VectorField = std::function<std::array<double, 3>(const std::array<double, 3>& x)>;
-
 /// The column solver. Time levels: after construction u^0 = 0 at t = 0 (at rest); each step() advances
 /// t_n -> t_{n+1}. Every public member is collective over MPI_COMM_WORLD.
 class ElasticWaveSolver {
@@ -88,10 +107,12 @@ public:
   double dt() const;            ///< time step [s]
   double dt_critical() const;   ///< stability limit of the scheme from lambda_max [s]
   double lambda_max() const;    ///< power-iteration estimate of the largest eigenvalue of M^-1 K [1/s^2]
+  double damping_max() const;   ///< the same for M^-1 D (Kelvin–Voigt), 0 when undamped [1/s]
   double time() const;          ///< t_n [s]
   std::uint64_t n_dofs() const; ///< number of degrees of freedom (before constraints)
   double total_mass() const;    ///< sum of the lumped mass over one component [kg] (= rho V)
-  /// Wall names, in the column order of ProbeSample::wall_sigma_n ("z_lo", and "z_hi" when fixed).
+  /// Wall names, in the column order of ProbeSample::wall_sigma_n ("z_lo", and "z_hi" when fixed;
+  /// none for a periodic column).
   std::vector<std::string> wall_names() const;
 
   /// Advances one step; when `sample` is non-null fills it with the probes at the step's start time t_n
@@ -105,6 +126,9 @@ public:
   double wall_work() const;
   /// L2 norm over the box of u^n - exact and of exact [m * m^(3/2)], Gauss quadrature of order p + 2.
   std::array<double, 2> l2_error(const VectorField& exact) const;
+  /// int rho u^n dV per component [kg m] (= sum_i m_i u_i: the Gauss–Lobatto mass integrates each
+  /// degree-p shape function exactly): the first moment of a shift, t times the momentum of a kick.
+  std::array<double, 3> mass_moment() const;
   /// L2 norm of u^n - other.u^n over the box for a solver on the same mesh and degree (e.g. the same
   /// problem with another dt); throws gw::InputError when the discretizations differ.
   double l2_difference(const ElasticWaveSolver& other) const;

@@ -26,12 +26,14 @@ void ProbeRecorder::add(const ProbeSample& s) {
 void ProbeRecorder::write(h5::File& file, double p0) const {
   const std::size_t n_t = time_.size(), n_w = wall_names_.size(), n_l = z_.size();
   file.write("probes/time", time_, "s");
-  file.write("probes/walls/sigma_n", sigma_n_, {n_t, n_w}, "Pa");
-  file.write("probes/walls/position", wall_position_, {n_t, n_w}, "m");
-  std::string names;
-  for (std::size_t i = 0; i < n_w; ++i) names += (i ? "," : "") + wall_names_[i];
-  file.set_attr("probes/walls/sigma_n", "names", names);
-  file.set_attr("probes/walls/sigma_n", "P0", p0);
+  if (n_w) {  // a periodic column has no walls: no /probes/walls, as in run.h5
+    file.write("probes/walls/sigma_n", sigma_n_, {n_t, n_w}, "Pa");
+    file.write("probes/walls/position", wall_position_, {n_t, n_w}, "m");
+    std::string names;
+    for (std::size_t i = 0; i < n_w; ++i) names += (i ? "," : "") + wall_names_[i];
+    file.set_attr("probes/walls/sigma_n", "names", names);
+    file.set_attr("probes/walls/sigma_n", "P0", p0);
+  }
   file.write("probes/layers/z", z_, "m");
   // Plane averages: a slab of zero thickness.
   file.write("probes/layers/thickness", std::vector<double>(n_l, 0.0), "m");

@@ -20,7 +20,7 @@ public:
   void add(const ProbeSample& sample);
   /// Number of samples so far.
   std::size_t size() const { return time_.size(); }
-  /// Writes /probes/time, /probes/walls/{sigma_n, position}, /probes/layers/{z, thickness, stress,
+  /// Writes /probes/time, /probes/walls/{sigma_n, position} (when there are walls), /probes/layers/{z, thickness, stress,
   /// displacement, velocity} and the `axis` attribute ("z"); `p0` [Pa] is the walls' static stress.
   void write(h5::File& file, double p0 = 0.0) const;
 

@@ -12,6 +12,12 @@ add_library(gw_dem STATIC
   run_driver.cpp
   run_writer.cpp
   perturbation.cpp
+  # random packings (issue 7)
+  random_packing.cpp
+  fire.cpp
+  packing_preparation.cpp
+  packing_file.cpp
+  random_scene.cpp
 )
 add_library(gw::dem ALIAS gw_dem)
 target_include_directories(gw_dem PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(verification)
+add_subdirectory(cross_model)
 if(GW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

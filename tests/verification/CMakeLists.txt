@@ -2,12 +2,14 @@
 if(GW_WITH_CONTINUUM)
   gw_add_test(verification_continuum LABEL verification
     SOURCES continuum/test_column_waves.cpp continuum/test_convergence.cpp continuum/test_continuum_wave_app.cpp
-    LIBS gw_continuum)
+            continuum/test_layer_perturbation.cpp continuum/test_damping_chain.cpp continuum/test_bad_input.cpp
+    LIBS gw_continuum gw_analysis)
   # The app test runs the executable (serially and under mpirun -np 2).
   add_dependencies(verification_continuum continuum_wave)
   target_compile_definitions(verification_continuum PRIVATE GW_CONTINUUM_WAVE_EXE="$<TARGET_FILE:continuum_wave>")
 endif()
 gw_add_test(verification_dem LABEL verification
   SOURCES dem/test_collision.cpp dem/test_conservation.cpp dem/test_static_packing.cpp
-          dem/test_friction_rotation.cpp dem/test_stability.cpp
-  LIBS gw_dem gw_common)
+          dem/test_friction_rotation.cpp dem/test_stability.cpp dem/test_waves.cpp
+          dem/test_preparation.cpp
+  LIBS gw_dem gw_common gw_analysis)

@@ -58,3 +58,27 @@ TEST_CASE("arrays of tables are indexed and normalized for the unknown-key check
   CHECK_NOTHROW(s.check_unknown_keys());  // walls[0].kind is covered by walls[].kind
   CHECK(gw::edit_distance("kitten", "sitting") == 3);
 }
+
+TEST_CASE("check_unknown_keys(prefix) reports only keys under the prefix", "[scene]") {
+  // A shared scene: [material] belongs to another tool and is never read here.
+  Scene s = Scene::from_string("[material]\nk_n = 1.0\n[continuum]\ndegree = 2\ndegre = 4\n"
+                               "[continuum.box]\nlo = [0.0, 0.0, 0.0]\n[continuum_extra]\nx = 1\n",
+                               "p.toml");
+  CHECK(s.get_int("continuum.degree", 1, 1, 4) == 2);
+  s.get_double_list("continuum.box.lo", {}, Range{}, "m");
+  try {
+    s.check_unknown_keys("continuum");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "continuum.degre");
+    CHECK(std::string(e.what()).find("did you mean 'continuum.degree'") != std::string::npos);
+  }
+  s.declare("continuum.degre");
+  // material.k_n and continuum_extra.x (a different table that merely shares the prefix's letters) are
+  // out of scope; the unscoped check still sees them.
+  CHECK_NOTHROW(s.check_unknown_keys("continuum"));
+  CHECK_THROWS_AS(s.check_unknown_keys(), InputError);
+  CHECK_THROWS_AS(s.check_unknown_keys("material"), InputError);
+  s.declare("material.k_n");
+  CHECK_NOTHROW(s.check_unknown_keys("material"));
+}

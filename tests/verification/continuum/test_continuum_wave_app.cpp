@@ -61,16 +61,30 @@ TEST_CASE("continuum_wave under mpirun -np 2 equals the serial run", "[continuum
   }
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root (design.md §7)
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  REQUIRE(run(kExe + " " + kScene + " -o serial.h5" + kFast) == 0);
-  REQUIRE(run("mpirun -np 2 " + kExe + " " + kScene + " -o parallel.h5" + kFast) == 0);
-  gw::h5::File a("serial.h5", gw::h5::File::Mode::kRead), b("parallel.h5", gw::h5::File::Mode::kRead);
-  for (const char* name : {"probes/walls/sigma_n", "probes/layers/stress", "probes/layers/displacement",
-                           "probes/layers/velocity"}) {
-    const auto x = a.read_double(name), y = b.read_double(name);
-    REQUIRE(x.size() == y.size());
-    const double d = max_rel_diff(x, y);
-    INFO(name << ": max relative difference " << d);
-    CHECK(d < 1e-12);
+  // The wall-driven column, and the same column made periodic in z with a layer shift (the lumped
+  // projection of the initial box assembles across the rank boundary). The periodic case fixes dt:
+  // the power iteration's lambda_max differs between 1 and 2 ranks by a few 1e-14 there (it converges
+  // slowly with the rigid-translation mode present), which alone would move the series by ~1e-12.
+  const std::string periodic = " --set boundary.z=periodic --set perturbation.type=layer_shift"
+                               " --set perturbation.layer=10 --set perturbation.amplitude=1e-6 --set packing.n_layers=60"
+                               " --set continuum.dt=9e-4";
+  for (const std::string& extra : {std::string(), periodic}) {
+    REQUIRE(run(kExe + " " + kScene + " -o serial.h5" + kFast + extra) == 0);
+    REQUIRE(run("mpirun -np 2 " + kExe + " " + kScene + " -o parallel.h5" + kFast + extra) == 0);
+    gw::h5::File a("serial.h5", gw::h5::File::Mode::kRead), b("parallel.h5", gw::h5::File::Mode::kRead);
+    CHECK(a.exists("probes/walls") == extra.empty());
+    for (const char* name : {"probes/walls/sigma_n", "probes/layers/stress", "probes/layers/displacement",
+                             "probes/layers/velocity"}) {
+      if (!a.exists(name)) continue;
+      const auto x = a.read_double(name), y = b.read_double(name);
+      REQUIRE(x.size() == y.size());
+      const double d = max_rel_diff(x, y);
+      INFO(name << (extra.empty() ? " (walls)" : " (periodic)") << ": max relative difference " << d);
+      // Periodic: the projected box carries lattice-scale content, whose gradients and velocities
+      // amplify the reordered sums' roundoff (measured 1.3e-12 for stress and velocity, 1e-14 for u);
+      // 1e-11 still fails any missing or doubled ghost contribution (an O(1) difference).
+      CHECK(d < (extra.empty() ? 1e-12 : 1e-11));
+    }
+    CHECK(a.get_attr_double("continuum", "dt") == Approx(b.get_attr_double("continuum", "dt")).epsilon(1e-14));
   }
-  CHECK(a.get_attr_double("continuum", "dt") == Approx(b.get_attr_double("continuum", "dt")).epsilon(1e-14));
 }

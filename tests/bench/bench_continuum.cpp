@@ -51,7 +51,7 @@ struct Fig2 {
 };
 
 void throughput(int repeats) {
-  std::printf("## DoF updates per second per core (column 1x1xN elements, ~1e5 DoFs)\n");
+  std::printf("## DoF updates per second per core (column 4x4xN elements, ~1e5 DoFs)\n");
   std::printf("| p | scheme | n_dofs | steps | CPU s | DoF updates/s |\n|---|---|---|---|---|---|\n");
   for (unsigned p : {1u, 2u, 4u})
     for (TimeScheme s : {TimeScheme::kLeapfrog, TimeScheme::kFourthOrder}) {
@@ -120,7 +120,7 @@ Errors fig2_run(unsigned p, double npw, TimeScheme s) {
   const double travel = 50 * g.h / g.c, arrival = m1 / m0 - t0;
   // Phase delay between the probes at omega: c_phase = omega dz / dphi.
   // arg() wraps to (-pi, pi]; unwrap around the exact phase delay omega 40 h / c (valid for errors < pi).
-  const double exact = omega * 40 * g.h / g.c, wrapped = -std::arg(u2 / u1);
+  const double exact = omega * 40 * g.h / g.c, wrapped = std::arg(u2 / u1);  // U e^{i omega T} delay
   const double dphi = wrapped + 2 * M_PI * std::round((exact - wrapped) / (2 * M_PI));
   const double c_phase = omega * 40 * g.h / dphi;
   return {std::abs(arrival / travel - 1), std::abs(c_phase / g.c - 1), cpu, solver.n_dofs()};

@@ -68,9 +68,14 @@ TEST_CASE("continuum_wave under mpirun -np 2 equals the serial run", "[continuum
   const std::string periodic = " --set boundary.z=periodic --set perturbation.type=layer_shift"
                                " --set perturbation.layer=10 --set perturbation.amplitude=1e-6 --set packing.n_layers=60"
                                " --set continuum.dt=9e-4";
+  // A clean environment: when an earlier test case of this process has initialized MPI (a singleton),
+  // the inherited OMPI_* / PMIX_* variables make the child mpirun fail.
+  const char* path = std::getenv("PATH");
+  const std::string mpirun = "env -i PATH='" + std::string(path ? path : "/usr/bin:/bin") +
+                             "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 ";
   for (const std::string& extra : {std::string(), periodic}) {
     REQUIRE(run(kExe + " " + kScene + " -o serial.h5" + kFast + extra) == 0);
-    REQUIRE(run("mpirun -np 2 " + kExe + " " + kScene + " -o parallel.h5" + kFast + extra) == 0);
+    REQUIRE(run(mpirun + kExe + " " + kScene + " -o parallel.h5" + kFast + extra) == 0);
     gw::h5::File a("serial.h5", gw::h5::File::Mode::kRead), b("parallel.h5", gw::h5::File::Mode::kRead);
     CHECK(a.exists("probes/walls") == extra.empty());
     for (const char* name : {"probes/walls/sigma_n", "probes/layers/stress", "probes/layers/displacement",

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
@@ -132,20 +133,7 @@ int main(int argc, char** argv) {
   app.add_option("--summary", o.summary, "write the summary as JSON to this file");
   app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+  app.set_version_flag("--version", std::string("continuum_wave ") + gw::version_string() + " (" + gw::git_describe() + ")");
   CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const gw::InputError& e) {
-    std::fprintf(stderr, "continuum_wave: error: %s\n", e.what());
-    return gw::kExitInput;
-  } catch (const gw::IoError& e) {
-    std::fprintf(stderr, "continuum_wave: I/O error: %s\n", e.what());
-    return gw::kExitIo;
-  } catch (const gw::NumericalError& e) {
-    std::fprintf(stderr, "continuum_wave: numerical error: %s\n", e.what());
-    return gw::kExitNumerical;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "continuum_wave: error: %s\n", e.what());
-    return gw::kExitOther;
-  }
+  return gw::run_reporting_errors("continuum_wave", [&] { return run(o); });
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
@@ -180,19 +181,6 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-unstable-dt", o.allow_unstable, "run even if dt exceeds the stability limit");
   app.set_version_flag("--version", std::string("dem_run ") + gw::version_string() + " (" + gw::git_describe() + ")");
   CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const gw::InputError& e) {
-    std::fprintf(stderr, "dem_run: error: %s\n", e.what());
-  } catch (const gw::IoError& e) {
-    std::fprintf(stderr, "dem_run: I/O error: %s\n", e.what());
-    std::remove((o.output + ".tmp" + std::to_string(getpid())).c_str());
-    return gw::kExitIo;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dem_run: error: %s\n", e.what());
-    std::remove((o.output + ".tmp" + std::to_string(getpid())).c_str());
-    return gw::kExitOther;
-  }
-  std::remove((o.output + ".tmp" + std::to_string(getpid())).c_str());
-  return gw::kExitInput;
+  const std::string tmp = o.output + ".tmp" + std::to_string(getpid());
+  return gw::run_reporting_errors("dem_run", [&] { return run(o); }, [&] { std::remove(tmp.c_str()); });
 }

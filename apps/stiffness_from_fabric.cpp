@@ -17,6 +17,7 @@
 #include "analysis/fabric.h"
 #include "analysis/stiffness_file.h"
 #include "apps/stiffness_summary.h"
+#include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
@@ -128,19 +129,5 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version",
                        std::string("stiffness_from_fabric ") + gw::version_string() + " (" + gw::git_describe() + ")");
   CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const gw::InputError& e) {
-    std::fprintf(stderr, "stiffness_from_fabric: error: %s\n", e.what());
-    return gw::kExitInput;
-  } catch (const gw::IoError& e) {
-    std::fprintf(stderr, "stiffness_from_fabric: I/O error: %s\n", e.what());
-    return gw::kExitIo;
-  } catch (const gw::NumericalError& e) {
-    std::fprintf(stderr, "stiffness_from_fabric: numerical error: %s\n", e.what());
-    return gw::kExitNumerical;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "stiffness_from_fabric: error: %s\n", e.what());
-    return gw::kExitOther;
-  }
+  return gw::run_reporting_errors("stiffness_from_fabric", [&] { return run(o); });
 }

@@ -1,0 +1,35 @@
+#pragma once
+/// \file app_errors.h
+/// The one place where the apps turn the project's thrown errors into a one-line message on stderr and
+/// the exit code of errors.h (2 input, 3 I/O, 4 numerical, 1 anything else).
+#include <cstdio>
+#include <exception>
+#include <functional>
+
+#include "common/errors.h"
+
+namespace gw {
+
+/// Runs `body` (returning the exit code) and reports any error as "<tool>: <kind>: <message>";
+/// `on_error` runs before the message (e.g. to remove a half-written temporary file).
+template <class Body>
+int run_reporting_errors(const char* tool, Body&& body, const std::function<void()>& on_error = {}) {
+  auto fail = [&](const char* kind, const std::exception& e, int code) {
+    if (on_error) on_error();
+    std::fprintf(stderr, "%s: %s: %s\n", tool, kind, e.what());
+    return code;
+  };
+  try {
+    return body();
+  } catch (const InputError& e) {
+    return fail("error", e, kExitInput);
+  } catch (const IoError& e) {
+    return fail("I/O error", e, kExitIo);
+  } catch (const NumericalError& e) {
+    return fail("numerical error", e, kExitNumerical);
+  } catch (const std::exception& e) {
+    return fail("error", e, kExitOther);
+  }
+}
+
+}  // namespace gw

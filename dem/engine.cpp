@@ -32,7 +32,7 @@ void build_wall_candidates(System& s) {
   }
 }
 
-void rebuild(System& s, bool frictional) {
+void rebuild_with(System& s, bool frictional) {
   for (auto& x : s.particles.position) x = s.box.wrap(x);
   s.list.build(s.particles.position, s.particles.radius, s.box, frictional ? &s.pair_spring : nullptr);
   build_wall_candidates(s);
@@ -105,7 +105,7 @@ void step_impl(System& s, double dt) {
     move_walls(s, dt);
     for (const Wall& w : s.walls) wall_travel = std::max(wall_travel, w.travel_since_build);
   }
-  if (s.list.needs_rebuild(P.position, wall_travel)) rebuild(s, kFriction);
+  if (s.list.needs_rebuild(P.position, wall_travel)) rebuild_with(s, kFriction);
   compute_forces<kFriction, kWalls, true>(s, dt);
   if constexpr (kWalls)
     for (const Wall& w : s.walls) s.wall_work += -0.5 * w.force * (w.position - w.position_before);
@@ -128,7 +128,7 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   s.particles.omega_pred.assign(fr && s.params.gamma_t > 0 ? s.particles.size() : 0, Vec3{});
   s.pair_spring.clear();
   s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
-  rebuild(s, fr);
+  rebuild_with(s, fr);
   if (fr) s.pair_spring.assign(s.list.n_pairs(), Vec3{});
   // The one dispatch point: scene physics -> one of the supported kernels.
   if (fr && wl) step_fn_ = step_impl<true, true>, kernel_name_ = "frictional+walls";
@@ -137,6 +137,8 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   else step_fn_ = step_impl<false, false>, kernel_name_ = "frictionless+periodic";
   evaluate_forces_readonly(s, 0.0);  // F(0) from ξ(0): no spring increment at t = 0
 }
+
+void rebuild_lists(System& s) { rebuild_with(s, s.frictional() && s.particles.has_rotation()); }
 
 StepCounters evaluate_forces_readonly(System& s, double dt) {
   // Outside a step the dashpots see the current velocities.

@@ -36,6 +36,11 @@ private:
   std::string kernel_name_;
 };
 
+/// Wraps the positions into the box and rebuilds the neighbour list (carrying the tangential springs of
+/// a frictional system) and the wall candidates, as the engine does when the skin is used up; for code
+/// that changes positions or the box from outside the time loop (packing preparation).
+void rebuild_lists(System& system);
+
 /// Recomputes forces and torques for the current positions and velocities without advancing time
 /// and without changing any contact history (used by probes and tests). With dt = 0 the tangential
 /// force is −k_t ξ − γ_t v_t from the stored springs. Returns the counters.

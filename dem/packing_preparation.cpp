@@ -89,20 +89,10 @@ Measure measure(const System& s) {
   return m;
 }
 
-/// Rebuilds the neighbour list (carrying the springs) and the wall candidates after an external change.
-void rebuild_lists(System& s) {
-  for (auto& x : s.particles.position) x = s.box.wrap(x);
-  s.list.build(s.particles.position, s.particles.radius, s.box, s.frictional() ? &s.pair_spring : nullptr);
-  s.wall_candidates.assign(s.walls.size(), {});
-  for (std::size_t w = 0; w < s.walls.size(); ++w) {
-    Wall& wall = s.walls[w];
-    for (std::uint32_t i = 0; i < s.particles.size(); ++i) {
-      const double dist = (s.particles.position[i][wall.axis] - wall.position) * wall.inward();
-      if (dist < s.particles.radius[i] + s.list.skin()) s.wall_candidates[w].push_back(i);
-    }
-    wall.travel_since_build = 0;
-    wall.area = s.box.length(0) * s.box.length(1);
-  }
+/// The engine's list rebuild after an external change of positions or box, then the walls' areas.
+void rebuild_for_new_box(System& s) {
+  rebuild_lists(s);
+  for (Wall& wall : s.walls) wall.area = s.box.length(0) * s.box.length(1);
 }
 
 /// Affine rescaling x_a ← o_a + f_a (x_a − o_a) of positions and box (origin: box.lo; along z between
@@ -116,7 +106,7 @@ void rescale(System& s, const Vec3& f) {
   for (int a = 0; a < 3; ++a) s.box.hi[a] = o[a] + f[a] * (s.box.hi[a] - o[a]);
   for (Wall& w : s.walls)
     if (w.name == "top" && w.kind != Wall::Kind::kStress) w.position = w.position0 = o.z + f.z * (w.position - o.z);
-  rebuild_lists(s);
+  rebuild_for_new_box(s);
 }
 
 /// One step of the chosen method.

@@ -17,3 +17,13 @@ add_subdirectory(cross_model)
 if(GW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# CTest splits discovered test names at ';' (it is its list separator), and the pieces match no Catch2 test:
+# such a case would silently never run. Refuse them at configure time.
+file(GLOB_RECURSE GW_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${GW_TEST_SOURCES})
+  file(STRINGS ${src} bad REGEX "TEST_CASE\\(\"[^\"]*\;")
+  if(bad)
+    message(FATAL_ERROR "${src}: a TEST_CASE name contains ';', which CTest splits: ${bad}")
+  endif()
+endforeach()

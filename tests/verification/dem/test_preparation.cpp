@@ -73,7 +73,7 @@ TEST_CASE("frictionless equal spheres jam near RCP, isostatic, at P0 with the cr
   CHECK(force_ratio(s) < 1e-3);
 }
 
-TEST_CASE("same seed gives the same packing bit for bit; other seeds the same volume fraction", "[preparation]") {
+TEST_CASE("same seed gives the same packing bit for bit, and other seeds the same volume fraction", "[preparation]") {
   const System a = build(scene(300, 62e3, kPoly, "", 3)), b = build(scene(300, 62e3, kPoly, "", 3));
   bool same = a.box.hi.x == b.box.hi.x;
   for (std::size_t i = 0; i < a.particles.size(); ++i)
@@ -89,7 +89,7 @@ TEST_CASE("same seed gives the same packing bit for bit; other seeds the same vo
   for (double p : phi) CHECK(std::abs(p - mean) < 0.01);
 }
 
-TEST_CASE("damped dynamics reaches the same criteria; FIRE takes fewer steps", "[preparation]") {
+TEST_CASE("damped dynamics reaches the same criteria and FIRE takes fewer steps", "[preparation]") {
   std::int64_t steps[2] = {0, 0};
   for (int m = 0; m < 2; ++m) {
     System s;

@@ -72,6 +72,11 @@ void write_probes(h5::File& f, const System& s, const RunSettings& rs, const Run
     for (const Wall& w : s.walls) names += (names.empty() ? "" : ",") + w.name;
     f.set_attr(p + "probes/walls/sigma_n", "names", names);
     f.set_attr(p + "probes/walls/sigma_n", "P0", rs.pressure);
+    if (rs.pressure > 0) {  // the seed's Fig. 2 and 3 plot σ_n / P0
+      std::vector<double> scaled(r.wall_stress);
+      for (double& v : scaled) v /= rs.pressure;
+      f.write(p + "probes/walls/sigma_n_over_P0", scaled, {nt, nw}, "1");
+    }
   }
   if (nl) {
     std::vector<double> z, th;

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "common/app_errors.h"
 #include "common/errors.h"
@@ -111,10 +110,7 @@ int run(const Options& o) {
   j["nodes_per_wavelength"] = run.nodes_per_wavelength;
   j["n_probe_samples"] = rec.size();
   j["output"] = o.output;
-  if (!o.summary.empty()) {
-    std::ofstream js(o.summary);
-    if (!(js << j.dump(2) << "\n")) throw gw::IoError("cannot write summary " + o.summary);
-  }
+  if (!o.summary.empty()) gw::write_summary_file(o.summary, j.dump(2));
   if (!o.quiet) std::printf("%s\n", j.dump(2).c_str());
   return gw::kExitOk;
 }

@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 
 #include "common/app_errors.h"
 #include "common/errors.h"
@@ -153,11 +152,7 @@ int run(const Options& o) {
   }
   if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
   summary["output"] = o.output;
-  if (!o.summary.empty()) {
-    std::ofstream js(o.summary);
-    if (!js) throw gw::IoError("cannot write summary " + o.summary);
-    js << summary.dump(2) << "\n";
-  }
+  if (!o.summary.empty()) gw::write_summary_file(o.summary, summary.dump(2));
   if (!o.quiet) std::printf("wrote %s\n", o.output.c_str());
   if (blew_up) {
     std::fprintf(stderr, "dem_run: numerical blow-up; the output up to that step was kept in %s\n", o.output.c_str());

@@ -5,7 +5,6 @@
 // Volume: `auto` = `walls` when the run has wall contacts, else `box` (analysis/stiffness_tensor.h).
 // Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -99,10 +98,7 @@ int run(const Options& o) {
   if (o.v_s > 0) measured.v_s = o.v_s, measured.source += measured.source.empty() ? "--vs" : ", --vs";
   const nlohmann::json j = gw::apps::summary_json(r, stress, kind, measured, !fabric.wall_contacts.empty());
   gw::apps::print_summary(j);
-  if (!o.summary.empty()) {
-    std::ofstream js(o.summary);
-    if (!(js << j.dump(2) << "\n")) throw gw::IoError("cannot write summary " + o.summary);
-  }
+  if (!o.summary.empty()) gw::write_summary_file(o.summary, j.dump(2));
   return gw::kExitOk;
 }
 

@@ -4,7 +4,9 @@
 /// the exit code of errors.h (2 input, 3 I/O, 4 numerical, 1 anything else).
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <functional>
+#include <string>
 
 #include "common/errors.h"
 
@@ -30,6 +32,12 @@ int run_reporting_errors(const char* tool, Body&& body, const std::function<void
   } catch (const std::exception& e) {
     return fail("error", e, kExitOther);
   }
+}
+
+/// Writes a tool's JSON summary (`text`) to `path`; a failed open or write is a gw::IoError naming the file.
+inline void write_summary_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!(out << text << "\n")) throw IoError("cannot write summary " + path);
 }
 
 }  // namespace gw

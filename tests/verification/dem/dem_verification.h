@@ -22,6 +22,17 @@ constexpr double kSeedP0 = 62e3;     ///< P0 [Pa]
 inline double sphere_mass(double a = kRadius, double rho = kDensity) { return rho * (4.0 / 3.0) * M_PI * a * a * a; }
 
 /// The seed's contact parameters: k, γ0, k_t = 0.2 k, μ.
+/// A fixed floor: the plane z = 0, particles above it.
+inline Wall floor_wall() {
+  Wall w;
+  w.name = "floor";
+  w.axis = 2;
+  w.side = -1;
+  w.position0 = w.position = 0.0;
+  w.area = 1.0;
+  return w;
+}
+
 inline ContactParams seed_params(double mu = 0.5, double gamma_n = kGamma) {
   ContactParams p;
   p.k_n = kStiffness;

@@ -60,13 +60,7 @@ Collision collide(bool wall, double dt, double gamma_n = kGamma, double v_rel = 
   // Start 3.37 steps of free flight before touching, so the crossing falls inside a step.
   const double gap = 3.37 * v_rel * dt;
   if (wall) {
-    Wall w;
-    w.name = "floor";
-    w.axis = 2;
-    w.side = -1;
-    w.position0 = w.position = 0.0;
-    w.area = 1.0;
-    s.walls = {w};
+    s.walls = {floor_wall()};
     s.particles.add({0, 0, a + gap}, a, kDensity);
     s.particles.velocity[0] = {0, 0, -v_rel};
   } else {

@@ -48,13 +48,7 @@ System sphere_on_wall(const ContactParams& p, double f_press) {
   s.box.lo = {-0.01, -0.01, -0.01};
   s.box.hi = {0.01, 0.01, 0.01};
   s.box.periodic = {true, true, false};
-  Wall w;
-  w.name = "floor";
-  w.axis = 2;
-  w.side = -1;
-  w.position0 = w.position = 0.0;
-  w.area = 1.0;
-  s.walls = {w};
+  s.walls = {floor_wall()};
   // Start at the equilibrium overlap δ = F_n / k, so the normal direction is at rest.
   s.particles.add({0, 0, kRadius - f_press / p.k_n}, kRadius, kDensity);
   s.list = NeighbourList(0.2 * kRadius);

@@ -14,6 +14,9 @@ add_library(gw_analysis STATIC
   lattice_dynamics.cpp
   dispersion.cpp
   probe_series.cpp
+  probe_pairs.cpp
+  stiffness_reader.cpp
+  speed_table.cpp
 )
 add_library(gw::analysis ALIAS gw_analysis)
 target_include_directories(gw_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -70,6 +70,34 @@ LatticeCell lattice_cell(const Fabric& fab, const LatticeOptions& opt) {
   return cell;
 }
 
+bool is_bravais(const Fabric& fab, double rel_tol) {
+  const std::size_t n = fab.n_particles();
+  if (n == 0 || !(fab.periodic[0] && fab.periodic[1] && fab.periodic[2]) || !fab.wall_contacts.empty()) return false;
+  const double a = fab.radius[0], tol = rel_tol * a;
+  for (double r : fab.radius)
+    if (std::abs(r - a) > tol) return false;
+  std::vector<std::vector<Eigen::Vector3d>> seen(n);  // branch vectors as seen from each particle
+  for (const Contact& c : fab.contacts) {
+    seen[c.i].push_back(c.branch);
+    seen[c.j].push_back(-c.branch);
+  }
+  // Lexicographic order on coordinates rounded to a grid g = 0.37 a: distinct contacts of touching
+  // spheres differ by more than g, and lattice coordinates (multiples of a/2, a√2/2, ...) are not near
+  // the grid's half points, so equal sets sort alike and are then compared to the tolerance.
+  const double g = 0.37 * a;
+  const auto key = [g](const Eigen::Vector3d& v) {
+    return std::array<long long, 3>{std::llround(v.x() / g), std::llround(v.y() / g), std::llround(v.z() / g)};
+  };
+  const auto by_key = [&key](const Eigen::Vector3d& u, const Eigen::Vector3d& v) { return key(u) < key(v); };
+  for (auto& s : seen) std::sort(s.begin(), s.end(), by_key);
+  for (std::size_t p = 1; p < n; ++p) {
+    if (seen[p].size() != seen[0].size()) return false;
+    for (std::size_t b = 0; b < seen[p].size(); ++b)
+      if ((seen[p][b] - seen[0][b]).lpNorm<Eigen::Infinity>() > 2 * tol) return false;
+  }
+  return !seen[0].empty();
+}
+
 LatticeCell primitive_cell(const Fabric& fab, std::size_t particle, const LatticeOptions& opt) {
   require_periodic(fab, "primitive_cell");
   if (particle >= fab.n_particles()) throw InputError("", "particle", "primitive_cell: no such particle");

@@ -79,6 +79,12 @@ LatticeCell lattice_cell(const Fabric& fabric, const LatticeOptions& options = {
 /// lattice, monodisperse); throws gw::InputError for a non-periodic box or a particle without contacts.
 LatticeCell primitive_cell(const Fabric& fabric, std::size_t particle, const LatticeOptions& options = {});
 
+/// True when the box is periodic on all three axes, the particles have one radius and every particle sees
+/// the same set of branch vectors as particle 0, to `rel_tol` of the radius: a Bravais lattice, whose
+/// one-particle primitive_cell() is exact. (The default tolerance accepts a lattice carrying a small
+/// wave, |u| ≪ 1e-3 a, as the fabric snapshot at the end of a wave run does.)
+bool is_bravais(const Fabric& fabric, double rel_tol = 1e-3);
+
 /// Φ(k) of the file comment, 6N × 6N Hermitian, DOF order (u_x, u_y, u_z, θ_x, θ_y, θ_z) per particle
 /// [N/m for the translation block]. `k` is the wave vector [rad/m].
 Eigen::MatrixXcd force_constant_matrix(const LatticeCell& cell, const Eigen::Vector3d& k);

@@ -1,5 +1,6 @@
 #include "analysis/probe_series.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/errors.h"
@@ -26,18 +27,81 @@ bool uniform(const std::vector<double>& x, double rel, double* step) {
   return *step > 0;
 }
 
+/// Splits the comma-separated `names` attribute.
+std::vector<std::string> split_names(const std::string& joined) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k <= joined.size(); ++k)
+    if (k == joined.size() || joined[k] == ',') {
+      out.push_back(joined.substr(start, k - start));
+      start = k + 1;
+    }
+  return out;
+}
+
+/// Reads `<p>/walls` into `w` (n_t samples).
+void read_walls(const h5::File& f, const std::string& p, std::size_t nt, WallSeries* w) {
+  std::vector<std::size_t> dims;
+  w->sigma_n = f.read_double(p + "/walls/sigma_n", &dims);
+  if (dims.size() != 2 || dims[0] != nt) throw InputError(f.path(), p + "/walls/sigma_n", "unexpected shape");
+  w->names = split_names(f.get_attr_string(p + "/walls/sigma_n", "names"));
+  if (w->names.size() != dims[1]) throw InputError(f.path(), p + "/walls/sigma_n.names", "one name per wall expected");
+  w->position = read_shaped(f, p + "/walls/position", {nt, dims[1]});
+  if (f.has_attr(p + "/walls/sigma_n", "P0")) w->p0 = f.get_attr_double(p + "/walls/sigma_n", "P0");
+}
+
 }  // namespace
+
+std::vector<double> WallSeries::stress_of(std::size_t w) const {
+  std::vector<double> out;
+  for (std::size_t i = w; i < sigma_n.size(); i += n_w()) out.push_back(sigma_n[i]);
+  return out;
+}
+
+std::size_t WallSeries::driven() const {
+  std::size_t best = 0;
+  double best_range = 0;
+  for (std::size_t w = 0; w < n_w(); ++w) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = w; i < position.size(); i += n_w()) {
+      lo = std::min(lo, position[i]);
+      hi = std::max(hi, position[i]);
+    }
+    if (hi - lo > best_range) {
+      best_range = hi - lo;
+      best = w;
+    }
+  }
+  return best;
+}
+
+std::vector<double> ProbeSeries::layer_series(const std::vector<double>& field, std::size_t width, std::size_t l,
+                                              std::size_t component) const {
+  std::vector<double> out(n_t());
+  for (std::size_t i = 0; i < n_t(); ++i) out[i] = field[(i * n_l() + l) * width + component];
+  return out;
+}
+
+std::size_t ProbeSeries::nearest_layer(double position) const {
+  std::size_t best = 0;
+  for (std::size_t l = 1; l < n_l(); ++l)
+    if (std::abs(z[l] - position) < std::abs(z[best] - position)) best = l;
+  return best;
+}
 
 ProbeSeries read_probe_series(const std::string& path, const std::string& group) {
   const h5::File f(path, h5::File::Mode::kRead);
   const std::string p = group.empty() ? "probes" : group + "/probes";
-  if (!f.exists(p + "/layers/z")) throw InputError(path, p + "/layers", "the file has no layer probes");
+  const bool has_layers = f.exists(p + "/layers/z"), has_walls = f.exists(p + "/walls/sigma_n");
+  if (!has_layers && !has_walls) throw InputError(path, p, "the file has no layer or wall probes");
   ProbeSeries s;
   const std::string axis = f.get_attr_string(p, "axis");
   if (axis != "x" && axis != "y" && axis != "z") throw InputError(path, p + ".axis", "axis must be x, y or z");
   s.axis = axis[0] - 'x';
   std::vector<std::size_t> dims;
   s.time = f.read_double(p + "/time", &dims);
+  if (has_walls) read_walls(f, p, s.n_t(), &s.walls);
+  if (!has_layers) return s;
   s.z = f.read_double(p + "/layers/z", &dims);
   const std::size_t nt = s.n_t(), nl = s.n_l();
   s.thickness = read_shaped(f, p + "/layers/thickness", {nl});

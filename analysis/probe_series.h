@@ -12,7 +12,21 @@
 
 namespace gw::analysis {
 
-/// The `/probes/layers` series (DEM and continuum alike).
+/// The `/probes/walls` series (DEM and continuum alike).
+struct WallSeries {
+  std::vector<std::string> names;  ///< wall names, n_w (attr `names` of sigma_n)
+  std::vector<double> sigma_n;     ///< n_t × n_w normal stress, compression positive [Pa]
+  std::vector<double> position;    ///< n_t × n_w wall position along its axis [m]
+  double p0 = 0;                   ///< the static stress P0 the file records (attr `P0`; 0 when absent) [Pa]
+  /// Number of walls.
+  std::size_t n_w() const { return names.size(); }
+  /// σ_n of wall `w` over time [Pa].
+  std::vector<double> stress_of(std::size_t w) const;
+  /// The wall whose position varies most over time (the driven one; 0 when none moves).
+  std::size_t driven() const;
+};
+
+/// The `/probes` series (DEM and continuum alike): layers and/or walls.
 struct ProbeSeries {
   int axis = 2;                           ///< propagation axis (0, 1, 2 = x, y, z)
   std::vector<double> time;               ///< t_i [s], n_t
@@ -22,14 +36,21 @@ struct ProbeSeries {
   std::vector<double> displacement;       ///< n_t × n_l × 3 [m]
   std::vector<double> velocity;           ///< n_t × n_l × 3 [m/s]
   std::vector<double> angular_velocity;   ///< n_t × n_l × 3 [rad/s]; empty when the file has none (continuum)
+  WallSeries walls;                       ///< empty when the file has no /probes/walls (periodic column)
   /// Number of samples.
   std::size_t n_t() const { return time.size(); }
-  /// Number of layers.
+  /// Number of layers (0 when the file has wall probes only).
   std::size_t n_l() const { return z.size(); }
+  /// Component `component` of the n_t × n_l × width field `field` at layer `l` over time.
+  std::vector<double> layer_series(const std::vector<double>& field, std::size_t width, std::size_t l,
+                                   std::size_t component) const;
+  /// The layer whose centre is nearest to `position` [m] (n_l() > 0).
+  std::size_t nearest_layer(double position) const;
 };
 
 /// Reads `<group>/probes` of `path` (group "" = the root, or e.g. "sweep/000"). Throws gw::InputError
-/// when the file has no layer probes or inconsistent shapes, gw::IoError when it cannot be read.
+/// when the file has neither layer nor wall probes or inconsistent shapes, gw::IoError when it cannot be
+/// read.
 ProbeSeries read_probe_series(const std::string& path, const std::string& group = "");
 
 /// Which probed field a layer signal comes from.

@@ -214,6 +214,14 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
   return out;
 }
 
+bool File::has_attr(const std::string& object, const std::string& name) const {
+  if (object != "/" && !exists(object)) return false;
+  hid_t obj = open_object(id_, path_, object);
+  const htri_t yes = H5Aexists(obj, name.c_str());
+  H5Oclose(obj);
+  return yes > 0;
+}
+
 double File::get_attr_double(const std::string& object, const std::string& name) const {
   auto v = get_attr_doubles(object, name);
   if (v.empty()) fail(path_, "empty attribute '" + name + "'");

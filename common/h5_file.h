@@ -41,6 +41,8 @@ public:
   /// Reads a dataset as doubles (converting integer types); `dims` receives its shape.
   std::vector<double> read_double(const std::string& name, std::vector<std::size_t>* dims = nullptr) const;
   std::vector<std::int64_t> read_int(const std::string& name, std::vector<std::size_t>* dims = nullptr) const;
+  /// True when `object` exists and carries attribute `name`.
+  bool has_attr(const std::string& object, const std::string& name) const;
   std::string get_attr_string(const std::string& object, const std::string& name) const;
   double get_attr_double(const std::string& object, const std::string& name) const;
   std::vector<double> get_attr_doubles(const std::string& object, const std::string& name) const;

@@ -104,14 +104,38 @@ void read_layer_perturbation(Scene& scene, ColumnRun& run) {
   const std::string dir = scene.get_string("perturbation.direction", "z", {"x", "y", "z"});
   const bool shift = type == "layer_shift";
   const double amplitude = scene.require_double("perturbation.amplitude", {-1.0, 1.0, false, false}, shift ? "m" : "m/s");
+  // perturbation.half_width W: the DEM moves layers layer ± j (periodic images) by the Hann weights
+  // cos²(π j / (2W + 2)), j ≤ W (dem/perturbation.cpp). W = 0: the layer's box (its spectrum reaches the
+  // zone edge, like the DEM's). W > 0: the smooth profile A cos²(π s / ((2W + 2) h)), |s| < (W + 1) h from
+  // the layer centre, whose values at the layer centres are the DEM's weights and whose integral
+  // A (W + 1) h equals the DEM's Σ_j w_j h (Σ_j cos²(π j/(2W+2)) = W + 1), so mass-weighted moments
+  // agree; a staircase of boxes would add steps at every layer edge, broadband content the lattice
+  // does not have.
+  const long long half_width = scene.get_int("perturbation.half_width", 0, 0, (n_layers - 1) / 2);
   const double z_lo = p.lo[2] + static_cast<double>(layer) * h, z_hi = z_lo + h;
-  std::array<double, 3> value{};
-  value[static_cast<std::size_t>(dir[0] - 'x')] = amplitude;
-  const VectorField box = [z_lo, z_hi, value](const std::array<double, 3>& x) {
-    return x[2] >= z_lo && x[2] < z_hi ? value : std::array<double, 3>{};
+  const auto axis = static_cast<std::size_t>(dir[0] - 'x');
+  const double period = p.hi[2] - p.lo[2], zc = z_lo + 0.5 * h, reach = static_cast<double>(half_width + 1) * h;
+  VectorField box = [z_lo, z_hi, axis, amplitude](const std::array<double, 3>& x) {
+    std::array<double, 3> v{};
+    if (x[2] >= z_lo && x[2] < z_hi) v[axis] = amplitude;
+    return v;
   };
-  (shift ? p.initial.displacement : p.initial.velocity) = box;
   p.initial.z_breaks = {z_lo, z_hi};
+  if (half_width > 0) {
+    box = [zc, reach, period, axis, amplitude](const std::array<double, 3>& x) {
+      std::array<double, 3> v{};
+      const double s = x[2] - zc - period * std::round((x[2] - zc) / period);  // nearest periodic image
+      if (std::abs(s) < reach) {
+        const double c = std::cos(0.5 * M_PI * s / reach);
+        v[axis] = amplitude * c * c;
+      }
+      return v;
+    };
+    const double lo = zc - reach - period * std::floor((zc - reach - p.lo[2]) / period);
+    const double hi = zc + reach - period * std::floor((zc + reach - p.lo[2]) / period);
+    p.initial.z_breaks = {std::min(lo, hi), std::max(lo, hi)};  // the support's ends, wrapped into the column
+  }
+  (shift ? p.initial.displacement : p.initial.velocity) = box;
   p.periodic_z = true;
   run.layer_height = h;
   // The box's spectrum h sinc(kh/2) reaches the lattice's Brillouin-zone edge k = pi/h; that

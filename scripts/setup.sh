@@ -7,7 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config git python3 bc
+  build-essential cmake ninja-build ccache pkg-config git python3 python3-matplotlib bc
   libeigen3-dev libfftw3-dev libhdf5-openmpi-dev libdeal.ii-dev
   catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
 )

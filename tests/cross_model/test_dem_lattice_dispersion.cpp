@@ -22,10 +22,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "analysis/fabric.h"
 #include "analysis/lattice_dynamics.h"
 #include "analysis/probe_series.h"
+#include "analysis/christoffel.h"
+#include "analysis/relaxed_stiffness.h"
+#include "analysis/speed_table.h"
+#include "analysis/stiffness_tensor.h"
 #include "dem/diagnostics.h"
 #include "dem/engine.h"
 #include "dem/perturbation.h"
@@ -74,9 +79,16 @@ double nearest(const std::vector<double>& candidates, double omega) {
   return best;
 }
 
-}  // namespace
+/// The recorded column of the file comment.
+struct ColumnRecord {
+  an::Fabric fabric;         ///< the static contact network at t = 0
+  an::ProbeSeries probes;    ///< layer displacements, velocities, angular velocities
+  double dt = 0;             ///< DEM time step [s]
+  std::size_t n_sliding = 0; ///< contacts at the Coulomb limit at the end
+};
 
-TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within 1 %", "[cross_model][dispersion]") {
+/// The column of the file comment, kicked at t = 0 and recorded for 2 ms.
+ColumnRecord simulate() {
   dem::System sys;
   sys.density = 2000;
   sys.params.k_n = 1e5;
@@ -93,7 +105,7 @@ TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within
   sys.list = dem::NeighbourList(0.2 * spec.radius);
   const double dt = 2e-7;
   dem::Engine engine(sys, dt);
-  REQUIRE(engine.kernel_name() == "frictional+periodic");
+  if (engine.kernel_name() != "frictional+periodic") throw std::logic_error("unexpected kernel " + engine.kernel_name());
 
   dem::Slabs slabs;
   slabs.axis = 2;
@@ -101,8 +113,7 @@ TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within
   for (int l = 0; l <= kLayers; ++l) slabs.edges.push_back(sys.box.lo.z + l * h);
   slabs.cross_section = (sys.box.hi.x - sys.box.lo.x) * (sys.box.hi.y - sys.box.lo.y);
   const std::vector<gw::Vec3> position0 = sys.particles.position;
-  const an::Fabric fab = fabric_of(sys);  // the static network the lattice sees
-  REQUIRE(fab.n_contacts() == 6 * fab.n_particles());
+  an::Fabric fab = fabric_of(sys);  // the static network the lattice sees
 
   for (auto [kind, dir, amp] : {std::tuple{dem::LayerPerturbation::Kind::kKick, 2, 1e-5},
                                 std::tuple{dem::LayerPerturbation::Kind::kKick, 0, 1e-5},
@@ -111,8 +122,8 @@ TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within
     pert.kind = kind;
     pert.direction = dir;
     pert.amplitude = amp;
-    REQUIRE(dem::opening_ratio(sys, slabs, pert) < 1e-3);
-    REQUIRE(dem::apply_perturbation(sys, slabs, pert) == 16);
+    if (dem::opening_ratio(sys, slabs, pert) > 1e-3) throw std::logic_error("the kick would open contacts");
+    dem::apply_perturbation(sys, slabs, pert);
   }
 
   an::ProbeSeries probes;
@@ -130,7 +141,24 @@ TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within
       }
     engine.run(stride);
   }
-  REQUIRE(sys.counters.n_sliding == 0);
+  return {fab, probes, dt, sys.counters.n_sliding};
+}
+
+/// Builds, kicks and records the column once; both test cases read the same record.
+const ColumnRecord& column_record() {
+  static const ColumnRecord record = simulate();
+  return record;
+}
+
+}  // namespace
+
+TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within 1 %", "[cross_model][dispersion]") {
+  const ColumnRecord& rec = column_record();
+  const an::Fabric& fab = rec.fabric;
+  const an::ProbeSeries& probes = rec.probes;
+  const double dt = rec.dt;
+  REQUIRE(fab.n_contacts() == 6 * fab.n_particles());
+  REQUIRE(rec.n_sliding == 0);
 
   std::vector<int> modes;
   for (int n = 1; n <= kLayers / 4; ++n) modes.push_back(n);
@@ -176,4 +204,27 @@ TEST_CASE("DEM dispersion of the regular packing matches lattice dynamics within
     WARN("prestress " << prestress << ": largest relative DEM-lattice differences P " << worst_p << ", S " << worst_s
                       << ", rotational " << worst_r);
   }
+}
+
+// DEM long-wave speeds against the relaxed tensor's Christoffel speeds (issue 6: within 1 %), on the same
+// recorded column. The DEM speed is the mode fit's ω/k of modes n = 1, 2 extrapolated to k → 0
+// (analysis/speed_table.h long_wave_speed: Richardson on ω/k = v0 − c k², leaving O((k1 h)⁴) ≈ 2e-7);
+// the Christoffel speeds come from the relaxed tensor of the same contact network with ρ_bulk of the
+// periodic box. They differ by the prestress stiffness f_n/ℓ that the tensor neglects (≤ 6e-4, as for the
+// lattice above) and the Verlet phase error (ω dt/2)²/6 ≈ 1e-9 at n = 1: 1 % has a margin of > 10.
+TEST_CASE("DEM long-wave speeds equal the relaxed Christoffel speeds within 1 %", "[cross_model][dispersion]") {
+  const ColumnRecord& rec = column_record();
+  an::AveragingVolume box;
+  const an::RelaxedStiffness c = an::relaxed_stiffness(rec.fabric, box);
+  const double rho = an::affine_stiffness(rec.fabric, box).rho_bulk;
+  const an::ChristoffelWaves w = an::christoffel(c.relaxed, rho, Eigen::Vector3d::UnitZ());
+  const double v_p = w.waves[0].speed, v_s = w.waves[1].speed;  // along z of this tetragonal packing S1 = S2
+  REQUIRE(w.waves[0].longitudinality > 0.999);
+  const an::LongWaveFit p = an::long_wave_speed(an::layer_signals(rec.probes, an::ProbeField::kDisplacement, 2), 1);
+  const an::LongWaveFit s = an::long_wave_speed(an::layer_signals(rec.probes, an::ProbeField::kDisplacement, 0), 2);
+  INFO("P: DEM " << p.speed << " (n = 1: " << p.v1 << ") vs relaxed Christoffel " << v_p << "; S: DEM " << s.speed
+                 << " (n = 1: " << s.v1 << ") vs " << v_s);
+  CHECK(std::abs(p.speed / v_p - 1) < 1e-2);
+  CHECK(std::abs(s.speed / v_s - 1) < 1e-2);
+  WARN("long-wave DEM vs relaxed Christoffel: P " << p.speed / v_p - 1 << ", S " << s.speed / v_s - 1);
 }

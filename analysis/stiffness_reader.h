@@ -1,0 +1,32 @@
+#pragma once
+/// \file stiffness_reader.h
+/// Reads back what a report needs from stiffness.h5 (docs/hdf5_schema.md): the Voigt tensors, the bulk
+/// density and the Christoffel speeds and polarizations along the scene direction.
+#include <array>
+#include <map>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace gw::analysis {
+
+/// The Christoffel waves along one direction: speeds fastest first (P, S1, S2) and polarizations.
+struct DirectionSpeeds {
+  std::array<double, 3> speed{};             ///< [m/s]
+  std::array<Eigen::Vector3d, 3> polarization;  ///< unit polarizations (sign arbitrary) [1]
+};
+
+/// The contents of a stiffness.h5 that a report shows.
+struct StiffnessSummary {
+  std::map<std::string, Eigen::Matrix<double, 6, 6>> voigt;  ///< per tensor name (affine, relaxed, ...) [Pa]
+  std::map<std::string, DirectionSpeeds> scene_speeds;       ///< per tensor name (affine, relaxed)
+  Eigen::Vector3d scene_direction = Eigen::Vector3d::UnitZ();  ///< the propagation axis [1]
+  double rho_bulk = 0;  ///< Σ m / V [kg/m³]
+  double volume = 0;    ///< averaging volume [m³]
+};
+
+/// Reads `path`. Throws gw::InputError when the file has no /stiffness group or a tensor without its
+/// Voigt form, gw::IoError when it cannot be read.
+StiffnessSummary read_stiffness_summary(const std::string& path);
+
+}  // namespace gw::analysis

@@ -1,0 +1,223 @@
+#include "apps/report_sections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "analysis/spectrum.h"
+#include "common/errors.h"
+#include "common/h5_file.h"
+#include "common/scene.h"
+
+namespace report {
+namespace an = gw::analysis;
+using nlohmann::json;
+
+namespace {
+
+/// A string attribute, empty when absent.
+std::string attr_or_empty(const gw::h5::File& f, const std::string& object, const std::string& name) {
+  return f.has_attr(object, name) ? f.get_attr_string(object, name) : std::string();
+}
+
+/// The scene a file was made from: its verbatim text with the `--set` overrides (docs/hdf5_schema.md
+/// provenance; the `--sweep` line is not an override of one run).
+gw::Scene scene_of(const gw::h5::File& f) {
+  std::vector<std::string> overrides;
+  std::istringstream lines(attr_or_empty(f, "/", "overrides"));
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && line.rfind("--", 0) != 0) overrides.push_back(line);
+  return gw::Scene::from_string(attr_or_empty(f, "/", "scene_text"), f.path() + " (scene_text)", overrides);
+}
+
+/// Every `stride`-th value of x, so that a figure's series stay small.
+std::vector<double> thin(const std::vector<double>& x, std::size_t stride) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < x.size(); i += stride) out.push_back(x[i]);
+  return out;
+}
+
+/// x − x[0]: the dynamic part of a signal that starts at rest (a wall stress starts at P0).
+std::vector<double> minus_first(std::vector<double> x) {
+  const double x0 = x.empty() ? 0.0 : x[0];
+  for (double& v : x) v -= x0;
+  return x;
+}
+
+/// The stride that keeps at most 2000 points.
+std::size_t stride_for(std::size_t n) { return std::max<std::size_t>(1, (n + 1999) / 2000); }
+
+/// The DEM's static stress P0 (the wall probes' attribute), or the largest |σ| at t = 0 of the layers.
+double static_stress(const ModelProbes& m) {
+  if (m.probes.walls.p0 > 0) return m.probes.walls.p0;
+  double p = 0;
+  for (std::size_t l = 0; l < m.probes.n_l(); ++l) p = std::max(p, std::abs(m.probes.stress[l * 6 + 2]));
+  return p;
+}
+
+}  // namespace
+
+ModelProbes read_model(const std::string& path, const std::string& label, const std::string& group) {
+  ModelProbes m;
+  m.label = label;
+  m.probes = an::read_probe_series(path, group);
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  gw::Scene scene = scene_of(f);
+  m.scene_name = scene.get_string("scene.name", attr_or_empty(f, "/", "scene_file"), {});
+  const std::string box = group.empty() ? "box" : group + "/box";  // a sweep keeps one box per run
+  const std::vector<double> lo = f.get_attr_doubles(box, "lo"), hi = f.get_attr_doubles(box, "hi"),
+                            periodic = f.get_attr_doubles(box, "periodic");
+  if (lo.size() != 3 || hi.size() != 3 || periodic.size() != 3) throw gw::InputError(path, box, "lo, hi, periodic of size 3 expected");
+  const auto ax = static_cast<std::size_t>(m.probes.axis);
+  m.spec = an::pair_spec(scene, periodic[ax] != 0, hi[ax] - lo[ax]);
+  m.pairs = an::probe_pairs(m.probes, m.spec);
+  return m;
+}
+
+json wall_section(const std::vector<const ModelProbes*>& models) {
+  json series = json::array();
+  const double p0 = static_stress(*models.front());
+  for (const ModelProbes* m : models) {
+    const an::WallSeries& w = m->probes.walls;
+    const std::size_t s = stride_for(m->probes.n_t());
+    for (std::size_t k = 0; k < w.n_w(); ++k) {
+      std::vector<double> v = minus_first(w.stress_of(k));
+      for (double& x : v) x /= p0;
+      series.push_back({{"model", m->label}, {"label", m->label + " " + w.names[k] + " wall"},
+                        {"time", thin(m->probes.time, s)}, {"values", thin(v, s)}});
+    }
+  }
+  if (series.empty()) return json();
+  return {{"p0", p0}, {"ylabel", "wall stress change (sigma_n - sigma_n(0)) / P0"}, {"series", series}};
+}
+
+json layer_section(const std::vector<const ModelProbes*>& models) {
+  json timed = json::array(), stress = json::array();
+  std::string stress_label;
+  const double p0 = static_stress(*models.front());
+  for (const ModelProbes* m : models) {
+    if (m->probes.n_l() == 0 || m->spec.positions.size() != 2) continue;
+    const an::PairSpec& sp = m->spec;
+    const std::string wave = an::wave_of(sp.signal, m->probes.axis);
+    const int axis = m->probes.axis, pol = sp.signal.component;
+    // The layer stress of the wave (seed Fig. 4: σ_zz for P, σ_xz / σ_yz for S; for a spin the shear
+    // stress of the S wave it couples to); Voigt yz = 3, xz = 4, xy = 5 for the pair (axis, pol).
+    const int spin_pol = 3 - axis - pol;  // ω about x carries u_y along z
+    const int voigt = wave == "P" ? axis : 6 - axis - (wave == "rotational" ? spin_pol : pol);
+    static const char* const kVoigt[] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+    stress_label = std::string("sigma_") + kVoigt[voigt];
+    const std::size_t s = stride_for(m->probes.n_t());
+    // Baseline: the receiver layer's stress at t = 0, before any wave reaches it (the static P0 in a
+    // DEM column, 0 in the continuum, which carries no prestress). Not each layer's own first sample:
+    // the perturbed layer starts displaced.
+    const auto comp = static_cast<std::size_t>(voigt);
+    const double baseline = m->probes.stress[m->probes.nearest_layer(sp.positions[1]) * 6 + comp];
+    for (double z : sp.positions) {
+      const std::size_t l = m->probes.nearest_layer(z);
+      char label[96];
+      std::snprintf(label, sizeof label, "%s z = %.4g m", m->label.c_str(), m->probes.z[l]);
+      std::vector<double> v = m->probes.layer_series(m->probes.stress, 6, l, comp);
+      for (double& x : v) x = (x - baseline) / p0;
+      stress.push_back({{"model", m->label}, {"label", label}, {"time", thin(m->probes.time, s)}, {"values", thin(v, s)}});
+    }
+    for (const an::ProbePair& pair : m->pairs) {
+      if (pair.signal.rfind("wall", 0) == 0) continue;
+      for (const auto& [series, z] : {std::pair{&pair.s0, pair.position0}, std::pair{&pair.s1, pair.position1}}) {
+        char label[96];
+        std::snprintf(label, sizeof label, "%s z = %.4g m", m->label.c_str(), z);
+        timed.push_back({{"model", m->label}, {"label", label}, {"time", thin(m->probes.time, s)}, {"values", thin(*series, s)}});
+      }
+    }
+  }
+  if (stress.empty()) return json();
+  const std::string unit = models.front()->spec.signal.field == an::ProbeField::kAngularVelocity ? "rad/s" : "m/s";
+  return {{"timed", {{"ylabel", "timed signal " + models.front()->spec.signal.name + " [" + unit + "]"}, {"series", timed}}},
+          {"stress", {{"ylabel", "layer " + stress_label + " change / P0"}, {"series", stress}}}};
+}
+
+json spectra_section(const std::vector<const ModelProbes*>& models) {
+  json out = json::array();
+  for (const ModelProbes* m : models) {
+    if (m->pairs.empty()) continue;
+    const an::ProbePair& pair = m->pairs.front();
+    // The direct arrival only: cut both series halfway between the direct and the first unwanted
+    // arrival at the receiver (the estimators' own window, analysis/probe_speeds.h).
+    std::size_t n = pair.s0.size();
+    for (const an::SpeedResult& r : an::probe_wave_speeds(pair))
+      if (r.ok && r.tof.method == an::TofMethod::kPeak && pair.extra_path > 0) {
+        const double t_end = r.tof.time1 + 0.5 * pair.extra_path / r.tof.speed;
+        n = std::min(n, static_cast<std::size_t>(std::max(0.0, (t_end - pair.sampling.t0) / pair.sampling.dt)));
+      }
+    if (n < 16) continue;
+    const std::vector<double> s0 = minus_first({pair.s0.begin(), pair.s0.begin() + static_cast<long>(n)});
+    const std::vector<double> s1 = minus_first({pair.s1.begin(), pair.s1.begin() + static_cast<long>(n)});
+    an::SpectrumOptions opt;
+    opt.n_fft = 4 * an::fft_length(n, opt);  // zero padding: a smooth spectrum of the transient
+    const an::PowerSpectrum p0 = an::power_spectrum(s0, pair.sampling.dt, opt), p1 = an::power_spectrum(s1, pair.sampling.dt, opt);
+    const an::TransferFunction tf = an::transfer_function(s0, s1, pair.sampling.dt, opt);
+    const std::vector<double> alpha = an::attenuation(tf, std::abs(pair.position1 - pair.position0));
+    // Shown up to the highest frequency where the sender still has 1e-3 of its peak amplitude.
+    const double a_max = *std::max_element(p0.amplitude.begin(), p0.amplitude.end());
+    std::size_t top = 1;
+    for (std::size_t k = 0; k < p0.amplitude.size(); ++k)
+      if (p0.amplitude[k] >= 1e-3 * a_max) top = k + 1;
+    const auto head = [top](const std::vector<double>& x) { return std::vector<double>(x.begin(), x.begin() + static_cast<long>(top)); };
+    std::vector<double> mag = head(tf.magnitude), att = head(alpha);
+    json att_json = json::array();
+    for (double a : att) att_json.push_back(std::isfinite(a) ? json(a) : json());
+    out.push_back({{"model", m->label}, {"signal", pair.signal}, {"distance", std::abs(pair.position1 - pair.position0)},
+                   {"window_seconds", static_cast<double>(n) * pair.sampling.dt}, {"frequency", head(p0.frequency)},
+                   {"sender_amplitude", head(p0.amplitude)}, {"receiver_amplitude", head(p1.amplitude)},
+                   {"transfer_magnitude", mag}, {"attenuation", att_json}});
+  }
+  return out.empty() ? json() : out;
+}
+
+json sweep_section(const std::string& path, std::vector<an::SpeedRow>* rows) {
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  if (!f.has_attr("sweep", "key")) return json();
+  const std::string key = f.get_attr_string("sweep", "key");
+  json series = json::array();
+  for (int k = 0;; ++k) {
+    char group[32];
+    std::snprintf(group, sizeof group, "sweep/%03d", k);
+    if (!f.exists(group)) break;
+    const std::string value = f.get_attr_string(group, "sweep_value");
+    const ModelProbes m = read_model(path, "DEM", group);
+    for (an::SpeedRow r : an::measured_speed_rows(m.pairs, m.spec, m.probes.axis, "DEM")) {
+      r.source = "DEM (" + key + " = " + value + ")";
+      rows->push_back(r);
+    }
+    const an::WallSeries& w = m.probes.walls;
+    if (w.n_w() != 2) continue;
+    std::vector<double> v = minus_first(w.stress_of(1 - w.driven()));
+    for (double& x : v) x /= static_stress(m);
+    const std::size_t s = stride_for(m.probes.n_t());
+    series.push_back({{"label", key + " = " + value}, {"time", thin(m.probes.time, s)}, {"values", thin(v, s)}});
+  }
+  return {{"key", key}, {"ylabel", "receiver wall stress change / P0"}, {"series", series}};
+}
+
+json stiffness_section(const an::StiffnessSummary& s) {
+  json t = json::object();
+  for (const auto& [name, c] : s.voigt) {
+    json rows = json::array();
+    for (int i = 0; i < 6; ++i) {
+      json row = json::array();
+      for (int j = 0; j < 6; ++j) row.push_back(c(i, j));
+      rows.push_back(row);
+    }
+    t[name] = rows;
+  }
+  return {{"rho_bulk", s.rho_bulk}, {"volume", s.volume}, {"voigt", t}};
+}
+
+json speeds_json(const std::vector<an::SpeedRow>& rows) {
+  json out = json::array();
+  for (const an::SpeedRow& r : rows)
+    out.push_back({{"source", r.source}, {"method", r.method}, {"wave", r.wave}, {"speed", r.speed},
+                   {"uncertainty", std::isfinite(r.uncertainty) ? json(r.uncertainty) : json()}, {"detail", r.detail}});
+  return out;
+}
+
+}  // namespace report

@@ -1,0 +1,56 @@
+#pragma once
+/// \file report_sections.h
+/// The sections of wave_report's report.json: every number a figure or table of the report shows,
+/// computed here by the C++ analysis (the plotting script only draws). Each section is omitted when its
+/// input is absent (no walls, no layers, not periodic, no stiffness.h5, no continuum.h5).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/fabric.h"
+#include "analysis/probe_pairs.h"
+#include "analysis/probe_series.h"
+#include "analysis/speed_table.h"
+#include "analysis/stiffness_reader.h"
+
+namespace report {
+
+/// One model's probes and how its speeds are timed.
+struct ModelProbes {
+  std::string label;                   ///< "DEM", "continuum"
+  std::string scene_name;              ///< the scene's scene.name (else its file name)
+  gw::analysis::ProbeSeries probes;
+  gw::analysis::PairSpec spec;
+  std::vector<gw::analysis::ProbePair> pairs;  ///< probe_pairs(probes, spec)
+};
+
+/// Reads `<group>/probes` of `path` and the pair spec from the file's scene text and /box.
+ModelProbes read_model(const std::string& path, const std::string& label, const std::string& group = "");
+
+/// Wall stresses Δσ_n / P0 of every wall and model over time (seed Fig. 2).
+nlohmann::json wall_section(const std::vector<const ModelProbes*>& models);
+
+/// The receiver wall's Δσ_n / P0 of every run of a sweep (seed Fig. 3) and the DEM speeds per value.
+nlohmann::json sweep_section(const std::string& path, std::vector<gw::analysis::SpeedRow>* rows);
+
+/// The timed layer signal and the layer stress of the wave at sender and receiver (seed Fig. 4).
+nlohmann::json layer_section(const std::vector<const ModelProbes*>& models);
+
+/// Power spectra at sender and receiver (direct arrival only), transfer function and attenuation.
+nlohmann::json spectra_section(const std::vector<const ModelProbes*>& models);
+
+/// k–ω map of the wave's layer field, DEM mode fits, lattice branches and the continuum line ω = c k.
+/// Appends the DEM long-wave and lattice long-wave speeds to `rows`.
+nlohmann::json dispersion_section(const ModelProbes& dem, const std::optional<gw::analysis::Fabric>& fabric,
+                                  const std::optional<gw::analysis::StiffnessSummary>& stiffness,
+                                  std::vector<gw::analysis::SpeedRow>* rows);
+
+/// Voigt forms, density and volume of the stiffness file.
+nlohmann::json stiffness_section(const gw::analysis::StiffnessSummary& s);
+
+/// The speeds table.
+nlohmann::json speeds_json(const std::vector<gw::analysis::SpeedRow>& rows);
+
+}  // namespace report

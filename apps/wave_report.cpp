@@ -1,0 +1,126 @@
+// wave_report: the report of one wave scene — DEM run, and when given its stiffness.h5 and continuum.h5 —
+// as a folder with report.json (every number, computed by the C++ analysis: apps/report_sections.h),
+// PNG figures and index.html drawn from it by wave_report_plot.py (matplotlib; it only draws).
+//   wave_report RUN.h5 [--stiffness S.h5] [--continuum C.h5] -o DIR [--summary FILE.json] [--no-figures]
+//   wave_report --gallery DIR     (DIR/index.html linking every DIR/*/index.html with its speeds table)
+// Exit codes: 2 input error, 3 I/O error (also: the plotting script failed), 4 numerical failure.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "analysis/fabric.h"
+#include "apps/report_sections.h"
+#include "common/app_errors.h"
+#include "common/errors.h"
+#include "common/h5_file.h"
+
+namespace {
+
+namespace an = gw::analysis;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Options {
+  std::string run, stiffness, continuum, output = "report", summary, gallery;
+  bool no_figures = false;
+};
+
+/// The plotting script installed next to this executable, run with Debian's python3 (design.md §7:
+/// the first python3 on PATH may lack matplotlib) unless GW_PYTHON names another.
+void draw(const std::string& mode, const std::string& dir) {
+  const fs::path script = fs::read_symlink("/proc/self/exe").parent_path() / "wave_report_plot.py";
+  if (!fs::exists(script)) throw gw::IoError(script.string() + ": plotting script not found next to wave_report");
+  const char* env = std::getenv("GW_PYTHON");
+  const std::string python = env && *env ? env : "/usr/bin/python3";
+  const std::string cmd = "'" + python + "' '" + script.string() + "' " + mode + " '" + dir + "'";
+  if (std::system(cmd.c_str()) != 0)
+    throw gw::IoError(dir + ": drawing the figures failed (" + cmd + "; needs Debian's python3-matplotlib)");
+}
+
+/// Throws gw::InputError naming `option` when `path` is set but not a file.
+void require_file(const std::string& path, const std::string& option) {
+  if (!path.empty() && !fs::is_regular_file(path)) throw gw::InputError(path, option, "no such file");
+}
+
+json build_report(const Options& o) {
+  const gw::h5::File f(o.run, gw::h5::File::Mode::kRead);
+  const bool sweep = f.has_attr("sweep", "key");
+  std::vector<an::SpeedRow> rows;
+  json r = {{"inputs", {{"run", o.run}, {"stiffness", o.stiffness}, {"continuum", o.continuum}}}};
+  std::optional<an::StiffnessSummary> stiffness;
+  if (!o.stiffness.empty()) stiffness = an::read_stiffness_summary(o.stiffness);
+  if (sweep) {
+    r["sweep"] = report::sweep_section(o.run, &rows);
+    r["scene"] = report::read_model(o.run, "DEM", "sweep/000").scene_name;
+  } else {
+    const report::ModelProbes dem = report::read_model(o.run, "DEM");
+    r["scene"] = dem.scene_name;
+    std::optional<report::ModelProbes> cont;
+    if (!o.continuum.empty()) cont = report::read_model(o.continuum, "continuum");
+    std::vector<const report::ModelProbes*> models{&dem};
+    if (cont) models.push_back(&*cont);
+    rows = an::measured_speed_rows(dem.pairs, dem.spec, dem.probes.axis, "DEM");
+    r["walls"] = report::wall_section(models);
+    r["layers"] = report::layer_section(models);
+    r["spectra"] = report::spectra_section(models);
+    const std::optional<an::Fabric> fabric = f.exists("fabric") ? std::optional<an::Fabric>(an::read_fabric(o.run)) : std::nullopt;
+    r["dispersion"] = report::dispersion_section(dem, fabric, stiffness, &rows);
+    if (cont)
+      for (const an::SpeedRow& row : an::measured_speed_rows(cont->pairs, cont->spec, cont->probes.axis, "continuum"))
+        rows.push_back(row);
+  }
+  if (stiffness) {
+    r["stiffness"] = report::stiffness_section(*stiffness);
+    for (const an::SpeedRow& row : an::christoffel_rows(*stiffness)) rows.push_back(row);
+  }
+  r["speeds"] = report::speeds_json(rows);
+  return r;
+}
+
+int run(const Options& o) {
+  if (!o.gallery.empty()) {
+    if (!fs::is_directory(o.gallery)) throw gw::InputError(o.gallery, "--gallery", "not a directory");
+    draw("gallery", o.gallery);
+    std::printf("wave_report: %s/index.html\n", o.gallery.c_str());
+    return 0;
+  }
+  if (o.run.empty()) throw gw::InputError("", "RUN.h5", "a run file is required (or --gallery DIR)");
+  require_file(o.run, "RUN.h5");
+  require_file(o.stiffness, "--stiffness");
+  require_file(o.continuum, "--continuum");
+  const json report = build_report(o);
+  fs::create_directories(o.output);
+  const std::string path = o.output + "/report.json", tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << report.dump(1) << "\n";
+    if (!out) throw gw::IoError(tmp + ": cannot write");
+  }
+  fs::rename(tmp, path);
+  if (!o.no_figures) draw("report", o.output);
+  if (!o.summary.empty()) gw::write_summary_file(o.summary, json{{"report", o.output}, {"speeds", report["speeds"]}}.dump(1) + "\n");
+  std::printf("wave_report: %s/%s (%zu speed estimates)\n", o.output.c_str(), o.no_figures ? "report.json" : "index.html",
+              report["speeds"].size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wave_report: figures, spectra, dispersion and the speeds table of a wave scene"};
+  Options o;
+  app.add_option("run", o.run, "run.h5 from dem_run");
+  app.add_option("--stiffness", o.stiffness, "stiffness.h5 from stiffness_from_fabric");
+  app.add_option("--continuum", o.continuum, "continuum.h5 from continuum_wave");
+  app.add_option("-o,--output", o.output, "report folder (created)");
+  app.add_option("--summary", o.summary, "also write the speeds table as JSON");
+  app.add_flag("--no-figures", o.no_figures, "write report.json only");
+  app.add_option("--gallery", o.gallery, "write DIR/index.html linking the reports in DIR's subfolders");
+  CLI11_PARSE(app, argc, argv);
+  return gw::run_reporting_errors("wave_report", [&] { return run(o); });
+}

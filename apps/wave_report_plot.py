@@ -1,0 +1,202 @@
+#!/usr/bin/python3
+"""Draws wave_report's figures and index.html from report.json.
+
+Every number comes from report.json, which wave_report (C++) computed; this script only draws and
+formats. Usage:
+    wave_report_plot.py report DIR     figures + DIR/index.html from DIR/report.json
+    wave_report_plot.py gallery DIR    DIR/index.html linking every DIR/*/index.html
+Needs Debian's python3-matplotlib (run with /usr/bin/python3). The pages use no network resources.
+"""
+import html
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+
+STYLE = {"DEM": "-", "continuum": "--"}
+CSS = ("body{font-family:sans-serif;max-width:70em;margin:1em auto;padding:0 1em}"
+       "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 8px;"
+       "text-align:right}th{background:#eee}td.l{text-align:left}img{max-width:100%}")
+
+
+def esc(text):
+    return html.escape(str(text))
+
+
+def fmt(value, digits=5):
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "&ndash;"
+    return f"{value:.{digits}g}"
+
+
+def finish(fig, ax, path, title):
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def time_axes(ax, section):
+    for s in section["series"]:
+        ax.plot([t * 1e6 for t in s["time"]], s["values"], STYLE.get(s.get("model", "DEM"), "-"),
+                label=s["label"], lw=1.2)
+    ax.set_xlabel("time t [µs]")
+    ax.set_ylabel(section["ylabel"])
+
+
+def time_figure(section, path, title):
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    time_axes(ax, section)
+    finish(fig, ax, path, title)
+
+
+def layers_figure(section, path, title):
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
+    time_axes(a0, section["timed"])
+    a0.set_title("the signal the speeds are timed on", fontsize=10)
+    a0.grid(alpha=0.3)
+    a0.legend(fontsize=8)
+    time_axes(a1, section["stress"])
+    finish(fig, a1, path, title)
+
+
+def spectra_figure(spectra, path, title):
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
+    f_max = spectra[0]["frequency"][-1]  # the DEM's band (the first model): beyond it the lattice passes nothing
+    for s in spectra:
+        keep = [i for i, f in enumerate(s["frequency"]) if f <= f_max]
+        s = {key: ([s[key][i] for i in keep] if isinstance(s[key], list) else s[key]) for key in s}
+        f_khz = [f * 1e-3 for f in s["frequency"]]
+        ls = STYLE.get(s["model"], "-")
+        a0.semilogy(f_khz, s["sender_amplitude"], ls, label=f"{s['model']} sender")
+        a0.semilogy(f_khz, s["receiver_amplitude"], ls, label=f"{s['model']} receiver")
+        att = [(f, a) for f, a in zip(f_khz, s["attenuation"]) if a is not None]
+        if att:
+            a1.plot([f for f, _ in att], [a for _, a in att], ls, label=f"{s['model']} over {s['distance']:.4g} m")
+    a0.set_xlabel("frequency f [kHz]")
+    a0.set_ylabel(f"amplitude spectrum [signal unit] ({spectra[0]['signal']})")
+    a0.set_title("spectra of the direct arrival", fontsize=10)
+    a0.grid(alpha=0.3)
+    a0.legend(fontsize=8)
+    a1.set_xlabel("frequency f [kHz]")
+    a1.set_ylabel("attenuation alpha(f) = -ln|H| / d [Np/m]")
+    finish(fig, a1, path, title)
+
+
+def dispersion_figure(d, path, title):
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    m = d["map"]
+    f_khz = [w / (2 * math.pi) * 1e-3 for w in m["omega"]]
+    # log10 power as (omega rows, k columns)
+    grid = [[m["log10_power"][ik][iw] for ik in range(len(m["k"]))] for iw in range(len(m["omega"]))]
+    mesh = ax.pcolormesh(m["k"], f_khz, grid, shading="nearest", cmap="viridis", vmin=-8, vmax=0)
+    fig.colorbar(mesh, ax=ax, label=f"log10 power of {d['field']} (relative)")
+    if "lattice" in d:
+        lat = d["lattice"]
+        for b, band in enumerate(lat["bands"]):
+            for sign in (1, -1):
+                ax.plot([sign * k for k in lat["k"]], [w / (2 * math.pi) * 1e-3 for w in band], "-", color="w",
+                        lw=0.8, alpha=0.9, label="lattice bands (6 DOF)" if b == 0 and sign > 0 else None)
+    if d.get("continuum_speed"):
+        c = d["continuum_speed"]
+        ks = [-d["k_zone_edge"], 0, d["k_zone_edge"]]
+        ax.plot(ks, [abs(k) * c / (2 * math.pi) * 1e-3 for k in ks], "c--", lw=1,
+                label=f"continuum omega = c k, c = {c:.4g} m/s")
+    modes = d["modes"]
+    ax.plot(modes["k"], [w / (2 * math.pi) * 1e-3 for w in modes["omega"]], "k+", ms=7,
+            label="DEM mode fits")
+    ax.set_xlim(min(m["k"]), max(m["k"]))
+    ax.set_ylim(0, max(f_khz))
+    ax.set_xlabel("wave number k [rad/m] (k > 0: travelling towards +axis)")
+    ax.set_ylabel("frequency f = omega / 2 pi [kHz]")
+    finish(fig, ax, path, title)
+
+
+def speeds_table(rows):
+    out = ["<table><tr><th>source</th><th>method</th><th>wave</th><th>speed [m/s]</th>"
+           "<th>&plusmn; [m/s]</th><th>detail</th></tr>"]
+    for r in rows:
+        out.append(f"<tr><td class=l>{esc(r['source'])}</td><td class=l>{esc(r['method'])}</td>"
+                   f"<td class=l>{esc(r['wave'])}</td><td>{fmt(r['speed'], 6)}</td>"
+                   f"<td>{fmt(r['uncertainty'], 2)}</td><td class=l>{esc(r['detail'])}</td></tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def voigt_table(name, c):
+    labels = ["xx", "yy", "zz", "yz", "xz", "xy"]
+    out = [f"<table><tr><th>{esc(name)} [MPa]</th>" + "".join(f"<th>{l}</th>" for l in labels) + "</tr>"]
+    for i, row in enumerate(c):
+        out.append(f"<tr><th>{labels[i]}</th>" + "".join(f"<td>{v * 1e-6:.4f}</td>" for v in row) + "</tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def report(folder):
+    with open(os.path.join(folder, "report.json")) as f:
+        r = json.load(f)
+    scene = r.get("scene", "")
+    figures = []
+    if r.get("walls"):
+        time_figure(r["walls"], os.path.join(folder, "walls.png"), f"{scene}: wall stresses (seed Fig. 2)")
+        figures.append(("walls.png", "Wall stresses at the agitation and receiver walls"))
+    if r.get("sweep"):
+        time_figure(r["sweep"], os.path.join(folder, "sweep.png"),
+                    f"{scene}: receiver wall, sweep over {r['sweep']['key']} (seed Fig. 3)")
+        figures.append(("sweep.png", f"Receiver wall stress for each {r['sweep']['key']}"))
+    if r.get("layers"):
+        layers_figure(r["layers"], os.path.join(folder, "layers.png"), f"{scene}: layers at z0 and z1 (seed Fig. 4)")
+        figures.append(("layers.png", "Layer signals at the sender z0 and receiver z1"))
+    if r.get("spectra"):
+        spectra_figure(r["spectra"], os.path.join(folder, "spectra.png"), f"{scene}: attenuation per frequency")
+        figures.append(("spectra.png", "Spectra at sender and receiver; attenuation"))
+    if r.get("dispersion"):
+        dispersion_figure(r["dispersion"], os.path.join(folder, "dispersion.png"),
+                          f"{scene}: k-omega map ({r['dispersion']['wave']} wave)")
+        figures.append(("dispersion.png", "k-omega map with lattice branches and the continuum line"))
+    body = [f"<h1>{esc(scene)}</h1>", "<p>Inputs: " + ", ".join(
+        f"{esc(k)} <code>{esc(v)}</code>" for k, v in r["inputs"].items() if v) + "</p>",
+        "<h2>Wave speeds</h2>", speeds_table(r["speeds"])]
+    for png, caption in figures:
+        body.append(f"<h2>{esc(caption)}</h2><img src=\"{png}\" alt=\"{esc(caption)}\">")
+    if r.get("stiffness"):
+        st = r["stiffness"]
+        body.append(f"<h2>Stiffness tensor (Voigt)</h2><p>rho_bulk = {fmt(st['rho_bulk'], 6)} kg/m&sup3;, "
+                    f"volume = {fmt(st['volume'], 6)} m&sup3;</p>")
+        for name, c in st["voigt"].items():
+            body.append(voigt_table(name, c))
+    write_page(os.path.join(folder, "index.html"), f"grainwave report: {scene}", body)
+
+
+def write_page(path, title, body):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{esc(title)}</title>"
+                f"<style>{CSS}</style></head><body>\n" + "\n".join(body) + "\n</body></html>\n")
+    os.replace(tmp, path)
+
+
+def gallery(folder):
+    body = ["<h1>grainwave reports</h1>"]
+    for name in sorted(os.listdir(folder)):
+        path = os.path.join(folder, name, "report.json")
+        if not os.path.isfile(path):
+            continue
+        with open(path) as f:
+            r = json.load(f)
+        body.append(f"<h2><a href=\"{esc(name)}/index.html\">{esc(name)}</a> ({esc(r.get('scene', ''))})</h2>")
+        body.append(speeds_table(r["speeds"]))
+    write_page(os.path.join(folder, "index.html"), "grainwave reports", body)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3 or sys.argv[1] not in ("report", "gallery"):
+        sys.exit("usage: wave_report_plot.py report|gallery DIR")
+    (report if sys.argv[1] == "report" else gallery)(sys.argv[2])

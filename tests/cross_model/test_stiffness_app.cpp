@@ -13,6 +13,7 @@
 
 #include "analysis/fabric.h"
 #include "common/h5_file.h"
+#include "tool_run.h"
 
 namespace an = gw::analysis;
 using Catch::Matchers::WithinRel;
@@ -21,15 +22,9 @@ namespace {
 
 const std::string kExe = GW_STIFFNESS_EXE;
 
-int run(const std::string& args, const std::string& log = "/dev/null") {
-  const int status = std::system((kExe + " " + args + " > " + log + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args, const std::string& log = "/dev/null") { return gw::test::run_tool(kExe + " " + args, log); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using gw::test::slurp;
 
 void write_run_file(const std::string& path, const an::Fabric& fab) {
   gw::h5::File f(path, gw::h5::File::Mode::kCreate);

@@ -1,0 +1,137 @@
+// wave_report end to end (issue 6: "the report tool on a small run produces every figure and the table;
+// the test checks the files and the numbers in the table, not pixels").
+//
+// Two small scenes go through the tools: the seed's periodic column (4 × 4 × 60, one layer shifted along z)
+// through dem_run → stiffness_from_fabric → continuum_wave → wave_report, and the seed's wall scene
+// (4 × 4 × 30) through dem_run → wave_report. Checked: every figure the inputs call for is a PNG, the
+// speeds table of report.json carries the numbers the other tools and the analysis compute (dem_run's own
+// summary, stiffness_from_fabric's Christoffel speeds: the same code on the same files, so equal to
+// round-off of the JSON text, 1e-12), index.html prints them, and bad input gets a clear error.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tool_run.h"
+
+namespace {
+
+const std::string kScenes = std::string(GW_SOURCE_DIR) + "/data/scenes/";
+const std::string kDemRun = GW_DEM_RUN_EXE, kStiffness = GW_STIFFNESS_EXE, kContinuum = GW_CONTINUUM_WAVE_EXE,
+                  kReport = GW_WAVE_REPORT_EXE;
+
+nlohmann::json read_json(const std::string& path) {
+  nlohmann::json j;
+  std::ifstream(path) >> j;
+  return j;
+}
+
+/// True when `path` starts with the PNG signature.
+bool is_png(const std::string& path) {
+  const std::string head = gw::test::slurp(path).substr(0, 8);
+  return head == "\x89PNG\r\n\x1a\n";
+}
+
+/// The row of `rows` with this source, method and wave (null when absent).
+nlohmann::json row(const nlohmann::json& rows, const std::string& source, const std::string& method, const std::string& wave) {
+  for (const auto& r : rows)
+    if (r["source"] == source && r["method"] == method && r["wave"] == wave) return r;
+  return nullptr;
+}
+
+/// The speed of `method` in a dem_run summary's wave_speeds.
+double dem_summary_speed(const nlohmann::json& summary, const std::string& method) {
+  for (const auto& w : summary["wave_speeds"])
+    if (w["method"] == method) return w["speed"].get<double>();
+  return 0;
+}
+
+/// printf("%.6g"), the table's format (Python's "{:.6g}" is the same rule).
+std::string six(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+TEST_CASE("wave_report: a periodic column through every tool, figures and the speeds table", "[cross_model][report]") {
+  const std::string log = "report_periodic.log";
+  const std::string sets = " --set packing.n_x=4 --set packing.n_y=4 --set 'perturbation.direction=\"z\"'";
+  const std::string scene = kScenes + "seed_fig4_periodic.toml";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -o rp.h5 -q --summary rp.json" + sets, log) == 0);
+  REQUIRE(gw::test::run_tool(kStiffness + " rp.h5 -o rp.st.h5 --summary rp.st.json", log) == 0);
+  REQUIRE(gw::test::run_tool(kContinuum + " " + scene + " --stiffness rp.st.h5 -o rp.c.h5 -q" + sets, log) == 0);
+  REQUIRE(gw::test::run_tool(kReport + " rp.h5 --stiffness rp.st.h5 --continuum rp.c.h5 -o rp_report", log) == 0);
+  for (const char* png : {"layers.png", "spectra.png", "dispersion.png"}) {
+    INFO(png);
+    CHECK(is_png(std::string("rp_report/") + png));
+  }
+  std::ifstream walls("rp_report/walls.png");
+  CHECK_FALSE(walls.good());  // a periodic column has no walls: no wall figure
+
+  const nlohmann::json report = read_json("rp_report/report.json"), summary = read_json("rp.json"),
+                       st = read_json("rp.st.json");
+  const nlohmann::json& rows = report["speeds"];
+  const std::string html = gw::test::slurp("rp_report/index.html");
+  const auto dem_peak = row(rows, "DEM", "peak", "P");
+  REQUIRE(dem_peak != nullptr);
+  CHECK_THAT(dem_peak["speed"].get<double>(), Catch::Matchers::WithinRel(dem_summary_speed(summary, "peak"), 1e-12));
+  CHECK(html.find(six(dem_peak["speed"].get<double>())) != std::string::npos);
+  for (const char* tensor : {"affine", "relaxed"}) {
+    const auto chr = row(rows, std::string("Christoffel (") + tensor + ")", "sqrt(C/rho)", "P");
+    REQUIRE(chr != nullptr);
+    CHECK_THAT(chr["speed"].get<double>(), Catch::Matchers::WithinRel(st["speeds"][tensor]["P"].get<double>(), 1e-12));
+    CHECK(html.find(six(chr["speed"].get<double>())) != std::string::npos);
+  }
+  // The long-wave estimates of DEM, lattice and tensor describe one limit: the DEM fit and the lattice
+  // slope agree with the relaxed Christoffel speed to the prestress stiffness the latter two neglect
+  // (≤ 1e-3 here, tests/cross_model/test_dem_lattice_dispersion.cpp); the continuum, driven by the
+  // broadband one-layer shift, is timed but its pulse is the lattice-free one, so only its presence is checked.
+  const double v_relaxed = st["speeds"]["relaxed"]["P"].get<double>();
+  const auto fit = row(rows, "DEM", "mode fit k -> 0", "P"), lattice = row(rows, "lattice", "long-wave slope", "P");
+  REQUIRE(fit != nullptr);
+  REQUIRE(lattice != nullptr);
+  CHECK_THAT(fit["speed"].get<double>(), Catch::Matchers::WithinRel(v_relaxed, 1e-3));
+  CHECK_THAT(lattice["speed"].get<double>(), Catch::Matchers::WithinRel(v_relaxed, 1e-6));
+  CHECK(row(rows, "continuum", "peak", "P") != nullptr);
+  CHECK(report["dispersion"]["lattice"]["bands"].size() == 6);  // 6 DOF per particle
+  CHECK(report["stiffness"]["voigt"]["relaxed"].size() == 6);
+
+  REQUIRE(gw::test::run_tool(kReport + " --gallery .", log) == 0);
+  CHECK(gw::test::slurp("index.html").find("rp_report/index.html") != std::string::npos);
+  for (const char* f : {"rp.h5", "rp.json", "rp.st.h5", "rp.st.json", "rp.c.h5", "index.html"}) std::remove(f);
+  std::remove(log.c_str());
+}
+
+TEST_CASE("wave_report: a wall scene and bad input", "[cross_model][report]") {
+  const std::string log = "report_walls.log";
+  const std::string scene = kScenes + "seed_fig2_walls.toml";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -o rw.h5 -q --summary rw.json --set packing.n_x=4 --set packing.n_y=4 "
+                                 "--set packing.n_layers=30 --set time.duration=8e-4", log) == 0);
+  REQUIRE(gw::test::run_tool(kReport + " rw.h5 -o rw_report --summary rw_report.json", log) == 0);
+  CHECK(is_png("rw_report/walls.png"));
+  const nlohmann::json summary = read_json("rw.json"), rs = read_json("rw_report.json");
+  const auto peak = row(rs["speeds"], "DEM", "peak", "P");
+  REQUIRE(peak != nullptr);
+  CHECK_THAT(peak["speed"].get<double>(), Catch::Matchers::WithinRel(dem_summary_speed(summary, "peak"), 1e-12));
+
+  SECTION("a missing run file: input error (2) naming it") {
+    CHECK(gw::test::run_tool(kReport + " missing.h5 -o bad_report", log) == 2);
+    CHECK(gw::test::slurp(log).find("missing.h5") != std::string::npos);
+  }
+  SECTION("a missing stiffness file: input error (2) naming the option") {
+    CHECK(gw::test::run_tool(kReport + " rw.h5 --stiffness none.h5 -o bad_report", log) == 2);
+    CHECK(gw::test::slurp(log).find("--stiffness") != std::string::npos);
+  }
+  SECTION("a file that is not a run: an error, not a crash") {
+    CHECK(gw::test::run_tool(kReport + " rw_report.json -o bad_report", log) == 3);
+  }
+  std::ifstream bad("bad_report/report.json");
+  CHECK_FALSE(bad.good());  // nothing is written on failure
+  for (const char* f : {"rw.h5", "rw.json", "rw_report.json"}) std::remove(f);
+  std::remove(log.c_str());
+}

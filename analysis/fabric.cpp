@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -48,6 +49,27 @@ void read_particles(const h5::File& f, Fabric& fab) {
   for (std::size_t p = 0; p < n; ++p) fab.position[p] = row3(x, p);
 }
 
+/// A /material attribute, or `fallback` when the file has none.
+double material_or(const h5::File& f, const char* name, double fallback) {
+  return f.has_attr("material", name) ? f.get_attr_double("material", name) : fallback;
+}
+
+/// The run's pair law from /material, for per-contact columns an older file lacks (zeros without
+/// /material): the tangential law acts only when frictional, μ > 0 and k_t > 0 (dem/contact_params.h).
+struct LawFallback {
+  double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0;  ///< [N/m], [N/m], [kg/s], [kg/s]
+};
+LawFallback material_law(const h5::File& f) {
+  LawFallback law;
+  law.k_n = material_or(f, "k_n", 0.0);
+  law.gamma_n = material_or(f, "gamma_n", 0.0);
+  if (material_or(f, "mu", 0.0) > 0 && material_or(f, "k_t", 0.0) > 0) {
+    law.k_t = material_or(f, "k_t", 0.0);
+    law.gamma_t = material_or(f, "gamma_t", 0.0);
+  }
+  return law;
+}
+
 void read_contacts(const h5::File& f, Fabric& fab) {
   std::size_t n = 0, n_chk = 0;
   const std::vector<double> ci = read_table(f, "fabric/i", 0, &n);
@@ -58,6 +80,10 @@ void read_contacts(const h5::File& f, Fabric& fab) {
   };
   const auto cj = col("j", 0), l = col("branch", 3), nn = col("normal", 3), ov = col("overlap", 0);
   const auto fn = col("f_n", 0), ft = col("f_t", 3), kn = col("k_n", 0), kt = col("k_t", 0), sl = col("sliding", 0);
+  const bool has_gamma = f.exists("fabric/gamma_n");
+  std::vector<double> gn, gt;
+  if (has_gamma) gn = col("gamma_n", 0), gt = col("gamma_t", 0);
+  const LawFallback law = material_law(f);
   fab.contacts.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     Contact& k = fab.contacts[c];
@@ -70,13 +96,10 @@ void read_contacts(const h5::File& f, Fabric& fab) {
     k.f_t = row3(ft, c);
     k.k_n = kn[c];
     k.k_t = kt[c];
+    k.gamma_n = has_gamma ? gn[c] : law.gamma_n;
+    k.gamma_t = has_gamma ? gt[c] : law.gamma_t;
     k.sliding = sl[c] != 0.0;
   }
-}
-
-/// A /material attribute, or `fallback` when the file has none.
-double material_or(const h5::File& f, const char* name, double fallback) {
-  return f.exists("material") ? f.get_attr_double("material", name) : fallback;
 }
 
 /// /fabric/walls (optional): wall contacts; stiffnesses per contact when written, else from /material.
@@ -90,14 +113,13 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
     return v;
   };
   const auto ww = col("wall", 0), nn = col("normal", 3), ov = col("overlap", 0), fn = col("f_n", 0);
-  const bool has_k = f.exists("fabric/walls/k_n");
-  std::vector<double> kn, kt, sl;
+  const bool has_k = f.exists("fabric/walls/k_n"), has_gamma = f.exists("fabric/walls/gamma_n");
+  std::vector<double> kn, kt, sl, gn, gt;
   if (has_k) kn = col("k_n", 0), kt = col("k_t", 0), sl = col("sliding", 0);
+  if (has_gamma) gn = col("gamma_n", 0), gt = col("gamma_t", 0);
   if (!has_k && n > 0 && !f.exists("material"))
     throw InputError(f.path(), "material", "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
-  // The run's pair law (dem/contact_params.h: frictional ⇔ μ > 0 and k_t > 0).
-  const double k_n = has_k ? 0.0 : material_or(f, "k_n", 0.0);
-  const double k_t = has_k || !(material_or(f, "mu", 0.0) > 0) ? 0.0 : material_or(f, "k_t", 0.0);
+  const LawFallback law = material_law(f);
   fab.wall_contacts.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     WallContact& w = fab.wall_contacts[c];
@@ -106,12 +128,61 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
     w.normal = row3(nn, c);
     w.overlap = ov[c];
     w.f_n = fn[c];
-    w.k_n = has_k ? kn[c] : k_n;
-    w.k_t = has_k ? kt[c] : k_t;
+    w.k_n = has_k ? kn[c] : law.k_n;
+    w.k_t = has_k ? kt[c] : law.k_t;
+    w.gamma_n = has_gamma ? gn[c] : law.gamma_n;
+    w.gamma_t = has_gamma ? gt[c] : law.gamma_t;
     w.sliding = has_k && sl[c] != 0.0;
     const auto p = static_cast<std::size_t>(w.particle);
     w.arm = p < fab.radius.size() ? fab.radius[p] - w.overlap : 0.0;  // checked by validate_fabric
   }
+}
+
+/// /walls (optional, docs/hdf5_schema.md): inward normals along a box axis, positions at t = 0 and at
+/// the snapshot, names.
+void read_walls(const h5::File& f, Fabric& fab) {
+  if (!f.exists("walls/position0")) return;
+  std::size_t n = 0, n_chk = 0, n_pos = 0;
+  const std::vector<double> x0 = read_table(f, "walls/position0", 0, &n);
+  const std::vector<double> x = read_table(f, "walls/position", 0, &n_pos);
+  const std::vector<double> nn = read_table(f, "walls/normal", 3, &n_chk);
+  if (n_pos != n || n_chk != n) throw InputError(f.path(), "walls", "position0, position and normal sizes differ");
+  std::vector<std::string> names;
+  std::stringstream ss(f.has_attr("walls", "names") ? f.get_attr_string("walls", "names") : "");
+  for (std::string item; std::getline(ss, item, ',');) names.push_back(item);
+  fab.walls.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    WallPlane& w = fab.walls[k];
+    const Eigen::Vector3d normal = row3(nn, k);
+    Eigen::Index a = 0;
+    normal.cwiseAbs().maxCoeff(&a);
+    if (std::abs(std::abs(normal[a]) - 1.0) > 1e-9 || std::abs(normal.norm() - 1.0) > 1e-9)
+      throw InputError(f.path(), "walls/normal", "wall " + std::to_string(k) + ": not a unit vector along a box axis");
+    w.axis = static_cast<int>(a);
+    w.side = normal[a] > 0 ? -1 : 1;  // the inward normal of a lower wall points along +axis
+    w.position0 = x0[k];
+    w.position = x[k];
+    w.name = k < names.size() ? names[k] : "wall" + std::to_string(k);
+  }
+}
+
+/// Writes /walls (see read_walls).
+void write_walls(h5::File& f, const Fabric& fab) {
+  if (fab.walls.empty()) return;
+  std::vector<double> x0, x, nn;
+  std::string names;
+  for (const WallPlane& w : fab.walls) {
+    x0.push_back(w.position0);
+    x.push_back(w.position);
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    n[w.axis] = -static_cast<double>(w.side);
+    nn.insert(nn.end(), {n[0], n[1], n[2]});
+    names += (names.empty() ? "" : ",") + w.name;
+  }
+  f.write("walls/position0", x0, "m");
+  f.write("walls/position", x, "m");
+  f.write("walls/normal", nn, {fab.walls.size(), 3}, "1");
+  f.set_attr("walls", "names", names);
 }
 
 std::vector<double> flatten(const std::vector<Eigen::Vector3d>& v) {
@@ -166,6 +237,8 @@ void validate_fabric(const Fabric& fab, const std::string& source) {
       throw InputError(source, "fabric/normal", where + "not a unit vector along the branch l = x_i − x_j");
     if (!(k.k_n >= 0) || !(k.k_t >= 0) || !std::isfinite(k.k_n) || !std::isfinite(k.k_t))
       throw InputError(source, "fabric/k_n", where + "stiffness negative or not finite");
+    if (!(k.gamma_n >= 0) || !(k.gamma_t >= 0) || !std::isfinite(k.gamma_n) || !std::isfinite(k.gamma_t))
+      throw InputError(source, "fabric/gamma_n", where + "dashpot negative or not finite (allowed: >= 0 kg/s)");
   }
   for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
     const WallContact& w = fab.wall_contacts[c];
@@ -177,6 +250,8 @@ void validate_fabric(const Fabric& fab, const std::string& source) {
     if (!(w.arm > 0)) throw InputError(source, "fabric/walls/overlap", where + "overlap exceeds the radius");
     if (!(w.k_n >= 0) || !(w.k_t >= 0) || !std::isfinite(w.k_n) || !std::isfinite(w.k_t))
       throw InputError(source, "fabric/walls/k_n", where + "stiffness negative or not finite");
+    if (!(w.gamma_n >= 0) || !(w.gamma_t >= 0) || !std::isfinite(w.gamma_n) || !std::isfinite(w.gamma_t))
+      throw InputError(source, "fabric/walls/gamma_n", where + "dashpot negative or not finite (allowed: >= 0 kg/s)");
   }
 }
 
@@ -189,6 +264,7 @@ Fabric read_fabric(const std::string& run_h5) {
   read_particles(f, fab);
   read_contacts(f, fab);
   read_wall_contacts(f, fab);
+  read_walls(f, fab);
   validate_fabric(fab, run_h5);
   return fab;
 }
@@ -207,11 +283,12 @@ void write_fabric(h5::File& f, const Fabric& fab) {
   std::vector<std::int64_t> ci, cj;
   std::vector<std::uint8_t> sl;
   std::vector<Eigen::Vector3d> l, nn, ft;
-  std::vector<double> ov, fn, kn, kt;
+  std::vector<double> ov, fn, kn, kt, gn, gt;
   for (const Contact& k : fab.contacts) {
     ci.push_back(k.i), cj.push_back(k.j), sl.push_back(k.sliding ? 1 : 0);
     l.push_back(k.branch), nn.push_back(k.normal), ft.push_back(k.f_t);
     ov.push_back(k.overlap), fn.push_back(k.f_n), kn.push_back(k.k_n), kt.push_back(k.k_t);
+    gn.push_back(k.gamma_n), gt.push_back(k.gamma_t);
   }
   f.write("fabric/i", ci, {n_c});
   f.write("fabric/j", cj, {n_c});
@@ -222,16 +299,20 @@ void write_fabric(h5::File& f, const Fabric& fab) {
   f.write("fabric/f_t", flatten(ft), {n_c, 3}, "N");
   f.write("fabric/k_n", kn, {n_c}, "N/m");
   f.write("fabric/k_t", kt, {n_c}, "N/m");
+  f.write("fabric/gamma_n", gn, {n_c}, "kg/s");
+  f.write("fabric/gamma_t", gt, {n_c}, "kg/s");
   f.write("fabric/sliding", sl, {n_c});
+  write_walls(f, fab);
   if (fab.wall_contacts.empty()) return;
   const std::size_t n_w = fab.wall_contacts.size();
   std::vector<std::int64_t> wp, ww;
   std::vector<std::uint8_t> wsl;
   std::vector<Eigen::Vector3d> wn;
-  std::vector<double> wov, wfn, wkn, wkt;
+  std::vector<double> wov, wfn, wkn, wkt, wgn, wgt;
   for (const WallContact& w : fab.wall_contacts) {
     wp.push_back(w.particle), ww.push_back(w.wall), wsl.push_back(w.sliding ? 1 : 0), wn.push_back(w.normal);
     wov.push_back(w.overlap), wfn.push_back(w.f_n), wkn.push_back(w.k_n), wkt.push_back(w.k_t);
+    wgn.push_back(w.gamma_n), wgt.push_back(w.gamma_t);
   }
   f.write("fabric/walls/particle", wp, {n_w});
   f.write("fabric/walls/wall", ww, {n_w});
@@ -241,6 +322,8 @@ void write_fabric(h5::File& f, const Fabric& fab) {
   f.write("fabric/walls/k_n", wkn, {n_w}, "N/m");
   f.write("fabric/walls/k_t", wkt, {n_w}, "N/m");
   f.write("fabric/walls/sliding", wsl, {n_w});
+  f.write("fabric/walls/gamma_n", wgn, {n_w}, "kg/s");
+  f.write("fabric/walls/gamma_t", wgt, {n_w}, "kg/s");
 }
 
 Fabric simple_cubic_fabric(const LatticeSpec& spec) {
@@ -252,7 +335,7 @@ Fabric simple_cubic_fabric(const LatticeSpec& spec) {
     for (int iy = 0; iy < spec.n_y; ++iy)
       for (int ix = 0; ix < spec.n_x; ++ix) fab.position.emplace_back((ix + 0.5) * d, (iy + 0.5) * d, (iz + 0.5) * d);
   fill_spheres(fab, spec);
-  rebuild_contacts(fab, d * (1 + 1e-9), spec.k_n, spec.k_t);
+  rebuild_contacts(fab, d * (1 + 1e-9), spec.k_n, spec.k_t, spec.gamma_n, spec.gamma_t);
   return fab;
 }
 
@@ -270,11 +353,11 @@ Fabric regular_layers_fabric(const LatticeSpec& spec) {
         fab.position.emplace_back((ix + 0.25) * d + shift, (iy + 0.25) * d + shift, (iz + 0.5) * h);
   }
   fill_spheres(fab, spec);
-  rebuild_contacts(fab, d * (1 + 1e-9), spec.k_n, spec.k_t);
+  rebuild_contacts(fab, d * (1 + 1e-9), spec.k_n, spec.k_t, spec.gamma_n, spec.gamma_t);
   return fab;
 }
 
-void rebuild_contacts(Fabric& fab, double cutoff, double k_n, double k_t) {
+void rebuild_contacts(Fabric& fab, double cutoff, double k_n, double k_t, double gamma_n, double gamma_t) {
   fab.contacts.clear();
   const std::size_t n = fab.n_particles();
   for (std::size_t i = 0; i < n; ++i) {
@@ -292,6 +375,8 @@ void rebuild_contacts(Fabric& fab, double cutoff, double k_n, double k_t) {
       c.f_t = Eigen::Vector3d::Zero();
       c.k_n = k_n;
       c.k_t = k_t;
+      c.gamma_n = gamma_n;
+      c.gamma_t = gamma_t;
       fab.contacts.push_back(c);
     }
   }
@@ -310,7 +395,9 @@ Fabric jittered_fabric(const Fabric& base, double amplitude, double cutoff, std:
   }
   const double k_n = base.contacts.empty() ? 0.0 : base.contacts.front().k_n;
   const double k_t = base.contacts.empty() ? 0.0 : base.contacts.front().k_t;
-  rebuild_contacts(fab, cutoff, k_n, k_t);
+  const double g_n = base.contacts.empty() ? 0.0 : base.contacts.front().gamma_n;
+  const double g_t = base.contacts.empty() ? 0.0 : base.contacts.front().gamma_t;
+  rebuild_contacts(fab, cutoff, k_n, k_t, g_n, g_t);
   return fab;
 }
 
@@ -321,7 +408,7 @@ Fabric random_fabric(const LatticeSpec& spec, int n_particles, double edge, std:
   std::uniform_real_distribution<double> u(0.0, edge);
   for (int p = 0; p < n_particles; ++p) fab.position.emplace_back(u(rng), u(rng), u(rng));
   fill_spheres(fab, spec);
-  rebuild_contacts(fab, 2.0 * spec.radius, spec.k_n, spec.k_t);
+  rebuild_contacts(fab, 2.0 * spec.radius, spec.k_n, spec.k_t, spec.gamma_n, spec.gamma_t);
   return fab;
 }
 

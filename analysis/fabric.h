@@ -24,7 +24,9 @@ struct Contact {
   Eigen::Vector3d f_t;        ///< tangential force on i [N]
   double k_n = 0;             ///< normal stiffness [N/m]
   double k_t = 0;             ///< tangential stiffness [N/m]
-  bool sliding = false;       ///< at the Coulomb limit: carries no tangential stiffness
+  double gamma_n = 0;         ///< normal dashpot [kg/s]
+  double gamma_t = 0;         ///< tangential dashpot [kg/s]
+  bool sliding = false;       ///< at the Coulomb limit: carries no tangential stiffness (nor dashpot)
 };
 
 /// One particle–wall contact (schema `/fabric/walls`). A wall is a contact partner of infinite mass
@@ -37,10 +39,21 @@ struct WallContact {
   double f_n = 0;             ///< normal force on the particle, positive = repulsive [N]
   double k_n = 0;             ///< normal stiffness [N/m]
   double k_t = 0;             ///< tangential stiffness [N/m]
-  bool sliding = false;       ///< at the Coulomb limit: carries no tangential stiffness
+  double gamma_n = 0;         ///< normal dashpot [kg/s]
+  double gamma_t = 0;         ///< tangential dashpot [kg/s]
+  bool sliding = false;       ///< at the Coulomb limit: carries no tangential stiffness (nor dashpot)
   double arm = 0;             ///< a − δ: distance from the centre to the contact point on the plane [m]
   /// Branch l = x_p − x_c = (a − δ) n from the contact point to the particle centre [m].
   Eigen::Vector3d branch() const { return arm * normal; }
+};
+
+/// One planar wall of the run (schema `/walls`): normal to a box axis, at position0 at t = 0.
+struct WallPlane {
+  std::string name;           ///< e.g. "bottom", "top"
+  int axis = 2;               ///< 0, 1, 2 for x, y, z
+  int side = -1;              ///< -1: lower wall (particles above it), +1: upper wall
+  double position0 = 0;       ///< position along the axis at t = 0 [m]
+  double position = 0;        ///< position at the fabric snapshot [m]
 };
 
 /// A packing's contact network with its particles and box (SI units throughout).
@@ -53,6 +66,7 @@ struct Fabric {
   std::array<bool, 3> periodic{{false, false, false}};  ///< periodic flag per axis
   std::vector<Contact> contacts;          ///< particle–particle contacts
   std::vector<WallContact> wall_contacts; ///< particle–wall contacts (empty for periodic packings)
+  std::vector<WallPlane> walls;           ///< the run's walls (run.h5 /walls; empty: none or not recorded)
 
   /// Number of particles.
   std::size_t n_particles() const { return radius.size(); }
@@ -66,17 +80,19 @@ struct Fabric {
 /// naming `source` (a file name or "fabric") and the first offending contact.
 void validate_fabric(const Fabric& fabric, const std::string& source);
 
-/// Reads /box, /particles (final positions, radius, mass) and /fabric from a run.h5 file, with the
-/// wall contacts of /fabric/walls when present. Wall contacts take k_n, k_t and sliding from
-/// /fabric/walls/{k_n,k_t,sliding} when written, else k_n from /material and k_t = /material k_t when
-/// /material mu > 0 (the pair law of the run), sticking (the schema records no wall sliding flag).
+/// Reads /box, /particles (final positions, radius, mass), /fabric and /walls from a run.h5 file, with
+/// the wall contacts of /fabric/walls when present. Wall contacts take k_n, k_t, sliding, gamma_n and
+/// gamma_t from /fabric/walls/{k_n,k_t,sliding,gamma_n,gamma_t} when written, else (files written before
+/// dem_run recorded them) k_n, gamma_n from /material and k_t, gamma_t from /material when /material
+/// mu > 0 and k_t > 0 (the pair law of the run), sticking. Pair contacts take gamma_n, gamma_t from
+/// /fabric/gamma_n, gamma_t, else from /material the same way.
 /// Throws gw::InputError for a file without /fabric, a packing with no contacts or inconsistent
 /// arrays, gw::IoError when the file cannot be read.
 Fabric read_fabric(const std::string& run_h5);
 
-/// Writes the /box, /particles (position and position0 = the current positions, radius, mass) and
-/// /fabric subset of the run.h5 schema (with /fabric/walls including k_n, k_t, sliding when there are
-/// wall contacts); used by tests and tools that fabricate run files.
+/// Writes the /box, /particles (position and position0 = the current positions, radius, mass), /fabric
+/// and /walls subset of the run.h5 schema (with /fabric/walls including k_n, k_t, sliding, gamma_n,
+/// gamma_t when there are wall contacts); used by tests and tools that fabricate run files.
 void write_fabric(h5::File& file, const Fabric& fabric);
 
 /// Parameters of the test lattices and random fabrics below.
@@ -88,6 +104,8 @@ struct LatticeSpec {
   double density = 2e3;     ///< material density ρ_p [kg/m³]
   double k_n = 1e5;         ///< normal stiffness [N/m]
   double k_t = 0;           ///< tangential stiffness [N/m]
+  double gamma_n = 0;       ///< normal dashpot [kg/s]
+  double gamma_t = 0;       ///< tangential dashpot [kg/s]
   bool periodic_z = true;   ///< false: z is bounded (no contacts across the z faces), like a wall-bounded column
 };
 
@@ -102,9 +120,9 @@ Fabric simple_cubic_fabric(const LatticeSpec& spec);
 Fabric regular_layers_fabric(const LatticeSpec& spec);
 
 /// Replaces the contacts by every pair (minimum image on periodic axes) closer than `cutoff`, with
-/// stiffnesses k_n, k_t, overlap a_i + a_j − |l| (negative for a gap) and f_n = k_n·max(δ, 0).
-/// Brute force O(N²): meant for test-sized packings.
-void rebuild_contacts(Fabric& fabric, double cutoff, double k_n, double k_t);
+/// stiffnesses k_n, k_t, dashpots gamma_n, gamma_t, overlap a_i + a_j − |l| (negative for a gap) and
+/// f_n = k_n·max(δ, 0). Brute force O(N²): meant for test-sized packings.
+void rebuild_contacts(Fabric& fabric, double cutoff, double k_n, double k_t, double gamma_n = 0, double gamma_t = 0);
 
 /// Moves every particle by a uniform random offset in [−amplitude, amplitude]³ (wrapping periodic
 /// axes) with a fixed `seed`, then rebuilds the contacts within `cutoff`: a disordered packing.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/errors.h"
 
@@ -104,7 +105,12 @@ VolumeSelection select_volume(const Fabric& fab, const AveragingVolume& vol) {
   return s;
 }
 
-AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, bool normal_only) {
+namespace {
+
+/// The affine sum over `vol` with the per-contact coefficients (normal, tangential) that `coeff` picks:
+/// (k_n, k_t) for the stiffness, (γ_n, γ_t) for the viscosity (header).
+template <class Coeff>
+AffineStiffness affine_sum(const Fabric& fab, const AveragingVolume& vol, bool normal_only, Coeff coeff) {
   if (fab.contacts.empty()) throw InputError("", "fabric", "the packing has no contacts");
   const VolumeSelection sel = select_volume(fab, vol);
   AffineStiffness out;
@@ -115,20 +121,33 @@ AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, 
     if (sel.weight[c] <= 0) continue;
     const Contact& k = fab.contacts[c];
     const double len2_w = k.branch.squaredNorm() * sel.weight[c] / sel.volume;
-    const double k_t = (normal_only || k.sliding) ? 0.0 : k.k_t;  // sliding contacts: no tangential stiffness
-    add_contact(k.normal, len2_w * k.k_n, len2_w * k_t, out.normal, out.tangential);
+    const auto [x_n, x_t] = coeff(k);
+    const double t = (normal_only || k.sliding) ? 0.0 : x_t;  // sliding contacts: no tangential response
+    add_contact(k.normal, len2_w * x_n, len2_w * t, out.normal, out.tangential);
   }
   for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
     if (sel.wall_weight[c] <= 0) continue;
     const WallContact& w = fab.wall_contacts[c];
     const double len2_w = w.arm * w.arm * sel.wall_weight[c] / sel.volume;  // l = (a − δ) n
-    const double k_t = (normal_only || w.sliding) ? 0.0 : w.k_t;
-    add_contact(w.normal, len2_w * w.k_n, len2_w * k_t, out.normal, out.tangential);
+    const auto [x_n, x_t] = coeff(w);
+    const double t = (normal_only || w.sliding) ? 0.0 : x_t;
+    add_contact(w.normal, len2_w * x_n, len2_w * t, out.normal, out.tangential);
     ++out.n_wall_contacts;
   }
   out.total = out.normal;
   out.total += out.tangential;
   return out;
+}
+
+}  // namespace
+
+AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, bool normal_only) {
+  return affine_sum(fab, vol, normal_only, [](const auto& c) { return std::pair<double, double>(c.k_n, c.k_t); });
+}
+
+AffineStiffness affine_viscosity(const Fabric& fab, const AveragingVolume& vol, bool normal_only) {
+  return affine_sum(fab, vol, normal_only,
+                    [](const auto& c) { return std::pair<double, double>(c.gamma_n, c.gamma_t); });
 }
 
 Eigen::Matrix3d fabric_stress(const Fabric& fab, const AveragingVolume& vol) {

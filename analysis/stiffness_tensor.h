@@ -57,7 +57,8 @@ struct VolumeSelection {
 /// and for a `walls` volume of a fabric without wall contacts.
 VolumeSelection select_volume(const Fabric& fabric, const AveragingVolume& vol);
 
-/// The affine tensor with its normal and tangential parts.
+/// The affine tensor with its normal and tangential parts (a stiffness [Pa], or a viscosity [Pa s] from
+/// affine_viscosity()).
 struct AffineStiffness {
   Tensor4 normal;      ///< Σ over contacts of the normal-spring part [Pa]
   Tensor4 tangential;  ///< the tangential-spring part (zero with normal_only) [Pa]
@@ -71,6 +72,17 @@ struct AffineStiffness {
 /// Affine stiffness of the fabric over `vol`; `normal_only` drops the tangential springs (the seed's
 /// comparison). Throws gw::InputError for a fabric without contacts or an empty volume.
 AffineStiffness affine_stiffness(const Fabric& fabric, const AveragingVolume& vol, bool normal_only = false);
+
+/// The affine (uniform strain-rate) viscosity tensor η of the contact dashpots over `vol`, in the same
+/// way as the stiffness with γ in place of k: every particle follows u̇_p = ε̇·x_p without rotating, the
+/// dashpots (γ_n along n, γ_t on P·ε̇·l) dissipate D = (1/2V) Σ_c w_c [γ_n (n·ε̇·l)² + γ_t |P·ε̇·l|²], so
+///   η^n_ijkl = (w/V) γ_n ℓ² n_i n_j n_k n_l,
+///   η^t_ijkl = (w/V) γ_t ℓ² ¼ [P_ik n_j n_l + P_jk n_i n_l + P_il n_j n_k + P_jl n_i n_k]
+/// (the formulas of the header comment with k → γ), the viscous stress σ_v = η : ε̇ of a Kelvin–Voigt
+/// continuum [Pa s]. Sliding contacts carry no tangential dashpot force increment (the Coulomb cap
+/// holds the tangential force). It is an affine estimate: the non-affine fluctuation velocities, which
+/// lower the relaxed stiffness of a disordered packing, are not applied to the dashpots.
+AffineStiffness affine_viscosity(const Fabric& fabric, const AveragingVolume& vol, bool normal_only = false);
 
 /// The static stress of the fabric over `vol`, σ = (1/V) Σ_c w_c f^c ⊗ l^c over pair contacts
 /// (f = f_n n + f_t) and, for a `walls` volume, wall contacts (f = f_n n, l = (a − δ) n), compression

@@ -1,7 +1,11 @@
 // continuum_wave: the elastic-continuum comparator of a grainwave scene (issue 5, design.md §4).
 //   continuum_wave SCENE.toml [--stiffness stiffness.h5 [--tensor affine|relaxed]] -o continuum.h5
-//                  [--summary FILE.json] [--set key=value ...] [--progress] [--quiet]
-// Drives a periodic column with the scene's wall pulse and writes the shared /probes schema. Runs under
+//                  [--viscosity auto|from-stiffness|scene|none] [--summary FILE.json] [--set key=value ...]
+//                  [--progress] [--quiet]
+// Drives a periodic column with the scene's wall pulse (or its layer perturbation) and writes the shared
+// /probes schema. Kelvin–Voigt damping (default auto): the scene's [continuum.viscosity] when set, else
+// none; from-stiffness takes the stiffness file's affine dashpot viscosity (opt-in, as it can shrink the
+// explicit step many-fold: continuum/column_setup.h). Runs under
 // mpirun too (as root: OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1); rank 0 writes.
 // Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up.
 #include <CLI/CLI.hpp>
@@ -26,7 +30,7 @@ namespace {
 namespace gc = gw::continuum;
 
 struct Options {
-  std::string scene, stiffness, tensor = "relaxed", output = "continuum.h5", summary;
+  std::string scene, stiffness, tensor = "relaxed", output = "continuum.h5", summary, viscosity = "auto";
   std::vector<std::string> sets;
   bool progress = false, quiet = false;
 };
@@ -59,6 +63,12 @@ gc::ProbeRecorder integrate(gc::ElasticWaveSolver& solver, const gc::ColumnRun& 
   return rec;
 }
 
+std::vector<double> flat(const gc::VoigtStiffness& v) {
+  std::vector<double> out;
+  for (const auto& row : v.c) out.insert(out.end(), row.begin(), row.end());
+  return out;
+}
+
 void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun& run,
                   const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec) {
   const std::string tmp = o.output + ".tmp";
@@ -77,9 +87,10 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     f.set_attr("continuum", "dt", solver.dt());
     f.set_attr("continuum", "rho", p.rho);
     f.set_attr("continuum", "material", run.material_source);
-    std::vector<double> c;
-    for (const auto& row : p.stiffness.c) c.insert(c.end(), row.begin(), row.end());
-    f.write("continuum/C_voigt", c, {6, 6}, "Pa");
+    f.set_attr("continuum", "viscosity", run.viscosity_source);
+    f.set_attr("continuum", "column", run.column_source);
+    f.write("continuum/C_voigt", flat(p.stiffness), {6, 6}, "Pa");
+    if (p.viscosity) f.write("continuum/eta_voigt", flat(*p.viscosity), {6, 6}, "Pa s");
     rec.write(f);
   }
   if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
@@ -88,12 +99,16 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
 int run(const Options& o) {
   const bool root = gc::MpiSession::rank() == 0;
   gw::Scene scene = gw::Scene::from_file(o.scene, o.sets);
-  gc::ColumnRun run = gc::column_from_scene(scene, o.stiffness, o.tensor);
+  gc::ColumnRun run = gc::column_from_scene(scene, o.stiffness, o.tensor, gc::parse_viscosity_source(o.viscosity));
   gc::check_continuum_keys(scene);
   if (root)
     for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   gc::ElasticWaveSolver solver(run.problem);
+  if (root && solver.dt_critical() < 0.5 * solver.dt_critical_elastic())
+    std::fprintf(stderr, "continuum_wave: warning: Kelvin-Voigt damping limits dt to %.3e s, %.1f times below the "
+                 "elastic limit %.3e s (--viscosity none runs undamped)\n", solver.dt_critical(),
+                 solver.dt_critical_elastic() / solver.dt_critical(), solver.dt_critical_elastic());
   const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));
   const gc::ProbeRecorder rec = integrate(solver, run, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -102,12 +117,18 @@ int run(const Options& o) {
   nlohmann::json j;
   j["dt"] = solver.dt();
   j["dt_critical"] = solver.dt_critical();
+  j["dt_critical_elastic"] = solver.dt_critical_elastic();
   j["n_dofs"] = solver.n_dofs();
   j["n_cells"] = run.problem.n_cells;
   j["n_ranks"] = gc::MpiSession::size();
   j["wall_seconds"] = seconds;
   j["wave_speeds"] = {{"P", run.speeds[2]}, {"S1", run.speeds[1]}, {"S2", run.speeds[0]}};
   j["nodes_per_wavelength"] = run.nodes_per_wavelength;
+  j["material"] = run.material_source;
+  j["column"] = {{"lo", run.problem.lo}, {"hi", run.problem.hi}, {"source", run.column_source}};
+  j["viscosity"] = run.viscosity_source;
+  if (run.problem.viscosity) j["eta_voigt"] = run.problem.viscosity->c;
+  j["damping_max"] = solver.damping_max();
   j["n_probe_samples"] = rec.size();
   j["output"] = o.output;
   if (!o.summary.empty()) gw::write_summary_file(o.summary, j.dump(2));
@@ -124,6 +145,10 @@ int main(int argc, char** argv) {
   app.add_option("scene", o.scene, "scene file (TOML; keys in continuum/column_setup.cpp)")->required();
   app.add_option("--stiffness", o.stiffness, "stiffness.h5 from stiffness_from_fabric (C, rho)");
   app.add_option("--tensor", o.tensor, "which tensor of stiffness.h5")->check(CLI::IsMember({"affine", "relaxed"}));
+  app.add_option("--viscosity", o.viscosity,
+                 "Kelvin-Voigt damping: auto (default: the scene's [continuum.viscosity] if set, else none) | "
+                 "from-stiffness (the stiffness file's affine dashpot viscosity; may shrink dt many-fold) | scene | none")
+      ->check(CLI::IsMember({"auto", "from-stiffness", "scene", "none"}));
   app.add_option("-o,--output", o.output, "output HDF5 file (written atomically)");
   app.add_option("--set", o.sets, "override a scene key: key=value (TOML value), repeatable");
   app.add_option("--summary", o.summary, "write the summary as JSON to this file");

@@ -1,7 +1,9 @@
 // stiffness_from_fabric: the rank-four stiffness tensor of a DEM packing from its contact fabric
-// (issue 4). Reads run.h5 (/fabric with /fabric/walls, /particles, /box; /probes/layers for
-// --volume layers:i..j), writes stiffness.h5 (docs/hdf5_schema.md) atomically (temporary name, then
-// rename), prints a summary and optionally writes it as JSON (apps/stiffness_summary.h).
+// (issue 4), and the affine viscosity of its dashpots (γ in place of k, an affine estimate). Reads run.h5
+// (/fabric with /fabric/walls, /particles, /box, /walls; /probes/layers for --volume layers:i..j),
+// writes stiffness.h5 (docs/hdf5_schema.md; /column is the continuum's column, between the walls at
+// t = 0 for a wall-bounded run) atomically (temporary name, then rename), prints a summary and
+// optionally writes it as JSON (apps/stiffness_summary.h).
 // Volume: `auto` = `walls` when the run has wall contacts, else `box` (analysis/stiffness_tensor.h).
 // Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
 #include <cstdio>

@@ -78,6 +78,11 @@ nlohmann::json summary_json(const StiffnessResult& r, const Eigen::Matrix3d& str
       {"C_voigt_affine", voigt_json(ca)},
       {"C_voigt_relaxed", voigt_json(r.relaxed.relaxed)},
       {"C_voigt_affine_normal", voigt_json(cn)},
+      {"eta_voigt_affine", voigt_json(r.viscosity.total)},
+      {"viscosity_estimate", "affine (dashpots gamma_n, gamma_t in place of k_n, k_t) [Pa s]"},
+      {"column", {{"lo", {r.column_lo[0], r.column_lo[1], r.column_lo[2]}},
+                  {"hi", {r.column_hi[0], r.column_hi[1], r.column_hi[2]}},
+                  {"source", r.column_source}}},
       {"rho_bulk", rho},
       {"volume", r.affine.volume},
       {"volume_kind", volume_kind},
@@ -109,8 +114,8 @@ void print_summary(const nlohmann::json& j) {
               j["n_particles"].get<int>(), j["n_contacts"].get<int>(), j["n_wall_contacts"].get<int>(),
               j["volume_kind"].get<std::string>().c_str(), j["volume"].get<double>(), j["rho_bulk"].get<double>(),
               j["pressure"].get<double>());
-  for (const char* key : {"C_voigt_affine", "C_voigt_relaxed"}) {
-    std::printf("%s [Pa] (xx yy zz yz xz xy):\n", key);
+  for (const char* key : {"C_voigt_affine", "C_voigt_relaxed", "eta_voigt_affine"}) {
+    std::printf("%s [%s] (xx yy zz yz xz xy):\n", key, key[0] == 'e' ? "Pa s" : "Pa");
     for (const auto& row : j[key]) {
       for (const auto& v : row) std::printf(" %12.5e", v.get<double>());
       std::printf("\n");
@@ -121,6 +126,11 @@ void print_summary(const nlohmann::json& j) {
     std::printf("speeds along the scene axis (%s): P %.4g, S1 %.4g, S2 %.4g m/s\n", kind, s["P"].get<double>(),
                 s["S1"].get<double>(), s["S2"].get<double>());
   }
+  const auto& col = j["column"];
+  std::printf("continuum column (%s): [%.6g, %.6g] x [%.6g, %.6g] x [%.6g, %.6g] m\n",
+              col["source"].get<std::string>().c_str(), col["lo"][0].get<double>(), col["hi"][0].get<double>(),
+              col["lo"][1].get<double>(), col["hi"][1].get<double>(), col["lo"][2].get<double>(),
+              col["hi"][2].get<double>());
   const auto& seed = j["seed_comparison"];
   std::printf("seed ratio C_zzzz/C_zzxx (normal contributions) = %.6g", seed["Czzzz_over_Czzxx_normal"].get<double>());
   if (seed.contains("vP_over_vS_squared"))

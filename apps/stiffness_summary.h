@@ -25,7 +25,8 @@ struct MeasuredSpeeds {
 /// unreadable file or one without wave speeds.
 MeasuredSpeeds read_measured_speeds(const std::vector<std::string>& files, char axis);
 
-/// The summary: C_voigt_affine, C_voigt_relaxed (and the normal part), rho_bulk, volume, the stress of
+/// The summary: C_voigt_affine, C_voigt_relaxed (and the normal part), the affine dashpot viscosity
+/// eta_voigt_affine [Pa s], the continuum column, rho_bulk, volume, the stress of
 /// the fabric over the volume (check against the run's P0), speeds (P, S1, S2 along the scene direction for
 /// both tensors), symmetry distances, solver diagnostics and the seed's comparison of C_zzzz/C_zzxx
 /// (normal contributions only) with (v_P/v_S)² when speeds are given; `has_walls` adds a note on the

@@ -23,6 +23,18 @@ else()
 endif()
 # deal.II's include directories (its own, MPI, Trilinos, ...) as SYSTEM for the same reason.
 target_include_directories(gw_continuum SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
-separate_arguments(GW_DEAL_II_FLAGS UNIX_COMMAND "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
-target_compile_options(gw_continuum PUBLIC ${GW_DEAL_II_FLAGS})
+# deal.II's compile flags for its build type, minus the choices of Debian's own package build:
+# DEAL_II_CXX_FLAGS carries that build's "-g -O2" and a -ffile-prefix-map of its build tree, which came
+# after CMAKE_CXX_FLAGS_<CONFIG> on the command line and so overrode the build type (Release compiled at
+# -O2 with debug info: ~20 MB of DWARF in continuum_wave, docs/benchmarks.md). Optimisation and debug
+# levels are left to CMAKE_BUILD_TYPE; the rest (warning switches, -fPIC, _FORTIFY_SOURCE, the release
+# unrolling flags) is kept. PRIVATE: only this library's sources include deal.II headers (design.md §2).
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(GW_DEAL_II_FLAGS "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_DEBUG}")
+else()
+  set(GW_DEAL_II_FLAGS "${DEAL_II_CXX_FLAGS} ${DEAL_II_CXX_FLAGS_RELEASE}")
+endif()
+separate_arguments(GW_DEAL_II_FLAGS UNIX_COMMAND "${GW_DEAL_II_FLAGS}")
+list(FILTER GW_DEAL_II_FLAGS EXCLUDE REGEX "^(-g[a-z0-9]*|-O[0-9sgz]?|-ffile-prefix-map=.*)$")
+target_compile_options(gw_continuum PRIVATE ${GW_DEAL_II_FLAGS})
 target_link_libraries(gw_continuum PUBLIC gw_common PRIVATE gw_flags)

@@ -7,15 +7,18 @@
 ///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
 ///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
 ///   [continuum.viscosity] voigt (36 numbers, row-major) or lambda, mu [Pa s]: Kelvin–Voigt damping
+///     (used per ViscositySource, column_setup.h; --viscosity from-stiffness takes the stiffness file's
+///     affine dashpot viscosity instead)
 ///   [boundary] z ("walls"|"periodic", as dem_run); periodic: [perturbation] type ("layer_shift"|
 ///     "layer_kick"), layer, direction, amplitude [m or m/s] and [packing] n_layers (default 60), mapped
 ///     to an initial field (column_setup.h)
-///   [continuum.box] lo, hi [m]                            (required without a box in the stiffness file)
+///   [continuum.box] lo, hi [m]                            (required without a column/box in the stiffness file)
 ///   [probes] positions [m]; [time] duration [s] (required)
 #include "continuum/column_setup.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "common/errors.h"
@@ -26,36 +29,50 @@
 namespace gw::continuum {
 namespace {
 
+/// The affine dashpot viscosity in stiffness.h5 (docs/hdf5_schema.md).
+const std::string kEtaName = "viscosity/affine/eta_voigt";
+
 std::array<double, 3> read_point(Scene& scene, const std::string& key) {
   const auto v = scene.get_double_list(key, {}, Range(), "m");
   if (v.size() != 3) scene.fail(key, "expected a list of 3 coordinates [m]");
   return {{v[0], v[1], v[2]}};
 }
 
-/// C, rho (and the box when stored) from stiffness.h5 (docs/hdf5_schema.md).
-void read_stiffness_file(const std::string& path, const std::string& tensor, ColumnRun& run, bool* has_box) {
+/// A 6x6 dataset of stiffness.h5 as a Voigt matrix.
+VoigtStiffness read_voigt(const h5::File& f, const std::string& name) {
+  std::vector<std::size_t> dims;
+  const auto c = f.read_double(name, &dims);
+  if (dims != std::vector<std::size_t>{6, 6}) throw InputError(f.path(), name, "expected a 6x6 dataset");
+  return VoigtStiffness::from_row_major(c.data(), f.path());
+}
+
+/// C, rho, the affine dashpot viscosity (when stored) and the column (/column, else /box, when stored)
+/// from stiffness.h5 (docs/hdf5_schema.md).
+void read_stiffness_file(const std::string& path, const std::string& tensor, ColumnRun& run, bool* has_box,
+                         std::optional<VoigtStiffness>* eta) {
   h5::File f(path, h5::File::Mode::kRead);
   const std::string name = "stiffness/" + tensor + "/C_voigt";
   if (!f.exists(name)) throw InputError(path, name, "tensor not found (run stiffness_from_fabric first?)");
-  std::vector<std::size_t> dims;
-  const auto c = f.read_double(name, &dims);
-  if (dims != std::vector<std::size_t>{6, 6}) throw InputError(path, name, "expected a 6x6 dataset");
-  run.problem.stiffness = VoigtStiffness::from_row_major(c.data(), path);
+  run.problem.stiffness = read_voigt(f, name);
   run.problem.rho = f.get_attr_double("stiffness", "rho_bulk");
   run.material_source = path + ":/" + name;
-  *has_box = f.exists("box");
+  if (f.exists(kEtaName)) *eta = read_voigt(f, kEtaName);
+  const std::string group = f.exists("column") ? "column" : "box";
+  *has_box = f.exists(group);
   if (*has_box) {
-    const auto lo = f.get_attr_doubles("box", "lo"), hi = f.get_attr_doubles("box", "hi");
-    if (lo.size() != 3 || hi.size() != 3) throw InputError(path, "box", "lo/hi must have 3 entries");
+    const auto lo = f.get_attr_doubles(group, "lo"), hi = f.get_attr_doubles(group, "hi");
+    if (lo.size() != 3 || hi.size() != 3) throw InputError(path, group, "lo/hi must have 3 entries");
     std::copy(lo.begin(), lo.end(), run.problem.lo.begin());
     std::copy(hi.begin(), hi.end(), run.problem.hi.begin());
+    run.column_source = path + ":/" + group;
   }
 }
 
-void read_material(Scene& scene, const std::string& stiffness_file, const std::string& tensor, ColumnRun& run) {
+void read_material(Scene& scene, const std::string& stiffness_file, const std::string& tensor, ColumnRun& run,
+                   std::optional<VoigtStiffness>* eta) {
   bool has_box = false;
   if (!stiffness_file.empty()) {
-    read_stiffness_file(stiffness_file, tensor, run, &has_box);
+    read_stiffness_file(stiffness_file, tensor, run, &has_box, eta);
   } else {
     if (!scene.has("continuum.isotropic.lambda"))
       scene.fail("continuum.isotropic", "no material: pass --stiffness stiffness.h5 or set [continuum.isotropic]");
@@ -71,24 +88,54 @@ void read_material(Scene& scene, const std::string& stiffness_file, const std::s
   if (scene.has("continuum.box.lo") || !has_box) {
     run.problem.lo = read_point(scene, "continuum.box.lo");
     run.problem.hi = read_point(scene, "continuum.box.hi");
+    run.column_source = "scene:[continuum.box]";
   }
 }
 
-/// [continuum.viscosity]: a Voigt 6x6 (36 entries) or an isotropic (lambda, mu) viscosity [Pa s].
-void read_viscosity(Scene& scene, ColumnRun& run) {
+/// [continuum.viscosity]: a Voigt 6x6 (36 entries) or an isotropic (lambda, mu) viscosity [Pa s]; empty
+/// when the scene has none.
+std::optional<VoigtStiffness> read_scene_viscosity(Scene& scene) {
+  std::optional<VoigtStiffness> eta;
   if (scene.has("continuum.viscosity.voigt")) {
     const auto v = scene.get_double_list("continuum.viscosity.voigt", {}, Range(), "Pa s");
     if (v.size() != 36) scene.fail("continuum.viscosity.voigt", "expected 36 numbers (6x6, row-major) [Pa s]");
-    run.problem.viscosity = VoigtStiffness::from_row_major(v.data(), scene.file());
+    eta = VoigtStiffness::from_row_major(v.data(), scene.file());
   } else if (scene.has("continuum.viscosity.mu")) {
     const double lambda = scene.get_double("continuum.viscosity.lambda", 0.0, Range(), "Pa s");
     const double mu = scene.require_double("continuum.viscosity.mu", Range::positive(), "Pa s");
-    run.problem.viscosity = VoigtStiffness::isotropic(lambda, mu);
-  } else {
-    return;
+    eta = VoigtStiffness::isotropic(lambda, mu);
   }
-  if (!run.problem.viscosity->is_positive_definite())
-    scene.fail("continuum.viscosity", "viscosity tensor is not positive definite");
+  if (eta && !eta->is_positive_semidefinite())
+    scene.fail("continuum.viscosity", "viscosity tensor is not positive semidefinite (it would create energy)");
+  return eta;
+}
+
+/// Chooses the Kelvin–Voigt viscosity (ViscositySource); `from_file` is the stiffness file's affine
+/// dashpot viscosity, when it has one.
+void select_viscosity(Scene& scene, ViscositySource mode, const std::string& stiffness_file,
+                      const std::optional<VoigtStiffness>& from_file, ColumnRun& run) {
+  const std::optional<VoigtStiffness> from_scene = read_scene_viscosity(scene);
+  // auto: the scene's table, else undamped; the dashpot viscosity is opt-in (column_setup.h).
+  if (mode == ViscositySource::kAuto) mode = from_scene ? ViscositySource::kScene : ViscositySource::kNone;
+  run.viscosity_source = "none";
+  if (mode == ViscositySource::kScene) {
+    if (!from_scene) scene.fail("continuum.viscosity", "--viscosity scene, but the scene has no [continuum.viscosity]");
+    run.problem.viscosity = from_scene;
+    run.viscosity_source = "scene";
+  } else if (mode == ViscositySource::kFromStiffness) {
+    if (!from_file)
+      throw InputError(stiffness_file.empty() ? "--stiffness" : stiffness_file, kEtaName,
+                       "--viscosity from-stiffness needs a stiffness file with the affine dashpot viscosity "
+                       "(stiffness_from_fabric writes it)");
+    if (!from_file->is_positive_semidefinite())
+      throw InputError(stiffness_file, kEtaName, "viscosity tensor is not positive semidefinite");
+    if (from_scene) run.warnings.push_back("[continuum.viscosity] ignored: --viscosity from-stiffness");
+    run.viscosity_source = stiffness_file + ":/" + kEtaName + " (affine estimate)";
+    if (from_file->is_zero()) run.viscosity_source += ", zero: the run's dashpots are off";
+    else run.problem.viscosity = from_file;
+  } else if (from_scene) {
+    run.warnings.push_back("[continuum.viscosity] ignored: --viscosity none");
+  }
 }
 
 /// A periodic DEM column: its layer shift / kick as an initial box field (column_setup.h).
@@ -184,10 +231,20 @@ void read_discretization(Scene& scene, ColumnRun& run) {
 
 }  // namespace
 
-ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor) {
+ViscositySource parse_viscosity_source(const std::string& name) {
+  if (name == "auto") return ViscositySource::kAuto;
+  if (name == "from-stiffness") return ViscositySource::kFromStiffness;
+  if (name == "scene") return ViscositySource::kScene;
+  if (name == "none") return ViscositySource::kNone;
+  throw InputError("", "--viscosity", "expected auto, from-stiffness, scene or none, got '" + name + "'");
+}
+
+ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor,
+                            ViscositySource viscosity) {
   ColumnRun run;
-  read_material(scene, stiffness_file, tensor, run);
-  read_viscosity(scene, run);
+  std::optional<VoigtStiffness> eta_file;
+  read_material(scene, stiffness_file, tensor, run, &eta_file);
+  select_viscosity(scene, viscosity, stiffness_file, eta_file, run);
   if (scene.get_string("boundary.z", "walls", {"walls", "periodic"}) == "periodic") {
     read_layer_perturbation(scene, run);
   } else {

@@ -31,6 +31,21 @@ namespace gw { class Scene; }
 
 namespace gw::continuum {
 
+/// Where the Kelvin–Voigt viscosity of a run comes from (continuum_wave --viscosity).
+/// The stiffness file's dashpot viscosity is opt-in: the explicit damping term limits the step to
+/// dt <= 1 / lambda_max(M^-1 D) (elastic_wave_solver.cpp), and lambda_max(M^-1 D) ~ (eta/C) lambda_max(M^-1 K)
+/// grows with the mesh's highest mode, far above the lattice's: for seed_fig2_walls (eta/C = gamma_n/k_n =
+/// 4e-7 s, omega_max of the mesh 2.4e7 rad/s) dt drops 35-fold below the elastic CFL step.
+enum class ViscositySource {
+  kAuto,           ///< the scene's [continuum.viscosity] if set, else none
+  kFromStiffness,  ///< stiffness.h5 /viscosity/affine/eta_voigt: the DEM dashpots, affine estimate
+  kScene,          ///< the scene's [continuum.viscosity] (an error when absent)
+  kNone            ///< undamped
+};
+
+/// "auto", "from-stiffness", "scene" or "none"; throws gw::InputError naming --viscosity otherwise.
+ViscositySource parse_viscosity_source(const std::string& name);
+
 /// A column run as the scene describes it.
 struct ColumnRun {
   ColumnProblem problem;
@@ -41,14 +56,20 @@ struct ColumnRun {
   std::array<double, 3> speeds{};     ///< phase speeds along z, ascending (S, S, P) [m/s]
   double layer_height = 0.0;          ///< DEM layer height h of a periodic column [m] (0: wall-driven)
   std::string material_source;        ///< "scene" or "<file>:/stiffness/<tensor>"
+  std::string viscosity_source;       ///< "none", "scene" or "<file>:/viscosity/affine/eta_voigt (affine estimate)"
+  std::string column_source;          ///< "scene:[continuum.box]", "<file>:/column" or "<file>:/box"
   std::vector<std::string> warnings;  ///< e.g. a mesh too coarse for the pulse
 };
 
 /// Reads the run from `scene`; when `stiffness_file` is non-empty, C and rho come from
-/// /stiffness/<tensor>/C_voigt and /stiffness attr rho_bulk of that file. Throws gw::InputError
-/// (bad or missing keys, missing or non-positive-definite C, probe outside the column) and gw::IoError
-/// (unreadable file); a mesh below 5 nodes per wavelength is a warning in ColumnRun::warnings.
-ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor);
+/// /stiffness/<tensor>/C_voigt and /stiffness attr rho_bulk of that file, the column from its /column
+/// (else /box) unless the scene sets [continuum.box], and the viscosity as `viscosity` says (a zero
+/// dashpot tensor means undamped). Throws gw::InputError (bad or missing keys, missing or
+/// non-positive-definite C, a viscosity that is not positive semidefinite or not available from the
+/// chosen source, probe outside the column) and gw::IoError (unreadable file); a mesh below 5 nodes per
+/// wavelength and an ignored [continuum.viscosity] are warnings in ColumnRun::warnings.
+ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor,
+                            ViscositySource viscosity = ViscositySource::kAuto);
 
 /// Reports unknown keys inside `[continuum]` only: the DEM's tables share the scene file.
 void check_continuum_keys(Scene& scene);

@@ -74,8 +74,8 @@ void validate(const ColumnProblem& p) {
     throw InputError("", "C_voigt", "stiffness tensor is not positive definite");
   if (!(p.cfl_safety > 0.0 && p.cfl_safety <= 1.0))
     throw InputError("", key + ".cfl_safety", "must lie in (0, 1]");
-  if (p.viscosity && !p.viscosity->is_positive_definite())
-    throw InputError("", "continuum.viscosity", "viscosity tensor is not positive definite");
+  if (p.viscosity && !p.viscosity->is_positive_semidefinite())
+    throw InputError("", "continuum.viscosity", "viscosity tensor is not positive semidefinite (it would create energy)");
   if (!p.drive && !p.periodic_z) throw InputError("", "perturbation.pulse", "no wall drive given");
   const double n = std::hypot(p.drive_direction[0], p.drive_direction[1], p.drive_direction[2]);
   if (std::abs(n - 1.0) > 1e-12) throw InputError("", "drive_direction", "must be a unit vector");
@@ -179,7 +179,7 @@ void ElasticWaveSolver::Impl::choose_dt() {
   // Stability of u+ + u- = (2 - z + z^2/12 [fourth order]) u for z = dt^2 lambda: |.| <= 2 gives
   // z <= 4 (leapfrog) and z <= 12 (fourth order) (Cohen 2002, §3.3). 5 % margin on the lower bound lambda.
   const double z_max = problem.scheme == TimeScheme::kLeapfrog ? 4.0 : 12.0;
-  dt_crit = std::sqrt(z_max / (1.05 * lambda));
+  dt_crit = dt_crit_elastic = std::sqrt(z_max / (1.05 * lambda));
   // Damping (add_damping_force): for a purely damped mode v' = -d v the predictor step multiplies v by
   // 1 - x + x^2/2, x = dt d, stable for x <= 2; we keep x <= 1 (d <= lambda_d, 5 % margin as above).
   if (visc) dt_crit = std::min(dt_crit, 1.0 / (1.05 * lambda_d));
@@ -245,6 +245,7 @@ ElasticWaveSolver::~ElasticWaveSolver() = default;
 
 double ElasticWaveSolver::dt() const { return impl_->dt; }
 double ElasticWaveSolver::dt_critical() const { return impl_->dt_crit; }
+double ElasticWaveSolver::dt_critical_elastic() const { return impl_->dt_crit_elastic; }
 double ElasticWaveSolver::lambda_max() const { return impl_->lambda; }
 double ElasticWaveSolver::damping_max() const { return impl_->lambda_d; }
 double ElasticWaveSolver::time() const { return impl_->t; }

@@ -105,7 +105,8 @@ public:
   ElasticWaveSolver& operator=(const ElasticWaveSolver&) = delete;
 
   double dt() const;            ///< time step [s]
-  double dt_critical() const;   ///< stability limit of the scheme from lambda_max [s]
+  double dt_critical() const;   ///< stability limit of the scheme from lambda_max (and damping_max) [s]
+  double dt_critical_elastic() const;  ///< the undamped part of that limit, from lambda_max alone [s]
   double lambda_max() const;    ///< power-iteration estimate of the largest eigenvalue of M^-1 K [1/s^2]
   double damping_max() const;   ///< the same for M^-1 D (Kelvin–Voigt), 0 when undamped [1/s]
   double time() const;          ///< t_n [s]

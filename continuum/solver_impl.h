@@ -70,7 +70,7 @@ struct ElasticWaveSolver::Impl {
   mutable internal::Vector ghost_a, ghost_b, tmp_a, tmp_b;
   std::vector<internal::WallDof> drive_dofs, fixed_dofs;
   std::vector<std::vector<internal::PlanePiece>> planes;
-  double area = 0.0, lambda = 0.0, lambda_d = 0.0, dt_crit = 0.0, dt = 0.0, t = 0.0, work = 0.0;
+  double area = 0.0, lambda = 0.0, lambda_d = 0.0, dt_crit = 0.0, dt_crit_elastic = 0.0, dt = 0.0, t = 0.0, work = 0.0;
 };
 
 }  // namespace gw::continuum

@@ -39,16 +39,16 @@ VoigtStiffness VoigtStiffness::from_row_major(const double* values, const std::s
   return s;
 }
 
-bool VoigtStiffness::is_positive_definite() const {
-  // Cholesky factorization C = L L^T (Golub & Van Loan, Alg. 4.2.1); positive pivots <=> SPD.
-  double scale = 0.0;
-  for (int i = 0; i < 6; ++i) scale = std::max(scale, std::abs(c[i][i]));
-  if (!(scale > 0.0)) return false;
+namespace {
+
+/// Cholesky factorization of C + shift I (Golub & Van Loan, Alg. 4.2.1); true when every pivot exceeds
+/// `min_pivot` (positive pivots <=> SPD).
+bool cholesky_ok(const std::array<std::array<double, 6>, 6>& c, double shift, double min_pivot) {
   std::array<std::array<double, 6>, 6> l{};
   for (int j = 0; j < 6; ++j) {
-    double d = c[j][j];
+    double d = c[j][j] + shift;
     for (int k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
-    if (!(d > 1e-12 * scale)) return false;
+    if (!(d > min_pivot)) return false;
     l[j][j] = std::sqrt(d);
     for (int i = j + 1; i < 6; ++i) {
       double v = c[i][j];
@@ -56,6 +56,34 @@ bool VoigtStiffness::is_positive_definite() const {
       l[i][j] = v / l[j][j];
     }
   }
+  return true;
+}
+
+double diagonal_scale(const std::array<std::array<double, 6>, 6>& c) {
+  double scale = 0.0;
+  for (int i = 0; i < 6; ++i) scale = std::max(scale, std::abs(c[i][i]));
+  return scale;
+}
+
+}  // namespace
+
+bool VoigtStiffness::is_positive_definite() const {
+  const double scale = diagonal_scale(c);
+  return scale > 0.0 && cholesky_ok(c, 0.0, 1e-12 * scale);
+}
+
+bool VoigtStiffness::is_positive_semidefinite() const {
+  // C + 1e-10 max|C_II| I positive definite: eigenvalues >= -1e-10 max|C_II| (round-off of a singular
+  // tensor such as the normal-only viscosity of a packing with few contacts). The zero tensor qualifies.
+  const double scale = diagonal_scale(c);
+  if (!std::isfinite(scale)) return false;
+  return scale == 0.0 || cholesky_ok(c, 1e-10 * scale, 0.0);
+}
+
+bool VoigtStiffness::is_zero() const {
+  for (const auto& row : c)
+    for (double v : row)
+      if (v != 0.0) return false;
   return true;
 }
 

@@ -8,7 +8,7 @@
 
 namespace gw::continuum {
 
-/// A symmetric 6x6 Voigt stiffness [Pa]; 21 independent constants.
+/// A symmetric 6x6 Voigt stiffness [Pa] (or a Kelvin–Voigt viscosity [Pa s]); 21 independent constants.
 struct VoigtStiffness {
   std::array<std::array<double, 6>, 6> c{};  ///< C_IJ [Pa], symmetric
 
@@ -20,6 +20,11 @@ struct VoigtStiffness {
 
   /// True when C is symmetric positive definite (Cholesky succeeds with pivots > 1e-12 max|C_II|).
   bool is_positive_definite() const;
+  /// True when C is symmetric positive semidefinite up to round-off (eigenvalues >= -1e-10 max|C_II|);
+  /// what a viscosity needs (dissipation eps_dot : eta : eps_dot >= 0). The zero tensor qualifies.
+  bool is_positive_semidefinite() const;
+  /// True when every entry is exactly zero (e.g. a viscosity from dashpots gamma = 0).
+  bool is_zero() const;
   /// Christoffel matrix for propagation along z: Gamma_ik = C_i3k3 (rows x, y, z) [Pa].
   std::array<std::array<double, 3>, 3> christoffel_z() const;
   /// The three phase speeds along z [m/s], ascending: sqrt(eig(Gamma) / rho).

@@ -142,8 +142,9 @@ Fabric extract_fabric(const System& s) {
     const bool sliding = s.frictional() && norm(tr.force) >= s.params.mu * fn * (1.0 - 1e-12) && fn > 0;
     fab.contacts.push_back({i, j, l, n, tr.force, delta, fn, sliding});
   };
-  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult&) {
-    fab.wall_contacts.push_back({i, w, n, delta, fn});
+  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
+    const bool sliding = s.frictional() && norm(tr.force) >= s.params.mu * fn * (1.0 - 1e-12) && fn > 0;
+    fab.wall_contacts.push_back({i, w, n, delta, fn, sliding});
   };
   for_each_contact(s, pair, wall);
   return fab;

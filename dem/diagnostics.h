@@ -60,6 +60,7 @@ struct FabricWallContact {
   std::uint32_t particle, wall;
   Vec3 normal;
   double overlap, f_n;
+  bool sliding = false;  ///< at the Coulomb limit (frictional scenes)
 };
 /// The current contact network with forces (read-only evaluation).
 struct Fabric {

@@ -46,19 +46,47 @@ void write_fabric(h5::File& f, const System& s, const std::string& p) {
   std::vector<std::int64_t> wp, ww;
   std::vector<Vec3> wn;
   std::vector<double> wo, wf;
+  std::vector<std::uint8_t> wsl;
   for (const auto& c : fab.wall_contacts) {
     wp.push_back(c.particle);
     ww.push_back(c.wall);
     wn.push_back(c.normal);
     wo.push_back(c.overlap);
     wf.push_back(c.f_n);
+    wsl.push_back(c.sliding ? 1 : 0);
   }
   f.write(p + "fabric/walls/particle", wp, {nw});
   f.write(p + "fabric/walls/wall", ww, {nw});
   f.write(p + "fabric/walls/normal", flatten(wn), {nw, 3}, "1");
   f.write(p + "fabric/walls/overlap", wo, {nw}, "m");
   f.write(p + "fabric/walls/f_n", wf, {nw}, "N");
+  // Walls reuse the pair law (design.md §3): the same stiffnesses and dashpots per contact.
+  f.write(p + "fabric/walls/k_n", std::vector<double>(nw, s.params.k_n), {nw}, "N/m");
+  f.write(p + "fabric/walls/k_t", std::vector<double>(nw, fr ? s.params.k_t : 0.0), {nw}, "N/m");
+  f.write(p + "fabric/walls/gamma_n", std::vector<double>(nw, s.params.gamma_n), {nw}, "kg/s");
+  f.write(p + "fabric/walls/gamma_t", std::vector<double>(nw, fr ? s.params.gamma_t : 0.0), {nw}, "kg/s");
+  f.write(p + "fabric/walls/sliding", wsl, {nw});
   f.set_attr(p + "fabric", "time", s.time);
+}
+
+/// /walls: every wall's inward normal, position at t = 0 and at the end of the run (the fabric snapshot).
+void write_walls(h5::File& f, const System& s, const std::string& p) {
+  if (s.walls.empty()) return;
+  const std::size_t nw = s.walls.size();
+  std::vector<double> x0, x, normal;
+  std::string names;
+  for (const Wall& w : s.walls) {
+    x0.push_back(w.position0);
+    x.push_back(w.position);
+    Vec3 n{};
+    n[w.axis] = w.inward();
+    normal.insert(normal.end(), {n.x, n.y, n.z});
+    names += (names.empty() ? "" : ",") + w.name;
+  }
+  f.write(p + "walls/position0", x0, {nw}, "m");
+  f.write(p + "walls/position", x, {nw}, "m");
+  f.write(p + "walls/normal", normal, {nw, 3}, "1");
+  f.set_attr(p + "walls", "names", names);
 }
 
 void write_probes(h5::File& f, const System& s, const RunSettings& rs, const RunRecord& r, const std::string& p) {
@@ -123,6 +151,7 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
   f.write(p + "particles/angular_velocity",
           flatten(s.particles.has_rotation() ? s.particles.omega : std::vector<Vec3>(n)), {n, 3}, "rad/s");
   write_fabric(f, s, p);
+  write_walls(f, s, p);
   f.write(p + "energy/time", r.energy_time, "s");
   f.write(p + "energy/kinetic", r.kinetic, "J");
   f.write(p + "energy/rotational", r.rotational, "J");

@@ -22,6 +22,7 @@
 
 #include "analysis/fabric.h"
 #include "analysis/relaxed_stiffness.h"
+#include "analysis/stiffness_file.h"
 #include "analysis/stiffness_tensor.h"
 #include "common/h5_file.h"
 #include "dem/engine.h"
@@ -34,8 +35,14 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-constexpr double kA = 1e-3, kK = 1e5, kP0 = 62e3;
+constexpr double kA = 1e-3, kK = 1e5, kP0 = 62e3, kGammaN = 0.04, kGammaT = 0.01;
 constexpr int kX = 0, kZ = 2;
+
+/// s·C entry by entry.
+an::Tensor4 scaled(an::Tensor4 c, double s) {
+  for (double& v : c.c) v *= s;
+  return c;
+}
 
 /// Builds the packing with gw_dem, writes it with dem::write_run and reads it back with an::read_fabric.
 an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::string& path) {
@@ -44,6 +51,8 @@ an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::s
   sys.params.k_n = kK;
   sys.params.k_t = 0.2 * kK;
   sys.params.mu = mu;
+  sys.params.gamma_n = kGammaN;  // dashpots do not act on the static packing (zero relative velocities)
+  sys.params.gamma_t = kGammaT;
   dem::RegularPackingSpec spec;
   spec.n_x = spec.n_y = 4;
   spec.n_layers = n_layers;
@@ -93,7 +102,7 @@ TEST_CASE("DEM regular packing between walls through run.h5: wall contacts and t
   const std::size_t per_layer = 16;
   REQUIRE(fab.wall_contacts.size() == 2 * per_layer);
   REQUIRE(fab.n_contacts() == per_layer * (2 * n_l + 4 * (n_l - 1)));
-  CHECK(fab.wall_contacts[0].k_n == kK);  // from /material: walls reuse the pair law
+  CHECK(fab.wall_contacts[0].k_n == kK);  // /fabric/walls/k_n: walls reuse the pair law
   CHECK(fab.wall_contacts[0].k_t == 0.0);  // μ = 0: frictionless
   const double delta = dem::regular_packing_overlap(kA, kK, kP0), d = 2 * kA - delta, h = d / std::sqrt(2.0);
   const double arm = kA - 2 * std::sqrt(2.0) * delta, height = (n_l - 1) * h + 2 * arm;
@@ -113,4 +122,38 @@ TEST_CASE("DEM regular packing between walls through run.h5: wall contacts and t
   CHECK((r.affine - c.total).norm() < 1e-12 * c.total.norm());
   CHECK(an::mandel_eigenvalues(an::from_mandel(r.correction)).minCoeff() > -1e-10 * c.total.norm());
   CHECK(r.relaxed(kZ, kZ, kZ, kZ) < c.total(kZ, kZ, kZ, kZ));  // boundary layers are not balanced
+}
+
+TEST_CASE("DEM walls and dashpots through run.h5: the column and the affine viscosity", "[cross_model][stiffness][viscosity]") {
+  // Every contact of a run shares k and γ, so the affine viscosity is the stiffness scaled part by part:
+  // η^n = (γ_n/k_n) C^n and η^t = (γ_t/k_t) C^t (analysis/stiffness_tensor.h); between frictionless
+  // walls the tangential parts vanish. The column between the walls is the walls volume's extent:
+  // a wall contact's plane x_p − (a − δ) n is the wall position (δ = a − distance), to round-off.
+  // Tolerance 1e-12: the two sums differ by the round-off of γ·a_c vs (γ/k)·(k·a_c) over ~10³ contacts
+  // whose terms partly cancel (measured 1.3e-14 for the tangential part).
+  const an::Fabric walled = dem_round_trip(false, 0.0, 6, "test_bridge_walls_eta.h5");
+  REQUIRE(walled.walls.size() == 2);
+  CHECK(walled.walls[0].name == "bottom");
+  CHECK(walled.walls[1].side == 1);
+  CHECK(walled.wall_contacts[0].gamma_n == kGammaN);
+  CHECK(walled.wall_contacts[0].gamma_t == 0.0);  // μ = 0: no tangential law
+  CHECK_FALSE(walled.wall_contacts[0].sliding);
+  an::AveragingVolume walls;
+  walls.walls = true;
+  const an::AffineStiffness c = an::affine_stiffness(walled, walls), eta = an::affine_viscosity(walled, walls);
+  CHECK((eta.total - scaled(c.total, kGammaN / kK)).norm() < 1e-12 * eta.total.norm());
+  const an::VolumeSelection sel = an::select_volume(walled, walls);
+  Eigen::Vector3d lo, hi;
+  std::string source;
+  an::column_of(walled, lo, hi, source);
+  CHECK(source == "walls");
+  CHECK(std::abs(lo[kZ] - sel.lo[kZ]) < 1e-15);
+  CHECK(std::abs(hi[kZ] - sel.hi[kZ]) < 1e-15);
+  CHECK(lo[kX] == walled.lo[kX]);
+  // Periodic and frictional: normal and tangential parts scale with their own γ/k.
+  const an::Fabric periodic = dem_round_trip(true, 0.5, 8, "test_bridge_periodic_eta.h5");
+  CHECK(periodic.walls.empty());
+  const an::AffineStiffness cp = an::affine_stiffness(periodic, {}), ep = an::affine_viscosity(periodic, {});
+  CHECK((ep.normal - scaled(cp.normal, kGammaN / kK)).norm() < 1e-12 * ep.normal.norm());
+  CHECK((ep.tangential - scaled(cp.tangential, kGammaT / (0.2 * kK))).norm() < 1e-12 * ep.tangential.norm());
 }

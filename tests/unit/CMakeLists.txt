@@ -5,6 +5,7 @@ gw_add_test(unit_analysis LABEL unit
   SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp
           analysis/test_stiffness_affine.cpp analysis/test_stiffness_relaxed.cpp
           analysis/test_stiffness_christoffel.cpp analysis/test_stiffness_fabric_io.cpp
+          analysis/test_stiffness_viscosity.cpp
           analysis/test_lattice_dynamics.cpp analysis/test_dispersion.cpp analysis/test_probe_series.cpp
   LIBS gw_analysis)
 gw_add_test(unit_dem LABEL unit

@@ -97,9 +97,9 @@ TEST_CASE("bad continuum input: clear errors naming the key", "[continuum][input
                 {"probes.positions[1]", "outside the column [0, 1]"});
   // No material at all.
   require_error(kPulse + kProbes + kBox, "", {"continuum.isotropic", "no material"});
-  // A non-positive-definite viscosity.
+  // A viscosity that is not positive semidefinite (bulk viscosity lambda + 2 mu / 3 < 0 creates energy).
   require_error(kPulse + kProbes + kBox + kIsotropic + "[continuum.viscosity]\nlambda = -1.0\nmu = 0.3\n", "",
-                {"continuum.viscosity", "not positive definite"});
+                {"continuum.viscosity", "not positive semidefinite"});
   // A periodic column without a layer perturbation, and a spin (no continuum rotations).
   require_error(kIsotropic + kBox + "[boundary]\nz = \"periodic\"\n[time]\nduration = 1.0\n", "",
                 {"perturbation.type", "layer_shift or layer_kick"});

@@ -7,9 +7,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "analysis/fabric.h"
+#include "analysis/stiffness_file.h"
 #include "common/h5_file.h"
 
 namespace {
@@ -52,6 +58,46 @@ TEST_CASE("continuum_wave writes the shared probe schema and rejects bad input",
   CHECK(run(kExe + " " + kScene + " -o bad.h5 --set continuum.degre=2") == 2);      // unknown key in [continuum]
   CHECK(run(kExe + " " + kScene + " -o bad.h5 --set 'probes.positions=[2.0]'") == 2);  // probe outside the box
   CHECK(run(kExe + " " + kScene + " -o bad.h5 --stiffness missing.h5") == 3);        // unreadable file
+}
+
+TEST_CASE("continuum_wave runs with the stiffness file's dashpot viscosity and reports it", "[continuum][app][viscosity]") {
+  // The seed's regular packing with γ_n = 0.04 kg/s, γ_t = 0.01 kg/s as the material of a wall-driven
+  // column (the scene's [continuum.box] sets the column over the file's box). The output
+  // and the summary must carry exactly the file's affine viscosity with --viscosity from-stiffness, and the
+  // default (auto, no scene table) must run undamped.
+  gw::analysis::LatticeSpec spec;
+  spec.n_x = spec.n_y = 3;
+  spec.n_z = 4;
+  spec.k_t = 2e4;
+  spec.gamma_n = 0.04;
+  spec.gamma_t = 0.01;
+  {
+    gw::h5::File f("app_eta_stiffness.h5", gw::h5::File::Mode::kCreate);
+    gw::analysis::write_stiffness(f, gw::analysis::compute_stiffness(gw::analysis::regular_layers_fabric(spec), {}, false));
+  }
+  std::ofstream("app_eta.toml") << "[perturbation.pulse]\nshape = \"raised_cosine\"\namplitude = 1.0e-9\n"
+                                   "duration = 5.0e-4\n[probes]\npositions = [0.25]\n[time]\nduration = 2.0e-3\n"
+                                   "[continuum.box]\nlo = [0.0, 0.0, 0.0]\nhi = [0.1, 0.1, 1.0]\n";
+  const std::string lattice = " app_eta.toml --stiffness app_eta_stiffness.h5 --tensor affine -q";
+  REQUIRE(run(kExe + lattice + " -o eta.h5 --summary eta.json --viscosity from-stiffness") == 0);
+  gw::h5::File in("app_eta_stiffness.h5", gw::h5::File::Mode::kRead);
+  const std::vector<double> eta = in.read_double("viscosity/affine/eta_voigt");
+  gw::h5::File out("eta.h5", gw::h5::File::Mode::kRead);
+  // continuum_wave symmetrizes the 6x6 it reads, ½(V_IJ + V_JI): equal to round-off of the largest entry.
+  const std::vector<double> used = out.read_double("continuum/eta_voigt");
+  REQUIRE(used.size() == 36);
+  CHECK(max_rel_diff(used, eta) < 1e-15);
+  CHECK(out.get_attr_string("continuum", "viscosity").find("affine estimate") != std::string::npos);
+  nlohmann::json j;
+  std::ifstream("eta.json") >> j;
+  CHECK(j["eta_voigt"][2][2].get<double>() == eta[2 * 6 + 2]);  // a diagonal entry: unchanged by symmetrizing
+  CHECK(j["damping_max"].get<double>() > 0.0);
+  REQUIRE(run(kExe + lattice + " -o eta_none.h5 --summary eta_none.json") == 0);  // default auto: undamped
+  gw::h5::File none("eta_none.h5", gw::h5::File::Mode::kRead);
+  CHECK_FALSE(none.exists("continuum/eta_voigt"));
+  CHECK(none.get_attr_string("continuum", "viscosity") == "none");
+  CHECK(run(kExe + lattice + " -o bad.h5 --viscosity scene") == 2);  // the scene has no table
+  for (const char* f : {"app_eta.toml", "app_eta_stiffness.h5", "eta.h5", "eta.json", "eta_none.h5", "eta_none.json"}) std::remove(f);
 }
 
 TEST_CASE("continuum_wave under mpirun -np 2 equals the serial run", "[continuum][app][mpi]") {

@@ -9,6 +9,8 @@ add_library(gw_analysis STATIC
   tensor4.cpp
   stiffness_tensor.cpp
   relaxed_stiffness.cpp
+  contact_hessian.cpp
+  rigid_cluster_preconditioner.cpp
   christoffel.cpp
   stiffness_file.cpp
   lattice_dynamics.cpp

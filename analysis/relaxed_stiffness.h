@@ -28,7 +28,43 @@
 /// at arm a − δ) always enter H and Ξ with B_w q = u_p + (a − δ) n×θ_p; they enter A_w and Ξ_w with the
 /// weights of select_volume() (1 for a `walls` volume, else 0). The walls pin the rigid translations
 /// along their normals, so a walled packing relaxes non-trivially even when its interior is a lattice.
+///
+/// Walls that hold no tangential spring (frictionless, or every wall contact sliding) cannot impose the
+/// tangential part of the boundary displacement: the minimizer slides the layers along them, the
+/// fluctuation q_t = −2 ε_tz z (with θ = −ε_tz e_z × e_t) that undoes a shear parallel to the walls at
+/// no energy cost, and the relaxed shear moduli C_tztz vanish. (The rigid translation of the whole column
+/// along the walls is a zero mode of H too, but orthogonal to Ξ and harmless.) That fluctuation has a
+/// non-zero mean gradient, ⟨∂q_t/∂z⟩ ≠ 0, so the column's mean strain would no longer be the imposed ε,
+/// against Hill's condition ⟨∇u⟩ = ε (Hill 1963, J. Mech. Phys. Solids 11, 357). The boundary condition
+/// of homogenization with prescribed boundary displacements (u = ε·x on ∂V: kinematic uniform boundary
+/// conditions; Miehe & Dettmar 2004, Comput. Methods Appl. Mech. Engrg. 193, 225, for particle
+/// aggregates) is applied where the walls cannot: the particles touching such a pair of walls are pinned
+/// along the walls, q_t = 0 (their tangential translations leave the fluctuation space), while the wall
+/// springs keep holding them along the normal. The weaker constraint q̄_t^+ = q̄_t^− (mean over the
+/// wall layers, Mesarovic & Padbidri 2005, Phil. Mag. 85, 65) fails on real packings: a loose particle
+/// on a wall (one pair contact, say) can move alone at almost no cost and satisfy it by itself. Pinning
+/// is the stiff side of the bounds C_pinned ≥ C_periodic (Huet 1990, J. Mech. Phys. Solids 38, 813), a
+/// boundary layer of a few particles, so its effect decays with the column height. Walls with tangential
+/// springs impose the tangential displacement through them (their compliance is part of the material, as
+/// for the normal springs) and pin nothing. A single wall (free opposite surface) pins nothing either:
+/// such a column has no shear stiffness parallel to its surface.
+///
+/// Accuracy (CG). For the box and the `walls` volume (Ξ_w = Ξ) the correction is evaluated in the
+/// energy form  Ξᵀ X + Xᵀ Ξ − Xᵀ H X,  whose error for X = H⁺Ξ + E is −Eᵀ H E: quadratic in the
+/// solution error, one-sided (the computed C_relaxed is an upper bound) and |ΔC_ab| ≤ ‖e_a‖_H ‖e_b‖_H / V.
+/// Block CG from X_0 = 0 is a Galerkin method (Xᵀ R = 0), so Eᵀ H E = Ξᵀ H⁺ Ξ − Xᵀ Ξ and step k lowers
+/// it by a known positive semidefinite matrix (Hestenes & Stiefel 1952 for one column; Strakoš & Tichý
+/// 2002, ETNA 13, 56): ‖e_c‖²_H is the sum of the diagonal decrements still to come. The sum over the
+/// last d = 10 steps, extrapolated by the geometric ratio of two successive windows, estimates it.
+/// Iteration stops when every column has ‖e_c‖²_H ≤ ε A_max (A_max the largest Mandel diagonal entry of
+/// the weighted affine matrix A_w), so every entry of the Mandel matrix of C_relaxed is within
+/// ε · max_c C_affine,cc of its exact value, up to the reliability of the estimate (a lower bound of the
+/// tail if the convergence stalls and then resumes; measured against a converged solve, docs/benchmarks.md).
+/// For a slab the correction Ξ_wᵀX is linear in E: |Ξ_w,aᵀ e_b| ≤ (Ξ_w,aᵀ H⁺ Ξ_w,a)^½ ‖e_b‖_H ≤
+/// (A_w,aa)^½ ‖e_b‖_H (since Ξ_wᵀ H_w⁺ Ξ_w ≤ A_w for H_w = Σ w B_cᵀK_cB_c ≤ H), so the columns stop at
+/// ‖e_c‖²_H ≤ ε² A_max for the same bound.
 #include "analysis/fabric.h"
+#include "analysis/rigid_cluster_preconditioner.h"
 #include "analysis/stiffness_tensor.h"
 #include "analysis/tensor4.h"
 
@@ -38,7 +74,7 @@ namespace gw::analysis {
 /// CG is the default: the simplicial LDLᵀ fill-in on a 3-D contact network is nearly dense (530 s on a
 /// 6400-particle packing); timings of CG in docs/benchmarks.md ("Stiffness from fabric").
 enum class RelaxSolver {
-  kConjugateGradient,  ///< block-Jacobi (6×6 per particle) preconditioned CG on H, six columns in lock step
+  kConjugateGradient,  ///< block CG on the six columns, preconditioned by rigid clusters (rigid_cluster_preconditioner.h)
   kLdlt                ///< sparse LDLᵀ (Eigen SimplicialLDLT, AMD ordering) of H + η diag(H); small packings only
 };
 
@@ -47,7 +83,9 @@ struct RelaxOptions {
   bool normal_only = false;               ///< drop the tangential springs
   RelaxSolver solver = RelaxSolver::kConjugateGradient;  ///< linear solver
   double regularization = 1e-12;          ///< η of kLdlt: relative diagonal shift that regularizes zero modes [1]
-  double tolerance = 1e-12;               ///< kConjugateGradient: stop at ‖r_c‖ ≤ tolerance · s_c, s_c = √(Σ_contacts ‖Ξ_c col‖²) [1]
+  double tolerance = 1e-10;               ///< ε of kConjugateGradient: error of C ≤ ε · max_c C_affine,cc (Mandel; header) [1]
+  RigidClusterOptions preconditioner;     ///< clusters and smoother of kConjugateGradient
+  bool pin_walls = true;                  ///< pin the wall particles along walls without tangential springs (header)
 };
 
 /// Affine and relaxed tensors and the solver diagnostics.
@@ -60,8 +98,11 @@ struct RelaxedStiffness {
   std::size_t n_dof = 0;     ///< degrees of freedom kept in H
   std::size_t n_rattlers = 0;  ///< particles without a stiff contact (all 6 DOFs removed)
   std::size_t n_dropped = 0;   ///< DOFs removed in total (zero rows of H)
-  int iterations = 0;        ///< CG iterations (the six columns run in lock step; 0 for LDLᵀ)
-  double residual = 0;       ///< largest ‖H x − Ξ_c‖/s_c over the 6 columns (s_c: see RelaxOptions::tolerance) [1]
+  std::size_t n_pinned = 0;  ///< tangential translations of wall particles pinned (header; not in n_dof, not in n_dropped)
+  std::size_t n_clusters = 0;  ///< rigid clusters of the CG preconditioner (0 for LDLᵀ)
+  int iterations = 0;        ///< block CG iterations (one product with H for all six columns each; 0 for LDLᵀ)
+  double residual = 0;       ///< largest ‖Ξ_c − H x_c‖/s_c over the 6 columns, s_c = √(Σ_contacts ‖Ξ_c col‖²) [1]
+  double error_estimate = 0; ///< CG: estimated bound of |ΔC_ab| / max_c C_affine,cc (header; ≤ tolerance) [1]
 };
 
 /// Relaxed stiffness of `fabric` over `vol`. Throws gw::InputError for a fabric without contacts or an

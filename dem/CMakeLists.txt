@@ -24,10 +24,18 @@ target_include_directories(gw_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gw_dem PUBLIC gw_common PRIVATE gw_flags)
 
 option(GW_NATIVE "Compile the DEM kernels for this machine's instruction set (-march=native)" ON)
-# The batched contact loop is written for the vectoriser: -fno-math-errno lets sqrt vectorise (no
-# errno branch), and -march=native lets it use the machine's widest vectors and gathers.
+# The batched contact loop, the integrator's particle loops and the list build are written for the
+# vectoriser (the build also inlines nearbyint as one instruction instead of a libm call):
+# -fno-math-errno lets sqrt vectorise (no errno branch), -march=native lets them use the machine's
+# widest vectors, and -mprefer-vector-width=512 asks GCC for 512-bit vectors where the CPU has them
+# (GCC's default for AVX-512 CPUs is 256 bits).
 set(GW_KERNEL_FLAGS -fno-math-errno)
 if(GW_NATIVE)
   list(APPEND GW_KERNEL_FLAGS -march=native)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mprefer-vector-width=512 GW_HAS_PREFER_VECTOR_WIDTH)
+  if(GW_HAS_PREFER_VECTOR_WIDTH)
+    list(APPEND GW_KERNEL_FLAGS -mprefer-vector-width=512)
+  endif()
 endif()
-set_source_files_properties(contact_forces.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")
+set_source_files_properties(contact_forces.cpp engine.cpp neighbour_list.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")

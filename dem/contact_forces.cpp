@@ -7,155 +7,270 @@
 namespace gw::dem {
 namespace {
 
-/// Pairs per batch: the per-pair results of one batch (force and two torques) stay in L1.
+/// Pairs per batch: the batch arrays (46 × 64 doubles = 23 kB) stay in L1.
 constexpr std::size_t kBatch = 64;
 
-/// Per-batch inputs and results, structure of arrays: the gather loop fills the inputs from the particle
-/// arrays, the compute loop reads and writes only these contiguous arrays (so it vectorises without
-/// gather instructions), the scatter loop adds the results back into the particles.
+/// Per-batch inputs and results, structure of arrays. The gather loop fills the inputs from the
+/// particle arrays with scalar loads, the law loop reads and writes only contiguous arrays (so it
+/// vectorises without gather instructions, which are slow on the reference machine: a hand-timed loop
+/// of 9 gathered doubles per pair took 6.7 ns per pair with vgatherdpd, 3.5 ns with scalar loads), the
+/// scatter loop adds the results into the particles.
 struct Batch {
   alignas(64) double lx[kBatch], ly[kBatch], lz[kBatch];     // branch vector x_i − x_j (+ image shift)
-  alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch];     // v_i − v_j (mid-step: advances the springs)
-  alignas(64) double ux[kBatch], uy[kBatch], uz[kBatch];     // predicted v_i − v_j (what the dashpots see)
+  alignas(64) double ul[kBatch];                             // (u_i − u_j)·l (the normal dashpot's input)
+  alignas(64) double ux[kBatch], uy[kBatch], uz[kBatch];     // u_i − u_j (tangential dashpot only)
   alignas(64) double ai[kBatch], aj[kBatch];                 // radii
+  alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch];     // v_i − v_j (mid-step: advances the springs)
   alignas(64) double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];  // ω
   alignas(64) double qix[kBatch], qiy[kBatch], qiz[kBatch], qjx[kBatch], qjy[kBatch], qjz[kBatch];  // pred. ω
-  alignas(64) double sx[kBatch], sy[kBatch], sz[kBatch];     // springs, in and out
   alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];     // force on i
-  alignas(64) double tix[kBatch], tiy[kBatch], tiz[kBatch], tjx[kBatch], tjy[kBatch], tjz[kBatch];  // torques
+  alignas(64) double cx[kBatch], cy[kBatch], cz[kBatch];     // n × f_t (the torques are −arm n × f_t)
+  alignas(64) double arm_i[kBatch], arm_j[kBatch];           // lever arms a − δ/2
+  // Kept for the Coulomb limit of the sliding lanes (batch_coulomb).
+  alignas(64) double nx[kBatch], ny[kBatch], nz[kBatch], fn[kBatch], slide[kBatch];  // normal, f_n, 1 if sliding
+  alignas(64) double sx[kBatch], sy[kBatch], sz[kBatch];     // trial spring
+  alignas(64) double tx[kBatch], ty[kBatch], tz[kBatch];     // trial tangential force
+  alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch];     // tangential velocity the dashpot sees
 };
+
+/// Running counts of the law loop (integers: a floating-point sum would be an ordered reduction, which
+/// blocks vectorisation).
+struct Counts {
+  std::size_t contacts = 0, sliding = 0, tension = 0;
+};
+
+/// The particle arrays the pair loop reads. u and q are what the dashpots see (the predicted
+/// velocities, engine.h), v and w advance the springs (mid-step).
+struct PairInputs {
+  const std::uint32_t* pi;
+  const std::uint32_t* pj;
+  const std::uint8_t* code;
+  const Vec3* shift;
+  const Vec3 *x, *u, *v, *w, *q;
+  const double* a;
+};
+
+/// State of particle i of a row, kept in registers while the row lasts.
+struct RowState {
+  Vec3 x, u, v, w, q;
+  double a;
+};
+
+/// Loads the state of particle i that the kernel needs (velocities and spins only where they are used).
+template <bool kFriction, bool kDashpotT>
+RowState row_state(const PairInputs& in, std::uint32_t i) {
+  RowState r{in.x[i], in.u[i], {}, {}, {}, in.a[i]};
+  if constexpr (kFriction) r.v = in.v[i], r.w = in.w[i];
+  if constexpr (kDashpotT) r.q = in.q[i];
+  return r;
+}
+
+/// Scalar gather of the pairs e0 … e0+m−1 into the batch. Pairs come row by row (sorted by i), so the
+/// state of i is loaded once per row and only j's is loaded per pair.
+template <bool kFriction, bool kDashpotT>
+void batch_gather(const PairInputs& in, std::size_t e0, std::size_t m, Batch& b) {
+  std::uint32_t i_row = in.pi[e0];
+  RowState r = row_state<kFriction, kDashpotT>(in, i_row);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t e = e0 + k;
+    const std::uint32_t i = in.pi[e], j = in.pj[e];
+    if (i != i_row) r = row_state<kFriction, kDashpotT>(in, i_row = i);
+    const Vec3 l = r.x - in.x[j] + in.shift[in.code[e]], du = r.u - in.u[j];
+    b.lx[k] = l.x, b.ly[k] = l.y, b.lz[k] = l.z;
+    b.ul[k] = dot(du, l);  // one store instead of three where only the normal dashpot needs u
+    if constexpr (kDashpotT) b.ux[k] = du.x, b.uy[k] = du.y, b.uz[k] = du.z;
+    b.ai[k] = r.a, b.aj[k] = in.a[j];
+    if constexpr (kFriction) {
+      const Vec3 dv = r.v - in.v[j], wj = in.w[j];
+      b.vx[k] = dv.x, b.vy[k] = dv.y, b.vz[k] = dv.z;
+      b.wix[k] = r.w.x, b.wiy[k] = r.w.y, b.wiz[k] = r.w.z;
+      b.wjx[k] = wj.x, b.wjy[k] = wj.y, b.wjz[k] = wj.z;
+    }
+    if constexpr (kDashpotT) {
+      const Vec3 qj = in.q[j];
+      b.qix[k] = r.q.x, b.qiy[k] = r.q.y, b.qiz[k] = r.q.z;
+      b.qjx[k] = qj.x, b.qjy[k] = qj.y, b.qjz[k] = qj.z;
+    }
+  }
+}
+
+/// The tangential law of lane k without the Coulomb limit (the trial spring and force, contact_law.h),
+/// which adds f_t to `fc` and keeps what batch_coulomb needs; returns 1 if the lane slides. Inline
+/// part of the vectorised law loop.
+template <bool kDashpotT, bool kWriteHistory>
+double lane_tangential(const ContactParams& p, double dt, std::size_t k, const double n[3], double fn, double on,
+                       double delta, const double sp[3], double sn, double rescale, double* __restrict spring,
+                       Batch& __restrict b, double fc[3]) {
+  const double arm_i = b.ai[k] - 0.5 * delta, arm_j = b.aj[k] - 0.5 * delta;  // contact mid-overlap
+  const double dv[3] = {b.vx[k], b.vy[k], b.vz[k]};
+  const double ws[3] = {arm_i * b.wix[k] + arm_j * b.wjx[k], arm_i * b.wiy[k] + arm_j * b.wjy[k],
+                        arm_i * b.wiz[k] + arm_j * b.wjz[k]};
+  double vt[3], vt_d[3] = {0.0, 0.0, 0.0}, xi[3], ft[3];
+  contact_point_tangential(dv, ws, n, vt);
+  if constexpr (kDashpotT) {
+    const double wd[3] = {arm_i * b.qix[k] + arm_j * b.qjx[k], arm_i * b.qiy[k] + arm_j * b.qjy[k],
+                          arm_i * b.qiz[k] + arm_j * b.qjz[k]};
+    const double du[3] = {b.ux[k], b.uy[k], b.uz[k]};
+    contact_point_tangential(du, wd, n, vt_d);
+    b.dx[k] = vt_d[0], b.dy[k] = vt_d[1], b.dz[k] = vt_d[2];
+  }
+  spring_force(p, n, vt, vt_d, dt, sn, rescale, sp, xi, ft);
+  const double slide = on * is_sliding(p, fn, ft);
+  if constexpr (kWriteHistory)
+    for (int d = 0; d < 3; ++d) spring[3 * k + d] = on * xi[d];  // an open contact forgets its spring
+  for (int d = 0; d < 3; ++d) ft[d] *= on;
+  b.nx[k] = n[0], b.ny[k] = n[1], b.nz[k] = n[2], b.fn[k] = fn, b.slide[k] = slide;
+  b.sx[k] = xi[0], b.sy[k] = xi[1], b.sz[k] = xi[2], b.tx[k] = ft[0], b.ty[k] = ft[1], b.tz[k] = ft[2];
+  for (int d = 0; d < 3; ++d) fc[d] += ft[d];
+  b.cx[k] = n[1] * ft[2] - n[2] * ft[1];
+  b.cy[k] = n[2] * ft[0] - n[0] * ft[2];
+  b.cz[k] = n[0] * ft[1] - n[1] * ft[0];
+  b.arm_i[k] = arm_i, b.arm_j[k] = arm_j;
+  return slide;
+}
+
+/// The contact laws for the batch: a branch-free loop over contiguous arrays that vectorises. `spring`
+/// holds the springs of the batch's pairs as flat (x, y, z) triples. The __restrict parameters tell the
+/// vectoriser that the batch and the springs do not overlap. Returns the number of sliding lanes, whose
+/// Coulomb limit batch_coulomb then applies (the loop is bound by divisions and square roots, and the
+/// limit's |f_t| is needed only where it slides).
+template <bool kFriction, bool kDashpotT, bool kWriteHistory>
+std::size_t batch_law(const ContactParams& p, double dt, std::size_t m, double* __restrict spring,
+                      Batch& __restrict b, Counts& cnt) {
+  std::size_t n_contacts = 0, n_sliding = 0, n_tension = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double l[3] = {b.lx[k], b.ly[k], b.lz[k]};
+    const double r2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
+    const double sum = b.ai[k] + b.aj[k];
+    const double on = static_cast<double>(r2 < sum * sum);  // 1 in contact, else 0 (mask, no branch)
+    const double r = std::sqrt(r2);
+    double sp[3] = {0.0, 0.0, 0.0}, sn = 0.0, rescale = 0.0, inv_r;
+    if constexpr (kFriction) {
+      // One division serves 1/r and the spring's rescale factor (spring_rescale): with q = |ξ|² r² and
+      // D = q − (ξ·l)² = r² (|ξ|² − (ξ·n)²), 1/(r D) gives 1/r = D/(r D) and |ξ|²/|proj|² = q r/(r D).
+      for (int d = 0; d < 3; ++d) sp[d] = spring[3 * k + d];
+      const double q = max_of(sp[0] * sp[0] + sp[1] * sp[1] + sp[2] * sp[2], 1e-200) * r2;
+      const double sl = sp[0] * l[0] + sp[1] * l[1] + sp[2] * l[2];
+      const double D = max_of(q - sl * sl, 1e-30 * q), inv = 1.0 / (r * D);
+      inv_r = D * inv;
+      rescale = std::sqrt(q * (r * inv));
+      sn = sl * inv_r;
+    } else {
+      inv_r = 1.0 / r;
+    }
+    const double n[3] = {l[0] * inv_r, l[1] * inv_r, l[2] * inv_r};  // unit normal from j to i
+    const double delta = sum - r;                                    // overlap δ
+    const double fn = on * normal_force(p, delta, -b.ul[k] * inv_r);  // δ̇ = −(u_i − u_j)·n
+    n_contacts += static_cast<std::size_t>(on);
+    n_tension += static_cast<std::size_t>(fn < 0.0);
+    double fc[3] = {fn * n[0], fn * n[1], fn * n[2]};
+    if constexpr (kFriction)
+      n_sliding += static_cast<std::size_t>(
+          lane_tangential<kDashpotT, kWriteHistory>(p, dt, k, n, fn, on, delta, sp, sn, rescale, spring, b, fc));
+    b.fx[k] = fc[0], b.fy[k] = fc[1], b.fz[k] = fc[2];
+  }
+  cnt.contacts += n_contacts;
+  cnt.sliding += n_sliding;
+  cnt.tension += n_tension;
+  return n_sliding;
+}
+
+/// The Coulomb limit (contact_law.h, coulomb_limit) for the sliding lanes of the batch, which the law
+/// loop left at their trial force: the force, the torque factor and the spring at the cone.
+template <bool kDashpotT, bool kWriteHistory>
+void batch_coulomb(const ContactParams& p, std::size_t m, double* spring, Batch& b) {
+  for (std::size_t k = 0; k < m; ++k) {
+    if (b.slide[k] == 0.0) continue;
+    const double n[3] = {b.nx[k], b.ny[k], b.nz[k]}, fn = b.fn[k];
+    const double xi[3] = {b.sx[k], b.sy[k], b.sz[k]}, ft[3] = {b.tx[k], b.ty[k], b.tz[k]};
+    double vt_d[3] = {0.0, 0.0, 0.0}, f[3], s[3];
+    if constexpr (kDashpotT) vt_d[0] = b.dx[k], vt_d[1] = b.dy[k], vt_d[2] = b.dz[k];
+    coulomb_limit(p, fn, vt_d, xi, ft, f, s);
+    if constexpr (kWriteHistory)
+      for (int d = 0; d < 3; ++d) spring[3 * k + d] = s[d];
+    b.fx[k] = fn * n[0] + f[0], b.fy[k] = fn * n[1] + f[1], b.fz[k] = fn * n[2] + f[2];
+    b.cx[k] = n[1] * f[2] - n[2] * f[1];
+    b.cy[k] = n[2] * f[0] - n[0] * f[2];
+    b.cz[k] = n[0] * f[1] - n[1] * f[0];
+  }
+}
+
+/// Adds the batch's forces and torques into both particles of each pair (Newton's third law). Pairs
+/// come row by row (sorted by i), so the sums for i stay in registers while i repeats and are written
+/// once per row; j differs from pair to pair.
+template <bool kFriction>
+void batch_scatter(const Batch& b, const std::uint32_t* pi, const std::uint32_t* pj, std::size_t m, Vec3* f,
+                   Vec3* t) {
+  std::uint32_t i_run = pi[0];
+  Vec3 f_run{}, t_run{};
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t i = pi[k], j = pj[k];
+    if (i != i_run) {
+      f[i_run] += f_run;
+      f_run = Vec3{};
+      if constexpr (kFriction) {
+        t[i_run] += t_run;
+        t_run = Vec3{};
+      }
+      i_run = i;
+    }
+    const Vec3 fc{b.fx[k], b.fy[k], b.fz[k]};
+    f_run += fc;
+    f[j] -= fc;
+    if constexpr (kFriction) {
+      const Vec3 nxf{b.cx[k], b.cy[k], b.cz[k]};
+      t_run += (-b.arm_i[k]) * nxf;  // (−arm_i n) × f_t
+      t[j] += (-b.arm_j[k]) * nxf;   // (arm_j n) × (−f_t)
+    }
+  }
+  f[i_run] += f_run;
+  if constexpr (kFriction) t[i_run] += t_run;
+}
 
 }  // namespace
 
-// Three passes per batch of pairs (in the spirit of LAMMPS' newer INTEL/KOKKOS kernels, written anew):
-// (1) gather both particles' state into contiguous arrays, (2) a branch-free loop that evaluates the
-// contact law for every pair of the batch — it vectorises — and (3) a scalar scatter of the results into
-// both particles (Newton's third law), which cannot vectorise because pairs share particles.
-template <bool kFriction, bool kWriteHistory>
-void pair_forces(System& s, double dt, StepCounters& c) {
+// Three passes per batch of pairs: a scalar gather of both particles' state into contiguous arrays, a
+// branch-free law loop over them that vectorises, and a scalar scatter of the results into both
+// particles (Newton's third law), which cannot vectorise because pairs share particles. kDashpotT: the
+// scene has a tangential dashpot (γ_t > 0) and with it the predicted angular velocities; without it
+// both are skipped (γ_t v_t = 0, so the result is the same).
+template <bool kFriction, bool kDashpotT, bool kWriteHistory>
+void pair_kernel(System& s, double dt, StepCounters& c) {
   Particles& P = s.particles;
-  const ContactParams p = s.params;  // local copy: stores below must not force parameter reloads
-  Vec3 shifts[27];
-  for (std::uint8_t k = 0; k < 27; ++k) shifts[k] = s.list.shift(k);
-  const std::uint32_t* __restrict pi = s.list.first().data();
-  const std::uint32_t* __restrict pj = s.list.partner().data();
-  const std::uint8_t* __restrict code = s.list.shift_code().data();
-  const Vec3* __restrict x = P.position.data();
-  const Vec3* __restrict v = P.velocity.data();
-  const double* __restrict a = P.radius.data();
-  [[maybe_unused]] const Vec3* __restrict w = kFriction ? P.omega.data() : nullptr;
+  const ContactParams p = s.params;
+  Vec3 shift[27];  // image shifts by code
+  for (std::uint8_t k = 0; k < 27; ++k) shift[k] = s.list.shift(k);
   // Dashpots see the predicted velocities when the engine provides them (damped scenes), else the same ones.
-  const bool pred = P.velocity_pred.size() == P.size();
-  const Vec3* __restrict u = pred ? P.velocity_pred.data() : P.velocity.data();
-  [[maybe_unused]] const Vec3* __restrict q =
-      kFriction ? (P.omega_pred.size() == P.size() ? P.omega_pred.data() : P.omega.data()) : nullptr;
-  [[maybe_unused]] Vec3* __restrict spring = kFriction ? s.pair_spring.data() : nullptr;
-  Vec3* __restrict f = P.force.data();
-  [[maybe_unused]] Vec3* __restrict t = kFriction ? P.torque.data() : nullptr;
+  const auto& u = P.velocity_pred.size() == P.size() ? P.velocity_pred : P.velocity;
+  const auto& q = P.omega_pred.size() == P.size() ? P.omega_pred : P.omega;
+  const PairInputs in{s.list.first().data(), s.list.partner().data(), s.list.shift_code().data(), shift,
+                      P.position.data(), u.data(), P.velocity.data(), P.omega.data(), q.data(), P.radius.data()};
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "springs are read as flat (x, y, z) triples");
+  double* spring = kFriction && !s.pair_spring.empty() ? &s.pair_spring[0].x : nullptr;
   const std::size_t n_pairs = s.list.n_pairs();
-  static thread_local Batch b;  // 40 arrays × 64 doubles = 20 kB, within L1; reused, no allocation
-  std::size_t n_contacts = 0, n_sliding = 0, n_tension = 0;
+  static thread_local Batch b;  // reused, no allocation
+  Counts cnt;
   for (std::size_t e0 = 0; e0 < n_pairs; e0 += kBatch) {
     const std::size_t m = std::min(kBatch, n_pairs - e0);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::uint32_t i = pi[e0 + k], j = pj[e0 + k];
-      const Vec3 l = x[i] - x[j] + shifts[code[e0 + k]];
-      const Vec3 dv = v[i] - v[j], du = u[i] - u[j];
-      b.lx[k] = l.x, b.ly[k] = l.y, b.lz[k] = l.z;
-      b.vx[k] = dv.x, b.vy[k] = dv.y, b.vz[k] = dv.z;
-      b.ux[k] = du.x, b.uy[k] = du.y, b.uz[k] = du.z;
-      b.ai[k] = a[i], b.aj[k] = a[j];
-      if constexpr (kFriction) {
-        b.wix[k] = w[i].x, b.wiy[k] = w[i].y, b.wiz[k] = w[i].z;
-        b.wjx[k] = w[j].x, b.wjy[k] = w[j].y, b.wjz[k] = w[j].z;
-        b.qix[k] = q[i].x, b.qiy[k] = q[i].y, b.qiz[k] = q[i].z;
-        b.qjx[k] = q[j].x, b.qjy[k] = q[j].y, b.qjz[k] = q[j].z;
-        b.sx[k] = spring[e0 + k].x, b.sy[k] = spring[e0 + k].y, b.sz[k] = spring[e0 + k].z;
-      }
-    }
-    // Auto-vectorised by GCC -O3 (an `omp simd` pragma here turns the small local arrays into per-lane
-    // memory and blocks it; measured with objdump).
-    for (std::size_t k = 0; k < m; ++k) {
-      const double r2 = b.lx[k] * b.lx[k] + b.ly[k] * b.ly[k] + b.lz[k] * b.lz[k];
-      const double sum = b.ai[k] + b.aj[k];
-      const double on = static_cast<double>(r2 < sum * sum);  // 1 in contact, else 0 (mask, no branch)
-      const double r = std::sqrt(r2), inv_r = 1.0 / r;
-      const double n[3] = {b.lx[k] * inv_r, b.ly[k] * inv_r, b.lz[k] * inv_r};  // unit normal from j to i
-      const double delta = sum - r;                                              // overlap δ
-      const double dv[3] = {b.vx[k], b.vy[k], b.vz[k]}, du[3] = {b.ux[k], b.uy[k], b.uz[k]};
-      const double vn = du[0] * n[0] + du[1] * n[1] + du[2] * n[2];             // δ̇ = −(v_i − v_j)·n
-      const double fn = on * normal_force(p, delta, -vn);
-      n_contacts += static_cast<std::size_t>(on);
-      n_tension += static_cast<std::size_t>(fn < 0.0);
-      double fc[3] = {fn * n[0], fn * n[1], fn * n[2]};
-      if constexpr (kFriction) {
-        const double arm_i = b.ai[k] - 0.5 * delta, arm_j = b.aj[k] - 0.5 * delta;  // contact mid-overlap
-        // Relative velocity of i w.r.t. j at the contact point: v_i − v_j − (arm_i ω_i + arm_j ω_j) × n.
-        const double ws[3] = {arm_i * b.wix[k] + arm_j * b.wjx[k], arm_i * b.wiy[k] + arm_j * b.wjy[k],
-                              arm_i * b.wiz[k] + arm_j * b.wjz[k]};
-        const double vc[3] = {dv[0] - (ws[1] * n[2] - ws[2] * n[1]), dv[1] - (ws[2] * n[0] - ws[0] * n[2]),
-                              dv[2] - (ws[0] * n[1] - ws[1] * n[0])};
-        const double vcn = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2];
-        const double vt[3] = {vc[0] - vcn * n[0], vc[1] - vcn * n[1], vc[2] - vcn * n[2]};
-        const double wd[3] = {arm_i * b.qix[k] + arm_j * b.qjx[k], arm_i * b.qiy[k] + arm_j * b.qjy[k],
-                              arm_i * b.qiz[k] + arm_j * b.qjz[k]};
-        const double ud[3] = {du[0] - (wd[1] * n[2] - wd[2] * n[1]), du[1] - (wd[2] * n[0] - wd[0] * n[2]),
-                              du[2] - (wd[0] * n[1] - wd[1] * n[0])};
-        const double udn = ud[0] * n[0] + ud[1] * n[1] + ud[2] * n[2];
-        const double vt_d[3] = {ud[0] - udn * n[0], ud[1] - udn * n[1], ud[2] - udn * n[2]};
-        double sp[3] = {b.sx[k], b.sy[k], b.sz[k]}, ft[3];
-        const double slide = tangential_law(p, n, vt, vt_d, fn, dt, sp, ft);
-        b.sx[k] = on * sp[0];  // an open contact forgets its spring
-        b.sy[k] = on * sp[1];
-        b.sz[k] = on * sp[2];
-        n_sliding += static_cast<std::size_t>(on * slide);
-        for (int d = 0; d < 3; ++d) {
-          ft[d] *= on;
-          fc[d] += ft[d];
-        }
-        const double nxf[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2], n[0] * ft[1] - n[1] * ft[0]};
-        b.tix[k] = -arm_i * nxf[0];  // (−arm_i n) × f_t
-        b.tiy[k] = -arm_i * nxf[1];
-        b.tiz[k] = -arm_i * nxf[2];
-        b.tjx[k] = -arm_j * nxf[0];  // (arm_j n) × (−f_t)
-        b.tjy[k] = -arm_j * nxf[1];
-        b.tjz[k] = -arm_j * nxf[2];
-      }
-      b.fx[k] = fc[0];
-      b.fy[k] = fc[1];
-      b.fz[k] = fc[2];
-    }
-    if constexpr (kFriction && kWriteHistory)
-      for (std::size_t k = 0; k < m; ++k) spring[e0 + k] = {b.sx[k], b.sy[k], b.sz[k]};
-    // Scatter. Pairs come row by row (sorted by i), so the sums for i are kept in registers while i
-    // repeats and written once per row; j differs from pair to pair.
-    std::uint32_t i_run = pi[e0];
-    Vec3 f_run{}, t_run{};
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::uint32_t i = pi[e0 + k], j = pj[e0 + k];
-      if (i != i_run) {
-        f[i_run] += f_run;
-        f_run = Vec3{};
-        if constexpr (kFriction) {
-          t[i_run] += t_run;
-          t_run = Vec3{};
-        }
-        i_run = i;
-      }
-      const Vec3 fc{b.fx[k], b.fy[k], b.fz[k]};
-      f_run += fc;
-      f[j] -= fc;
-      if constexpr (kFriction) {
-        t_run += Vec3{b.tix[k], b.tiy[k], b.tiz[k]};
-        t[j] += Vec3{b.tjx[k], b.tjy[k], b.tjz[k]};
-      }
-    }
-    f[i_run] += f_run;
-    if constexpr (kFriction) t[i_run] += t_run;
+    batch_gather<kFriction, kDashpotT>(in, e0, m, b);
+    double* batch_spring = spring ? spring + 3 * e0 : nullptr;
+    if (batch_law<kFriction, kDashpotT, kWriteHistory>(p, dt, m, batch_spring, b, cnt) > 0)
+      if constexpr (kFriction) batch_coulomb<kDashpotT, kWriteHistory>(p, m, batch_spring, b);
+    batch_scatter<kFriction>(b, in.pi + e0, in.pj + e0, m, P.force.data(), kFriction ? P.torque.data() : nullptr);
   }
-  c.n_contacts += n_contacts;
-  c.n_sliding += n_sliding;
-  c.n_tension += n_tension;
+  c.n_contacts += cnt.contacts;
+  c.n_sliding += cnt.sliding;
+  c.n_tension += cnt.tension;
+}
+
+template <bool kFriction, bool kWriteHistory>
+void pair_forces(System& s, double dt, StepCounters& c) {
+  if constexpr (kFriction) {
+    if (s.params.gamma_t != 0.0) return pair_kernel<true, true, kWriteHistory>(s, dt, c);
+    return pair_kernel<true, false, kWriteHistory>(s, dt, c);
+  } else {
+    pair_kernel<false, false, kWriteHistory>(s, dt, c);
+  }
 }
 
 template <bool kFriction, bool kWriteHistory>

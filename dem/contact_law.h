@@ -21,6 +21,16 @@ inline double normal_force(const ContactParams& p, double delta, double delta_do
   return max_of(f, floor);
 }
 
+/// Tangential part of the relative velocity at the contact point, v_t = v_c − (v_c·n) n with
+/// v_c = dv − ws × n: `dv` = v_i − v_j, `ws` = arm_i ω_i + arm_j ω_j, `n` the unit normal from j to i.
+/// Scalars only, so that the batched contact loop vectorises.
+inline void contact_point_tangential(const double dv[3], const double ws[3], const double n[3], double vt[3]) {
+  const double vc[3] = {dv[0] - (ws[1] * n[2] - ws[2] * n[1]), dv[1] - (ws[2] * n[0] - ws[0] * n[2]),
+                        dv[2] - (ws[0] * n[1] - ws[1] * n[0])};
+  const double vcn = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2];
+  for (int d = 0; d < 3; ++d) vt[d] = vc[d] - vcn * n[d];
+}
+
 /// Keeps the stored spring in the current tangent plane as the contact rotates: ξ is projected onto the
 /// plane normal to `n` and rescaled to its old length, so a rigid rotation of a contact pair does not
 /// change |ξ| (convention of Luding 2008, "Cohesive, frictional powders", Granular Matter 10:235, §2.2,
@@ -34,21 +44,42 @@ inline double normal_force(const ContactParams& p, double delta, double delta_do
 /// end-of-step velocity, see engine.h; equal to vt outside the time loop), `s` the spring (updated in
 /// place), `f` receives the tangential force on i. Returns 1 when sliding, else 0.
 /// Written on scalars, without branches or aggregates, so that the batched contact loop vectorises;
-/// c → 1 (a spring along n) leaves a zero projection, and the floors keep every quotient finite.
+/// a spring along n leaves a zero projection, and the floors keep every quotient finite.
 inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
-                             double f_n, double dt, double s[3], double f[3]) {
-  const double s2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
-  const double sn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
-  const double c = sn * sn / max_of(s2, 1e-300);        // sin² of the spring's tilt out of the plane
-  const double rescale = 1.0 / std::sqrt(max_of(1.0 - c, 1e-30));  // |proj| = |ξ| sqrt(1 − c)
-  double xi[3], ft[3];
+                             double f_n, double dt, double s[3], double f[3]);
+
+/// The factor that restores |ξ| after the projection onto the tangent plane: |proj|² = |ξ|² − (ξ·n)², so
+/// it is sqrt(|ξ|² / |proj|²) (one division and one square root). `s2` = |ξ|², `sn2` = (ξ·n)². Floors:
+/// ξ = 0 gives 1, ξ along n caps the factor at 1e15 (its projection is zero up to round-off).
+inline double spring_rescale(double s2, double sn2) {
+  const double s2f = max_of(s2, 1e-200);
+  return std::sqrt(s2f / max_of(s2f - sn2, 1e-30 * s2f));
+}
+
+/// The first half of tangential_law, before the Coulomb limit: ξ' = rescale (ξ − (ξ·n) n) + v_t dt and
+/// f_t = −k_t ξ' − γ_t v_t,d. `sn` = ξ·n and `rescale` = spring_rescale(|ξ|², sn²) are passed in (the
+/// batched pair loop computes them with a division it shares with 1/r).
+inline void spring_force(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
+                         double dt, double sn, double rescale, const double s[3], double xi[3], double ft[3]) {
   for (int d = 0; d < 3; ++d) {
     xi[d] = rescale * (s[d] - sn * n[d]) + dt * vt[d];
     ft[d] = -p.k_t * xi[d] - p.gamma_t * vt_d[d];
   }
+}
+
+/// 1 if the trial force `ft` lies outside the Coulomb cone |f_t| ≤ μ f_n, else 0.
+inline double is_sliding(const ContactParams& p, double f_n, const double ft[3]) {
+  const double f_max = p.mu * max_of(f_n, 0.0);
+  return static_cast<double>(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2] > f_max * f_max);
+}
+
+/// The second half of tangential_law: from the trial spring `xi` and force `ft`, the force `f` and the
+/// new spring `s`, capped at the Coulomb cone when sliding. Returns 1 when sliding, else 0.
+inline double coulomb_limit(const ContactParams& p, double f_n, const double vt_d[3], const double xi[3],
+                            const double ft[3], double f[3], double s[3]) {
   const double f_max = p.mu * max_of(f_n, 0.0);
   const double ft2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
-  const double slide = static_cast<double>(ft2 > f_max * f_max);
+  const double slide = is_sliding(p, f_n, ft);
   const double cap = f_max / std::sqrt(max_of(ft2, 1e-300));  // evaluated always: no branch
   const double scale = slide * cap + (1.0 - slide);
   for (int d = 0; d < 3; ++d) {
@@ -57,6 +88,15 @@ inline double tangential_law(const ContactParams& p, const double n[3], const do
     s[d] = slide * xi_cone + (1.0 - slide) * xi[d];
   }
   return slide;
+}
+
+inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
+                             double f_n, double dt, double s[3], double f[3]) {
+  const double s2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+  const double sn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
+  double xi[3], ft[3];
+  spring_force(p, n, vt, vt_d, dt, sn, spring_rescale(s2, sn * sn), s, xi, ft);
+  return coulomb_limit(p, f_n, vt_d, xi, ft, f, s);
 }
 
 /// Result of the tangential law.

@@ -67,39 +67,72 @@ void kick_stress_walls(System& s, double half_dt) {
   }
 }
 
+/// Half kick v += (dt/2) F/m (and ω += (dt/2) T/I). Raw pointers: through the vectors GCC would reload
+/// the data pointers after every store and not vectorise.
 template <bool kFriction>
 void kick(Particles& P, double half_dt) {
   const std::size_t n = P.size();
-  for (std::size_t i = 0; i < n; ++i) P.velocity[i] += (half_dt * P.inv_mass[i]) * P.force[i];
-  if constexpr (kFriction)
-    for (std::size_t i = 0; i < n; ++i) P.omega[i] += (half_dt * P.inv_inertia[i]) * P.torque[i];
+  Vec3* __restrict v = P.velocity.data();
+  const Vec3* __restrict f = P.force.data();
+  const double* __restrict inv_m = P.inv_mass.data();
+  for (std::size_t i = 0; i < n; ++i) v[i] += (half_dt * inv_m[i]) * f[i];
+  if constexpr (kFriction) {
+    Vec3* __restrict w = P.omega.data();
+    const Vec3* __restrict t = P.torque.data();
+    const double* __restrict inv_i = P.inv_inertia.data();
+    for (std::size_t i = 0; i < n; ++i) w[i] += (half_dt * inv_i[i]) * t[i];
+  }
 }
 
+/// The first half of a step in one pass over the particles: half kick, the predicted velocities for the
+/// dashpots and the drift, x += dt v(t + dt/2) (and the same for the rotations).
 /// Dashpots are evaluated with the predicted end-of-step velocity v(t+dt) ≈ v(t+dt/2) + (dt/2) F(t)/m
 /// instead of the mid-step one, which would lag by dt/2 and shorten the contact by a relative η0 dt/2
 /// (first order in dt); with the prediction the error is second order (velocity Verlet with a predicted
 /// velocity for dissipative forces, Groot & Warren 1997, J. Chem. Phys. 107:4423, λ = 1/2).
 template <bool kFriction>
-void predict_velocities(Particles& P, double half_dt) {
-  if (P.velocity_pred.size() != P.size()) return;
+void kick_predict_drift(Particles& P, double dt) {
   const std::size_t n = P.size();
-  for (std::size_t i = 0; i < n; ++i) P.velocity_pred[i] = P.velocity[i] + (half_dt * P.inv_mass[i]) * P.force[i];
-  if constexpr (kFriction)
-    if (P.omega_pred.size() == n)
-      for (std::size_t i = 0; i < n; ++i) P.omega_pred[i] = P.omega[i] + (half_dt * P.inv_inertia[i]) * P.torque[i];
+  const double h = 0.5 * dt;
+  Vec3* __restrict x = P.position.data();
+  Vec3* __restrict v = P.velocity.data();
+  const Vec3* __restrict f = P.force.data();
+  const double* __restrict inv_m = P.inv_mass.data();
+  if (P.velocity_pred.size() == n) {
+    Vec3* __restrict u = P.velocity_pred.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 a = (h * inv_m[i]) * f[i];
+      v[i] += a;
+      u[i] = v[i] + a;
+      x[i] += dt * v[i];
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (h * inv_m[i]) * f[i];
+      x[i] += dt * v[i];
+    }
+  }
+  if constexpr (kFriction) {
+    Vec3* __restrict w = P.omega.data();
+    Vec3* __restrict rot = P.rotation.data();
+    const Vec3* __restrict t = P.torque.data();
+    const double* __restrict inv_i = P.inv_inertia.data();
+    Vec3* __restrict q = P.omega_pred.size() == n ? P.omega_pred.data() : nullptr;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 a = (h * inv_i[i]) * t[i];
+      w[i] += a;
+      if (q) q[i] = w[i] + a;
+      rot[i] += dt * w[i];
+    }
+  }
 }
 
 template <bool kFriction, bool kWalls>
 void step_impl(System& s, double dt) {
   Particles& P = s.particles;
   const double h = 0.5 * dt;
-  kick<kFriction>(P, h);
-  predict_velocities<kFriction>(P, h);
+  kick_predict_drift<kFriction>(P, dt);
   if constexpr (kWalls) kick_stress_walls(s, h);
-  const std::size_t n = P.size();
-  for (std::size_t i = 0; i < n; ++i) P.position[i] += dt * P.velocity[i];
-  if constexpr (kFriction)
-    for (std::size_t i = 0; i < n; ++i) P.rotation[i] += dt * P.omega[i];
   double wall_travel = 0;
   if constexpr (kWalls) {
     move_walls(s, dt);

@@ -119,9 +119,13 @@ bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double extra) cons
   const double limit = 0.5 * skin_ - extra;
   if (limit <= 0) return true;
   const double limit2 = limit * limit;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (norm2(x[i] - reference_[i]) > limit2) return true;
-  return false;
+  // A count without an early exit: the loop vectorises, and it runs to the end whenever no rebuild is
+  // due, which is almost every step.
+  const Vec3* __restrict xp = x.data();
+  const Vec3* __restrict ref = reference_.data();
+  std::size_t n_moved = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) n_moved += static_cast<std::size_t>(norm2(xp[i] - ref[i]) > limit2);
+  return n_moved > 0;
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const std::vector<Vec3>& x,

@@ -20,6 +20,24 @@ void Particles::add(const Vec3& x, double a, double rho) {
   }
 }
 
+namespace {
+
+template <class T>
+void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  if (v.size() != order.size()) return;  // an unallocated optional array
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+
+}  // namespace
+
+void Particles::reorder(const std::vector<std::uint32_t>& order) {
+  for (auto* v : {&position, &velocity, &force, &omega, &torque, &rotation, &velocity_pred, &omega_pred})
+    apply(*v, order);
+  for (auto* v : {&radius, &mass, &inv_mass, &inv_inertia}) apply(*v, order);
+}
+
 void Particles::enable_rotation(bool on) {
   const std::size_t n = on ? size() : 0;
   omega.assign(n, {});

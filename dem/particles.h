@@ -1,6 +1,7 @@
 #pragma once
 /// \file particles.h
 /// Particle state as a structure of arrays (design.md §3). SI units.
+#include <cstdint>
 #include <vector>
 
 #include "common/vec3.h"
@@ -25,6 +26,8 @@ struct Particles {
   std::size_t size() const { return position.size(); }
   /// Appends a sphere of radius `a` [m] and density `rho` [kg/m³] at rest.
   void add(const Vec3& x, double a, double rho);
+  /// Renumbers the spheres: sphere k becomes the former sphere order[k] (`order` a permutation).
+  void reorder(const std::vector<std::uint32_t>& order);
   /// Allocates (or frees) the rotational arrays.
   void enable_rotation(bool on);
   bool has_rotation() const { return omega.size() == size() && size() > 0; }

@@ -2,12 +2,15 @@
 // seed's regular packing (Mouraille & Luding §2.2): 10 × 10 × 60 = 6000 particles, fully periodic,
 // a = 1 mm, ρ = 2000 kg/m³, k = 1e5 N/m, γ0 = 0.04 kg/s, P0 = 62 kPa, dt = 4e-7 s, single thread.
 // Frictional (μ = 0.5, k_t = 0.2 k) and frictionless runs are interleaved, each repeated, and the
-// medians and their ratio are printed, so that a noisy shared machine affects both alike.
+// medians and their ratio are printed, so that a noisy shared machine affects both alike. Both the wall
+// time and the CPU time of the thread are reported: on a machine shared with other jobs the CPU time
+// leaves out the time the thread waited for a core.
 //   bench_dem [n_steps=10000] [repeats=5]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -34,13 +37,27 @@ gw::dem::System make_system(double mu) {
   return s;
 }
 
-double ns_per_particle_step(double mu, long n_steps) {
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+/// Wall and CPU time of n_steps [ns per particle-step].
+struct Timing {
+  double wall = 0, cpu = 0;
+};
+
+Timing ns_per_particle_step(double mu, long n_steps) {
   gw::dem::System s = make_system(mu);
   gw::dem::Engine engine(s, 4e-7);
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
   engine.run(n_steps);
+  const double cpu = thread_cpu_seconds() - c0;
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return 1e9 * sec / (double(n_steps) * double(s.particles.size()));
+  const double per = 1e9 / (double(n_steps) * double(s.particles.size()));
+  return {per * sec, per * cpu};
 }
 
 double median(std::vector<double> v) {
@@ -53,14 +70,16 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const long n_steps = argc > 1 ? std::atol(argv[1]) : 10000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
-  std::vector<double> fr, fl;
+  std::vector<double> fr, fl, fr_cpu, fl_cpu;
   for (int r = 0; r < repeats; ++r) {
-    fr.push_back(ns_per_particle_step(0.5, n_steps));
-    fl.push_back(ns_per_particle_step(0.0, n_steps));
-    std::printf("repeat %d: frictional %.1f ns, frictionless %.1f ns per particle-step\n", r, fr.back(), fl.back());
+    const Timing a = ns_per_particle_step(0.5, n_steps), b = ns_per_particle_step(0.0, n_steps);
+    fr.push_back(a.wall), fr_cpu.push_back(a.cpu), fl.push_back(b.wall), fl_cpu.push_back(b.cpu);
+    std::printf("repeat %d: frictional %.1f ns (CPU %.1f), frictionless %.1f ns (CPU %.1f) per particle-step\n", r,
+                a.wall, a.cpu, b.wall, b.cpu);
   }
   std::printf("median over %d repeats of %ld steps, 6000 particles: frictional %.1f ns, frictionless %.1f ns, "
               "ratio %.2f\n",
               repeats, n_steps, median(fr), median(fl), median(fr) / median(fl));
+  std::printf("CPU time medians: frictional %.1f ns, frictionless %.1f ns\n", median(fr_cpu), median(fl_cpu));
   return 0;
 }

@@ -3,11 +3,13 @@
 // k = 1e5 N/m, γ0 = 0.04 kg/s, k_t = 0.2 k), radii uniform in [0.9, 1.1] mm, fully periodic, loose RSA at
 // φ0 = 0.3, frictionless preparation (μ_prep = 0 unless given), MD step dt = 4e-7 s (t_c/50). Damped
 // dynamics and FIRE are interleaved and repeated; the medians of the wall-clock times, their ratio and
-// the packing statistics are printed, single thread.
-//   bench_preparation [n=6000] [repeats=3] [mu_prep=0] [method=both|fire|damped]
+// the packing statistics are printed, single thread. The CPU time of the thread is printed beside the
+// wall-clock time: on a shared machine it leaves out the time spent waiting for a core.
+//   bench_preparation [n=6000] [repeats=3] [mu_prep=0] [method=both|fire|damped] [seed=2024]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,8 @@
 
 namespace {
 
-gw::dem::PreparationReport prepare(std::size_t n, double mu, gw::dem::PreparationSpec::Method method) {
+gw::dem::PreparationReport prepare(std::size_t n, double mu, gw::dem::PreparationSpec::Method method,
+                                   unsigned long seed) {
   gw::dem::System s;
   s.density = 2000;
   s.params.k_n = 1e5;
@@ -26,7 +29,7 @@ gw::dem::PreparationReport prepare(std::size_t n, double mu, gw::dem::Preparatio
   gw::dem::RadiusDistribution d;
   d.a_min = 0.9e-3;
   d.a_max = 1.1e-3;
-  gw::dem::PackingRng rng(2024);
+  gw::dem::PackingRng rng(seed);
   gw::dem::PlacementSpec place;
   gw::dem::place_random(gw::dem::sample_radii(d, n, rng), place, s.density, rng, s);
   gw::dem::PreparationSpec spec;
@@ -39,16 +42,22 @@ gw::dem::PreparationReport prepare(std::size_t n, double mu, gw::dem::Preparatio
   return gw::dem::prepare_packing(s, spec);
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
-void print(const char* name, const gw::dem::PreparationReport& r) {
+void print(const char* name, const gw::dem::PreparationReport& r, double cpu) {
   const auto& st = r.stats;
-  std::printf("  %-6s %s %7.2f s  steps %lld (compression %lld)  cycles %d  restarts %lld  phi %.4f  Z %.3f  "
+  std::printf("  %-6s %s %7.2f s (CPU %.2f s)  steps %lld (compression %lld)  cycles %d  restarts %lld  phi %.4f  Z %.3f  "
               "Z' %.3f  rattlers %zu  p %.1f Pa  q/p %.4f  Ekin %.1e  Fmax %.1e  dP %.1e\n",
-              name, r.converged ? "ok " : "NOT", r.seconds, static_cast<long long>(r.n_steps),
+              name, r.converged ? "ok " : "NOT", r.seconds, cpu, static_cast<long long>(r.n_steps),
               static_cast<long long>(r.n_compression_steps), r.n_cycles, static_cast<long long>(r.n_fire_restarts),
               st.volume_fraction, st.coordination, st.coordination_no_rattlers, st.n_rattlers, st.pressure,
               st.stress_anisotropy, r.kinetic_ratio, r.force_ratio, r.pressure_error);
@@ -61,18 +70,21 @@ int main(int argc, char** argv) {
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
   const double mu = argc > 3 ? std::atof(argv[3]) : 0.0;
   const std::string which = argc > 4 ? argv[4] : "both";
+  const unsigned long seed = argc > 5 ? std::strtoul(argv[5], nullptr, 10) : 2024;
   using Method = gw::dem::PreparationSpec::Method;
   std::vector<double> t_fire, t_damped;
   for (int r = 0; r < repeats; ++r) {
-    std::printf("repeat %d (N = %zu, mu_prep = %g):\n", r, n, mu);
+    std::printf("repeat %d (N = %zu, mu_prep = %g, seed %lu):\n", r, n, mu, seed);
     if (which != "damped") {
-      const auto f = prepare(n, mu, Method::kFire);
-      print("fire", f);
+      const double c0 = thread_cpu_seconds();
+      const auto f = prepare(n, mu, Method::kFire, seed);
+      print("fire", f, thread_cpu_seconds() - c0);
       t_fire.push_back(f.seconds);
     }
     if (which != "fire") {
-      const auto d = prepare(n, mu, Method::kDamped);
-      print("damped", d);
+      const double c0 = thread_cpu_seconds();
+      const auto d = prepare(n, mu, Method::kDamped, seed);
+      print("damped", d, thread_cpu_seconds() - c0);
       t_damped.push_back(d.seconds);
     }
   }

@@ -2,11 +2,14 @@
 // (analysis/relaxed_stiffness.h, default solver) of a frictional disordered packing: the seed's regular
 // packing (FCC along [001], a = 1 mm, k_n = 1e5 N/m, k_t = 0.2 k_n) with 5 % random vacancies and
 // every centre jittered by up to ±1 % of d, contacts = pairs closer than d (so ~1/3 of the lattice
-// contacts open and the network is disordered, z ≈ 8: the relaxation is non-trivial). Fully periodic.
-// Targets (issue 4): < 5 s for 6000 particles, < 2 min for 100 000. Prints the median CPU time of
-// `repeats` runs (std::clock: the process's CPU time, insensitive to other jobs on a shared machine).
+// contacts open and the network is disordered, z ≈ 5.7: the relaxation is non-trivial, C_xzxz ≈ 0.24
+// affine; a regular packing would relax trivially). Fully periodic. Targets (issue 4): < 5 s for 6000
+// particles, < 2 min for 100 000. Prints the CPU time of building the packing and the median CPU time of
+// `repeats` runs (std::clock: the process's CPU time, less sensitive to other jobs on a shared machine).
+// With check = 1 it also solves with ε = 1e-14 and prints the actual error of C against the estimate.
 // Sizes: 10 × 10 × 60 (5700 particles after vacancies) and 26 × 26 × 160 (≈ 102 700).
 //   bench_stiffness [n_layers_small=60] [n_xy_large=26] [n_layers_large=160] [repeats=3]
+//                   [cluster_particles=64] [omega=0.9] [tolerance=1e-10] [check=0]
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -82,20 +85,34 @@ an::Fabric disordered_packing(int n_xy, int n_layers, std::uint64_t seed) {
   return fab;
 }
 
-void bench(const char* label, const an::Fabric& fab, int repeats) {
+/// Largest |ΔC| of the Mandel matrices relative to the largest Mandel diagonal entry of C_affine.
+double mandel_error(const an::RelaxedStiffness& r, const an::RelaxedStiffness& ref) {
+  const an::Matrix6 a = an::to_mandel(ref.affine);
+  return (an::to_mandel(r.relaxed) - an::to_mandel(ref.relaxed)).cwiseAbs().maxCoeff() / a.diagonal().maxCoeff();
+}
+
+void bench(const char* label, const an::Fabric& fab, int repeats, const an::RelaxOptions& opt, bool check) {
   std::vector<double> cpu;
   an::RelaxedStiffness r;
   for (int k = 0; k < repeats; ++k) {
     const std::clock_t t0 = std::clock();
-    r = an::relaxed_stiffness(fab, {});
+    r = an::relaxed_stiffness(fab, {}, opt);
     cpu.push_back(static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC);
   }
   std::sort(cpu.begin(), cpu.end());
   std::printf("%s: %zu particles, %zu contacts (z = %.2f): relaxed stiffness median CPU %.3f s (min %.3f, max %.3f, "
-              "%d runs), %d CG iterations, residual %.2e, C_xzxz relaxed/affine = %.3f\n",
+              "%d runs), %zu clusters, %d CG iterations, residual %.2e, error estimate %.1e, "
+              "C_xzxz relaxed/affine = %.4f\n",
               label, fab.n_particles(), fab.n_contacts(), 2.0 * fab.n_contacts() / fab.n_particles(),
-              cpu[cpu.size() / 2], cpu.front(), cpu.back(), repeats, r.iterations, r.residual,
-              r.relaxed(0, 2, 0, 2) / r.affine(0, 2, 0, 2));
+              cpu[cpu.size() / 2], cpu.front(), cpu.back(), repeats, r.n_clusters, r.iterations, r.residual,
+              r.error_estimate, r.relaxed(0, 2, 0, 2) / r.affine(0, 2, 0, 2));
+  if (check) {  // the same tensor with ε = 1e-14: the actual error of C against the estimate
+    an::RelaxOptions tight = opt;
+    tight.tolerance = 1e-14;
+    const an::RelaxedStiffness ref = an::relaxed_stiffness(fab, {}, tight);
+    std::printf("%s: reference (tolerance 1e-14, %d iterations): max |dC| / max C_affine,cc = %.2e\n", label,
+                ref.iterations, mandel_error(r, ref));
+  }
   std::fflush(stdout);
 }
 
@@ -106,7 +123,18 @@ int main(int argc, char** argv) {
   const int n_xy_large = argc > 2 ? std::atoi(argv[2]) : 26;
   const int n_layers_large = argc > 3 ? std::atoi(argv[3]) : 160;
   const int repeats = argc > 4 ? std::atoi(argv[4]) : 3;
-  bench("small", disordered_packing(10, n_layers_small, 1), repeats);
-  bench("large", disordered_packing(n_xy_large, n_layers_large, 2), repeats);
+  an::RelaxOptions opt;
+  if (argc > 5) opt.preconditioner.cluster_particles = std::atoi(argv[5]);
+  if (argc > 6) opt.preconditioner.omega = std::atof(argv[6]);
+  if (argc > 7) opt.tolerance = std::atof(argv[7]);
+  const bool check = argc > 8 && std::atoi(argv[8]) != 0;
+
+  for (int k = 0; k < 2; ++k) {
+    const std::clock_t t0 = std::clock();
+    const an::Fabric fab = k == 0 ? disordered_packing(10, n_layers_small, 1) : disordered_packing(n_xy_large, n_layers_large, 2);
+    std::printf("%s: packing built in %.2f s CPU\n", k == 0 ? "small" : "large",
+                static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC);
+    bench(k == 0 ? "small" : "large", fab, repeats, opt, check);
+  }
   return 0;
 }

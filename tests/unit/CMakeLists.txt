@@ -4,6 +4,7 @@ gw_add_test(unit_common LABEL unit
 gw_add_test(unit_analysis LABEL unit
   SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp
           analysis/test_stiffness_affine.cpp analysis/test_stiffness_relaxed.cpp
+          analysis/test_stiffness_relaxed_walls.cpp
           analysis/test_stiffness_christoffel.cpp analysis/test_stiffness_fabric_io.cpp
           analysis/test_stiffness_viscosity.cpp
           analysis/test_lattice_dynamics.cpp analysis/test_dispersion.cpp analysis/test_probe_series.cpp
@@ -11,5 +12,5 @@ gw_add_test(unit_analysis LABEL unit
   LIBS gw_analysis)
 gw_add_test(unit_dem LABEL unit
   SOURCES dem/test_contact_law.cpp dem/test_neighbour_list.cpp dem/test_scene_errors.cpp
-          dem/test_random_packing.cpp
+          dem/test_random_packing.cpp dem/test_pair_kernel.cpp
   LIBS gw_dem gw_common)

@@ -9,6 +9,10 @@
 //   the shear moduli by an O(1) factor (effective-medium estimates for central-force networks give
 //   G/G_affine ≈ (z − 6)/z ≈ 0.4 at z = 10); we require below 0.6 × affine and still positive (z > 6, rigid).
 // - The correction (1/V) Ξᵀ H⁺ Ξ is positive semidefinite: eigenvalues ≥ −1e-10 ‖C‖ (round-off).
+// - The CG accuracy bound (relaxed_stiffness.h, "Accuracy"): with a loose ε = 1e-6 the Mandel entries
+//   differ from the LDLᵀ solution by at most the reported estimate × max_c C_affine,cc (plus 1e-9 for
+//   LDLᵀ's own regularization error η = 1e-12 amplified by H⁺), and the diagonal is an upper bound
+//   (energy form: the error −EᵀHE/V is negative semidefinite) up to the same 1e-9.
 // - Sub-isostatic frictionless network (z ≈ 5 < 2d = 6): floppy, the relaxed moduli vanish; checked to
 //   1e-8 of the affine value (solver tolerance 1e-12 amplified by the near-singular H).
 #include <catch2/catch.hpp>
@@ -86,6 +90,21 @@ TEST_CASE("frictional disordered network: LDLT and CG agree, correction PSD", "[
   Eigen::SelfAdjointEigenSolver<Matrix6> es(a.correction);
   CHECK(es.eigenvalues().minCoeff() > -1e-10 * to_mandel(a.affine).norm());
   CHECK(a.relaxed(0, 2, 0, 2) < 0.9 * a.affine(0, 2, 0, 2));
+}
+
+TEST_CASE("CG error estimate bounds the error of the relaxed tensor", "[stiffness][relaxed]") {
+  const Fabric fab = random_network(300, 2.4, 5e4, 8);
+  RelaxOptions ldlt, cg;
+  ldlt.solver = RelaxSolver::kLdlt;
+  cg.tolerance = 1e-6;
+  const RelaxedStiffness exact = relaxed_stiffness(fab, {}, ldlt), r = relaxed_stiffness(fab, {}, cg);
+  const Matrix6 a = to_mandel(exact.affine), d = to_mandel(r.relaxed) - to_mandel(exact.relaxed);
+  const double scale = a.diagonal().maxCoeff();
+  INFO("estimate " << r.error_estimate << ", actual " << d.cwiseAbs().maxCoeff() / scale << ", " << r.iterations
+                   << " iterations");
+  CHECK(r.error_estimate <= 1e-6);
+  CHECK(d.cwiseAbs().maxCoeff() <= (r.error_estimate + 1e-9) * scale);
+  CHECK(d.diagonal().minCoeff() >= -1e-9 * scale);
 }
 
 TEST_CASE("sub-isostatic frictionless network is floppy and its rattlers are removed", "[stiffness][relaxed]") {

@@ -1,0 +1,158 @@
+// Unit test of the batched pair kernel (dem/contact_forces.h, pair_forces) against a direct evaluation of
+// the contact law written here in Vec3 arithmetic, pair by pair, from its defining formulas
+// (contact_law.h: linear spring–dashpot normal force; the spring projected onto the tangent plane and
+// rescaled to its old length, advanced by v_t dt, f_t = −k_t ξ − γ_t v_t,d, capped at μ f_n).
+//
+// The kernel evaluates the same formulas in another order (one division shared by 1/r and the spring's
+// rescale factor, the Coulomb limit applied afterwards to the sliding lanes only, the tangential dashpot
+// skipped when γ_t = 0), so the comparison is to round-off, relative to the largest force, torque or
+// spring. The overlap δ = a_i + a_j − r carries an absolute error of a few ulps of r, k ε r ≈ 4e-14 N
+// against forces up to 2 N, and 2e-14 is what is observed; the bound 1e-12 leaves a factor 50, while a
+// wrong term (a missing dashpot, a wrong lever arm, the mid-step instead of the predicted velocity) is off
+// by more than 1e-4.
+//
+// The scene: 300 separate sphere pairs with random radii (0.9–1.1 mm), random overlaps (some open), random
+// velocities, predicted velocities, spins and stored springs, the springs tilted out of the tangent
+// plane by up to 42° and large enough that about two thirds of the contacts slide; some pairs straddle a
+// periodic face (image shift). Both the frictional kernel with a tangential dashpot and the one without
+// (γ_t = 0) are checked, for the forces, torques, new springs and the contact and sliding counts.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "dem/contact_forces.h"
+#include "dem/engine.h"
+#include "dem/system.h"
+
+using namespace gw;
+using namespace gw::dem;
+
+namespace {
+
+struct Expected {
+  std::vector<Vec3> force, torque, spring;
+  std::size_t n_contacts = 0, n_sliding = 0;
+};
+
+/// The law for one pair e of the list, from its formulas; adds into `ex` and sets ex.spring[e].
+void reference_pair(const System& s, std::size_t e, double dt, Expected& ex) {
+  const Particles& P = s.particles;
+  const ContactParams& p = s.params;
+  const std::uint32_t i = s.list.first()[e], j = s.list.partner()[e];
+  const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+  const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
+  if (delta <= 0) {
+    ex.spring[e] = Vec3{};
+    return;
+  }
+  ++ex.n_contacts;
+  const Vec3 n = (1.0 / r) * l;
+  const double fn = p.k_n * delta - p.gamma_n * dot(P.velocity_pred[i] - P.velocity_pred[j], n);
+  const double arm_i = P.radius[i] - 0.5 * delta, arm_j = P.radius[j] - 0.5 * delta;
+  auto tangential = [&](const Vec3& dv, const Vec3& wi, const Vec3& wj) {
+    const Vec3 vc = dv - cross(arm_i * wi + arm_j * wj, n);
+    return vc - dot(vc, n) * n;
+  };
+  const Vec3 vt = tangential(P.velocity[i] - P.velocity[j], P.omega[i], P.omega[j]);
+  const Vec3 vt_d = tangential(P.velocity_pred[i] - P.velocity_pred[j], P.omega_pred[i], P.omega_pred[j]);
+  const Vec3 xi0 = s.pair_spring[e], proj = xi0 - dot(xi0, n) * n;
+  Vec3 xi = (norm(proj) > 0 ? norm(xi0) / norm(proj) : 0.0) * proj + dt * vt;
+  Vec3 ft = -p.k_t * xi - p.gamma_t * vt_d;
+  const double f_max = p.mu * std::max(fn, 0.0);  // no friction under an attractive normal force
+  if (norm(ft) > f_max) {
+    ++ex.n_sliding;
+    ft = (f_max / norm(ft)) * ft;
+    xi = (-1.0 / p.k_t) * (ft + p.gamma_t * vt_d);
+  }
+  const Vec3 f = fn * n + ft;
+  ex.force[i] += f;
+  ex.force[j] -= f;
+  ex.torque[i] -= arm_i * cross(n, ft);
+  ex.torque[j] -= arm_j * cross(n, ft);
+  ex.spring[e] = xi;
+}
+
+System make_pairs(double gamma_t, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.9e-3, 1.1e-3), gap(-2e-5, 5e-6);
+  System s;
+  s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow};
+  s.box.hi = {0.1, 0.1, 0.03};
+  s.box.periodic = {true, true, true};
+  s.list = NeighbourList(0.1e-3);
+  for (int c = 0; c < 300; ++c) {  // pair centres 10 mm apart: pairs do not touch each other
+    const Vec3 centre{(c % 10) * 0.01 + (c % 7 == 0 ? 0.0 : 0.005), ((c / 10) % 10) * 0.01 + 0.005,
+                      (c / 100) * 0.01 + 0.005};
+    Vec3 dir{u(rng), u(rng), u(rng)};
+    dir = (1.0 / norm(dir)) * dir;
+    const double a1 = radius(rng), a2 = radius(rng), d = a1 + a2 - std::abs(gap(rng)) * (c % 5 == 0 ? -1 : 1);
+    s.particles.add(s.box.wrap(centre + (0.5 * d) * dir), a1, 2000);
+    s.particles.add(s.box.wrap(centre - (0.5 * d) * dir), a2, 2000);
+  }
+  return s;
+}
+
+void randomise_state(System& s, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double scale) { return Vec3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
+  Particles& P = s.particles;
+  P.velocity_pred.resize(P.size());
+  P.omega_pred.resize(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.velocity[i] = vec(0.05), P.velocity_pred[i] = vec(0.05);
+    P.omega[i] = vec(50.0), P.omega_pred[i] = vec(50.0);
+  }
+  for (std::size_t e = 0; e < s.pair_spring.size(); ++e) {
+    const std::uint32_t i = s.list.first()[e], j = s.list.partner()[e];
+    const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+    const Vec3 n = (1.0 / norm(l)) * l;
+    Vec3 t = cross(n, vec(1.0));
+    t = (1.0 / norm(t)) * t;
+    // |ξ| up to 3e-5 m (k_t |ξ| up to 0.6 N, as large as μ f_n at the largest overlap 2e-5 m, so that
+    // about two thirds of the contacts slide), tilted out of the tangent plane by up to 42°.
+    s.pair_spring[e] = (3e-5 * std::abs(u(rng))) * (t + (0.9 * u(rng)) * n);
+  }
+}
+
+void check_kernel(double gamma_t) {
+  std::mt19937_64 rng(gamma_t > 0 ? 11 : 12);
+  System s = make_pairs(gamma_t, rng);
+  Engine engine(s, 1e-7);  // builds the list, allocates springs and rotations
+  REQUIRE(s.list.n_pairs() == 300);
+  randomise_state(s, rng);
+  const double dt = 1e-7;
+  Expected ex{std::vector<Vec3>(s.particles.size()), std::vector<Vec3>(s.particles.size()),
+              std::vector<Vec3>(s.list.n_pairs())};
+  for (std::size_t e = 0; e < s.list.n_pairs(); ++e) reference_pair(s, e, dt, ex);
+  for (auto& f : s.particles.force) f = Vec3{};
+  for (auto& t : s.particles.torque) t = Vec3{};
+  StepCounters c;
+  pair_forces<true, true>(s, dt, c);
+  CHECK(c.n_contacts == ex.n_contacts);
+  CHECK(c.n_sliding == ex.n_sliding);
+  CHECK(ex.n_sliding > 30);                    // the Coulomb branch is exercised
+  CHECK(ex.n_sliding + 30 < ex.n_contacts);    // and so is sticking
+  CHECK(ex.n_contacts + 30 < s.list.n_pairs());  // and open pairs
+  auto worst = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double err = 0, scale = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) err = std::max(err, norm(a[k] - b[k])), scale = std::max(scale, norm(b[k]));
+    return err / scale;
+  };
+  CHECK(worst(s.particles.force, ex.force) < 1e-12);
+  CHECK(worst(s.particles.torque, ex.torque) < 1e-12);
+  CHECK(worst(s.pair_spring, ex.spring) < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("batched pair kernel equals the contact law pair by pair, with a tangential dashpot",
+          "[unit][dem][contact]") {
+  check_kernel(1e-2);
+}
+
+TEST_CASE("batched pair kernel equals the contact law pair by pair, without a tangential dashpot",
+          "[unit][dem][contact]") {
+  check_kernel(0.0);
+}

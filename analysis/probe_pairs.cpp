@@ -1,5 +1,6 @@
 #include "analysis/probe_pairs.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/errors.h"
@@ -85,8 +86,22 @@ std::vector<ProbePair> probe_pairs(const ProbeSeries& pr, const PairSpec& spec) 
     p.position0 = pr.z[l0];
     p.position1 = pr.z[l1];
     const double d = std::abs(p.position1 - p.position0);
-    // Periodic column: the pulse running the other way arrives after L − d; between walls, the echo.
-    p.extra_path = spec.periodic ? spec.period - 2.0 * d : 2.0 * d;
+    // Periodic column: the pulse running the other way round from the source reaches the receiver after
+    // L − d_r instead of d_r (d_r: source to receiver through the sender), extra = L − 2 d_r; with no
+    // source recorded (ProbeSeries::source) the sender is taken as the source. A sender that the pulse
+    // reaches after the receiver gives no pair. Between walls, the echo from the receiver's side.
+    if (spec.periodic) {
+      const double zs = std::isfinite(pr.source) ? pr.source : p.position0, L = spec.period;
+      const double dir = p.position1 >= p.position0 ? 1.0 : -1.0;
+      const auto along = [zs, L, dir](double z) {  // distance from the source in the direction of travel
+        const double x = std::fmod(dir * (z - zs), L);
+        return x < 0 ? x + L : x;
+      };
+      const double d_r = along(p.position1);
+      p.extra_path = along(p.position0) <= d_r ? L - 2.0 * d_r : 0.0;
+    } else {
+      p.extra_path = 2.0 * d;
+    }
     p.signal = spec.signal.name + " (layers " + std::to_string(l0) + " -> " + std::to_string(l1) + ")";
     if (p.extra_path > 0) out.push_back(p);
   }

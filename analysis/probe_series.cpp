@@ -100,6 +100,7 @@ ProbeSeries read_probe_series(const std::string& path, const std::string& group)
   s.axis = axis[0] - 'x';
   std::vector<std::size_t> dims;
   s.time = f.read_double(p + "/time", &dims);
+  if (f.has_attr(p, "source")) s.source = f.get_attr_double(p, "source");
   if (has_walls) read_walls(f, p, s.n_t(), &s.walls);
   if (!has_layers) return s;
   s.z = f.read_double(p + "/layers/z", &dims);

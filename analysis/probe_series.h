@@ -6,6 +6,7 @@
 /// transverse displacement, rotational from the angular velocity about that transverse axis.
 #include <array>
 #include <string>
+#include <limits>
 #include <vector>
 
 #include "analysis/dispersion.h"
@@ -37,6 +38,9 @@ struct ProbeSeries {
   std::vector<double> velocity;           ///< n_t × n_l × 3 [m/s]
   std::vector<double> angular_velocity;   ///< n_t × n_l × 3 [rad/s]; empty when the file has none (continuum)
   WallSeries walls;                       ///< empty when the file has no /probes/walls (periodic column)
+  /// Centre of the perturbed layer that started the wave, along the axis [m] (attribute /probes source);
+  /// NaN when the file records none (a wall drive).
+  double source = std::numeric_limits<double>::quiet_NaN();
   /// Number of samples.
   std::size_t n_t() const { return time.size(); }
   /// Number of layers (0 when the file has wall probes only).

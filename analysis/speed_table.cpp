@@ -40,7 +40,13 @@ LongWaveFit long_wave_speed(const LayerSignals& s, int n_components) {
   LongWaveFit out;
   out.k1 = fits[0].k;
   out.v1 = fits[0].fit.omega.front() / fits[0].k;  // omega is ascending: the acoustic branch comes first
-  out.v2 = fits[1].fit.omega.front() / fits[1].k;
+  // At k2 the branch is the frequency nearest ω1 k2/k1. In a lattice that is the lowest one as well; a
+  // disordered column is not translation invariant, so mode 1 leaks into the n = 2 projection at ω1
+  // (ω/k = v1/2), and "lowest" would pick that leak.
+  double best = std::numeric_limits<double>::infinity();
+  for (double w : fits[1].fit.omega)
+    if (std::abs(w / fits[1].k - out.v1) < std::abs(best / fits[1].k - out.v1)) best = w;
+  out.v2 = best / fits[1].k;
   out.speed = (4 * out.v1 - out.v2) / 3;  // Richardson on ω/k = v0 − c k²
   return out;
 }

@@ -38,7 +38,7 @@ std::vector<SpeedRow> measured_speed_rows(const std::vector<ProbePair>& pairs, c
 struct LongWaveFit {
   double speed = 0;  ///< v0 = (4 v1 − v2)/3 [m/s]
   double v1 = 0;     ///< ω/k of the lowest fitted frequency at k1 = 2π/L [m/s]
-  double v2 = 0;     ///< the same at k2 = 2 k1 [m/s]
+  double v2 = 0;     ///< ω/k at k2 = 2 k1 of the frequency nearest ω1 k2/k1 (the same branch) [m/s]
   double k1 = 0;     ///< [rad/m]
 };
 

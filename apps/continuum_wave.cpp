@@ -43,7 +43,7 @@ void print_progress(std::size_t k, std::size_t n, double t) {
 
 /// Runs all steps, sampling the probes every probe_interval; returns the recorder.
 gc::ProbeRecorder integrate(gc::ElasticWaveSolver& solver, const gc::ColumnRun& run, bool progress) {
-  gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names());
+  gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names(), run.source);
   const auto n_steps = static_cast<std::size_t>(std::ceil(run.duration / solver.dt() - 1e-9));
   double next_probe = 0.0;
   gc::ProbeSample sample;

@@ -71,6 +71,7 @@ ModelProbes read_model(const std::string& path, const std::string& label, const 
   const auto ax = static_cast<std::size_t>(m.probes.axis);
   m.spec = an::pair_spec(scene, periodic[ax] != 0, hi[ax] - lo[ax]);
   m.pairs = an::probe_pairs(m.probes, m.spec);
+  m.shifted_start = scene.get_string("perturbation.type", "none", {}) == "layer_shift";
   return m;
 }
 
@@ -107,13 +108,15 @@ json layer_section(const std::vector<const ModelProbes*>& models) {
     static const char* const kVoigt[] = {"xx", "yy", "zz", "yz", "xz", "xy"};
     stress_label = std::string("sigma_") + kVoigt[voigt];
     const std::size_t s = stride_for(m->probes.n_t());
-    // Baseline: the receiver layer's stress at t = 0, before any wave reaches it (the static P0 in a
-    // DEM column, 0 in the continuum, which carries no prestress). Not each layer's own first sample:
-    // the perturbed layer starts displaced.
+    // Baseline: each layer's own stress at t = 0 (its static stress: P0 in a regular DEM column, the
+    // slab's own in a random one, 0 in the continuum, which carries no prestress). After a layer shift
+    // the layers next to it start strained, so there the receiver's, whose first sample the wave has
+    // not reached (a regular column's layers all carry the same static stress).
     const auto comp = static_cast<std::size_t>(voigt);
-    const double baseline = m->probes.stress[m->probes.nearest_layer(sp.positions[1]) * 6 + comp];
+    const double receiver0 = m->probes.stress[m->probes.nearest_layer(sp.positions[1]) * 6 + comp];
     for (double z : sp.positions) {
       const std::size_t l = m->probes.nearest_layer(z);
+      const double baseline = m->shifted_start ? receiver0 : m->probes.stress[l * 6 + comp];
       char label[96];
       std::snprintf(label, sizeof label, "%s z = %.4g m", m->label.c_str(), m->probes.z[l]);
       std::vector<double> v = m->probes.layer_series(m->probes.stress, 6, l, comp);
@@ -156,11 +159,13 @@ json spectra_section(const std::vector<const ModelProbes*>& models) {
     const an::PowerSpectrum p0 = an::power_spectrum(s0, pair.sampling.dt, opt), p1 = an::power_spectrum(s1, pair.sampling.dt, opt);
     const an::TransferFunction tf = an::transfer_function(s0, s1, pair.sampling.dt, opt);
     const std::vector<double> alpha = an::attenuation(tf, std::abs(pair.position1 - pair.position0));
-    // Shown up to the highest frequency where the sender still has 1e-3 of its peak amplitude.
+    // Shown up to the highest frequency where the sender still has 1e-2 of its peak amplitude: cutting
+    // the window while a disordered column's coda still rings leaves a leakage floor near 1e-2 of the
+    // peak (random_column: 6e-3), where |H| is the ratio of two leakage tails, not an attenuation.
     const double a_max = *std::max_element(p0.amplitude.begin(), p0.amplitude.end());
     std::size_t top = 1;
     for (std::size_t k = 0; k < p0.amplitude.size(); ++k)
-      if (p0.amplitude[k] >= 1e-3 * a_max) top = k + 1;
+      if (p0.amplitude[k] >= 1e-2 * a_max) top = k + 1;
     const auto head = [top](const std::vector<double>& x) { return std::vector<double>(x.begin(), x.begin() + static_cast<long>(top)); };
     std::vector<double> mag = head(tf.magnitude), att = head(alpha);
     json att_json = json::array();

@@ -24,6 +24,7 @@ struct ModelProbes {
   gw::analysis::ProbeSeries probes;
   gw::analysis::PairSpec spec;
   std::vector<gw::analysis::ProbePair> pairs;  ///< probe_pairs(probes, spec)
+  bool shifted_start = false;          ///< perturbation.type = "layer_shift": layers start displaced
 };
 
 /// Reads `<group>/probes` of `path` and the pair spec from the file's scene text and /box.

@@ -11,7 +11,8 @@
 ///     affine dashpot viscosity instead)
 ///   [boundary] z ("walls"|"periodic", as dem_run); periodic: [perturbation] type ("layer_shift"|
 ///     "layer_kick"), layer, direction, amplitude [m or m/s] and [packing] n_layers (default 60), mapped
-///     to an initial field (column_setup.h)
+///     to an initial field (column_setup.h); a random or file packing with a layer perturbation is a
+///     periodic column of [probes] n_slabs (required) slabs
 ///   [continuum.box] lo, hi [m]                            (required without a column/box in the stiffness file)
 ///   [probes] positions [m]; [time] duration [s] (required)
 #include "continuum/column_setup.h"
@@ -145,7 +146,12 @@ void read_layer_perturbation(Scene& scene, ColumnRun& run) {
   if (type == "none") scene.fail("perturbation.type", "a periodic column needs layer_shift or layer_kick to start a wave");
   if (type == "layer_spin")
     scene.fail("perturbation.type", "layer_spin has no continuum equivalent (a Cauchy continuum has no rotations)");
-  const auto n_layers = scene.get_int("packing.n_layers", 60, 2, 1000000);
+  // A regular packing's layers, or the probe slabs of a random or file packing (dem/scene_setup.cpp:
+  // equal slabs over the periodic box, whose count the continuum cannot derive without the radii).
+  const bool layered = scene.get_string("packing.type", "regular", {}) == "regular";
+  if (!layered && !scene.has("probes.n_slabs"))
+    scene.fail("probes.n_slabs", "required for the continuum of a random or file packing: the DEM's slab count (2 or more)");
+  const auto n_layers = layered ? scene.get_int("packing.n_layers", 60, 2, 1000000) : scene.get_int("probes.n_slabs", 2, 2, 1000000);
   const double h = (p.hi[2] - p.lo[2]) / static_cast<double>(n_layers);  // layer l owns [lo + l h, lo + (l+1) h)
   const auto layer = scene.get_int("perturbation.layer", 0, 0, n_layers - 1);
   const std::string dir = scene.get_string("perturbation.direction", "z", {"x", "y", "z"});
@@ -182,9 +188,20 @@ void read_layer_perturbation(Scene& scene, ColumnRun& run) {
     const double hi = zc + reach - period * std::floor((zc + reach - p.lo[2]) / period);
     p.initial.z_breaks = {std::min(lo, hi), std::max(lo, hi)};  // the support's ends, wrapped into the column
   }
+  if (!shift) {
+    // As the DEM (dem/perturbation.h): the kick less its mean A reach / L (each profile integrates to
+    // A reach over the period), so that the periodic column's centre of mass stays at rest.
+    const double mean = amplitude * reach / period;
+    box = [box, mean, axis](const std::array<double, 3>& x) {
+      std::array<double, 3> v = box(x);
+      v[axis] -= mean;
+      return v;
+    };
+  }
   (shift ? p.initial.displacement : p.initial.velocity) = box;
   p.periodic_z = true;
   run.layer_height = h;
+  run.source = zc;
   // The box's spectrum h sinc(kh/2) reaches the lattice's Brillouin-zone edge k = pi/h; that
   // wavelength 2h of the slowest wave sets the mesh (finer structure is not the continuum's).
   run.max_frequency = run.problem.stiffness.speeds_z(p.rho)[0] / (2.0 * h);
@@ -245,7 +262,11 @@ ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, con
   std::optional<VoigtStiffness> eta_file;
   read_material(scene, stiffness_file, tensor, run, &eta_file);
   select_viscosity(scene, viscosity, stiffness_file, eta_file, run);
-  if (scene.get_string("boundary.z", "walls", {"walls", "periodic"}) == "periodic") {
+  // Periodic: boundary.z of a regular (or list) packing; a random or file packing with a layer
+  // perturbation, which dem_run only accepts on a periodic column.
+  const bool layered = scene.get_string("packing.type", "regular", {}) == "regular";
+  const bool layer_source = scene.get_string("perturbation.type", "none", {}) != "none";
+  if (scene.get_string("boundary.z", "walls", {"walls", "periodic"}) == "periodic" || (!layered && layer_source)) {
     read_layer_perturbation(scene, run);
   } else {
     const std::string fallback = scene.has("perturbation.pulse") ? "perturbation.pulse" : "walls.bottom.motion";

@@ -22,6 +22,7 @@
 /// lumped projection shifts the pulse's centroid by a fraction of an element (measured: 1e-3 of a
 /// 15-layer travel time).
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ struct ColumnRun {
   double nodes_per_wavelength = 0.0;  ///< p lambda_min / h for the slowest wave at max_frequency
   std::array<double, 3> speeds{};     ///< phase speeds along z, ascending (S, S, P) [m/s]
   double layer_height = 0.0;          ///< DEM layer height h of a periodic column [m] (0: wall-driven)
+  double source = std::numeric_limits<double>::quiet_NaN();  ///< centre of the perturbed layer [m] (NaN: wall-driven)
   std::string material_source;        ///< "scene" or "<file>:/stiffness/<tensor>"
   std::string viscosity_source;       ///< "none", "scene" or "<file>:/viscosity/affine/eta_voigt (affine estimate)"
   std::string column_source;          ///< "scene:[continuum.box]", "<file>:/column" or "<file>:/box"

@@ -3,13 +3,14 @@
 #include "continuum/probe_writer.h"
 
 #include <cassert>
+#include <cmath>
 
 #include "common/h5_file.h"
 
 namespace gw::continuum {
 
-ProbeRecorder::ProbeRecorder(std::vector<double> probe_z, std::vector<std::string> wall_names)
-    : z_(std::move(probe_z)), wall_names_(std::move(wall_names)) {}
+ProbeRecorder::ProbeRecorder(std::vector<double> probe_z, std::vector<std::string> wall_names, double source)
+    : z_(std::move(probe_z)), source_(source), wall_names_(std::move(wall_names)) {}
 
 void ProbeRecorder::add(const ProbeSample& s) {
   assert(s.stress.size() == z_.size() && s.wall_sigma_n.size() == wall_names_.size());
@@ -41,6 +42,7 @@ void ProbeRecorder::write(h5::File& file, double p0) const {
   file.write("probes/layers/displacement", displacement_, {n_t, n_l, 3}, "m");
   file.write("probes/layers/velocity", velocity_, {n_t, n_l, 3}, "m/s");
   file.set_attr("probes", "axis", std::string("z"));
+  if (std::isfinite(source_)) file.set_attr("probes", "source", source_);
 }
 
 }  // namespace gw::continuum

@@ -14,8 +14,9 @@ namespace gw::continuum {
 /// A growing probe series (plane probes at fixed z, the column's walls).
 class ProbeRecorder {
 public:
-  /// \param probe_z plane positions [m]; \param wall_names the solver's wall names.
-  ProbeRecorder(std::vector<double> probe_z, std::vector<std::string> wall_names);
+  /// \param probe_z plane positions [m]; \param wall_names the solver's wall names; \param source the
+  /// centre of an initial layer field along z [m] (written as /probes source; NaN: none).
+  ProbeRecorder(std::vector<double> probe_z, std::vector<std::string> wall_names, double source);
   /// Appends one sample; its sizes must match the probes and walls.
   void add(const ProbeSample& sample);
   /// Number of samples so far.
@@ -26,6 +27,7 @@ public:
 
 private:
   std::vector<double> z_;
+  double source_;
   std::vector<std::string> wall_names_;
   std::vector<double> time_, sigma_n_, wall_position_, stress_, displacement_, velocity_;
 };

@@ -32,8 +32,14 @@ struct LayerPerturbation {
 /// Above 1 some contact would open: the response is not linear.
 double opening_ratio(const System& s, const Slabs& slabs, const LayerPerturbation& p);
 
-/// Applies the perturbation (times the profile weight) to the particles whose centres lie in the perturbed slabs.
-/// Returns the number of particles perturbed.
+/// Applies the perturbation (times the profile weight) to the particles whose centres lie in the perturbed
+/// slabs and that touch a neighbour or a wall. A free particle (a rattler of a random packing with no
+/// contact) is left at rest: kicked, it would fly through its cage at the kick velocity, and that drift —
+/// a zero-frequency, growing displacement of its slab — is no part of the network's wave (it spoiled the
+/// mode fits of a random column). A kick of a column without walls is followed by the uniform
+/// counter-velocity −(Σ m Δv)/(Σ m) of all touching particles: the column's centre of mass stays at rest
+/// and the wave is the same (a continuum_wave column subtracts the same mean). Returns the number of
+/// particles perturbed.
 std::size_t apply_perturbation(System& s, const Slabs& slabs, const LayerPerturbation& p);
 
 }  // namespace gw::dem

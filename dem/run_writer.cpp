@@ -93,6 +93,8 @@ void write_probes(h5::File& f, const System& s, const RunSettings& rs, const Run
   const std::size_t nt = r.probe_time.size(), nw = s.walls.size(), nl = rs.slabs.size();
   f.write(p + "probes/time", r.probe_time, {nt}, "s");
   f.set_attr(p + "probes", "axis", std::string("xyz").substr(rs.slabs.axis, 1));
+  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone)
+    f.set_attr(p + "probes", "source", rs.slabs.centre(static_cast<std::size_t>(rs.perturbation.layer)));
   if (nw) {
     f.write(p + "probes/walls/sigma_n", r.wall_stress, {nt, nw}, "Pa");
     f.write(p + "probes/walls/position", r.wall_position, {nt, nw}, "m");

@@ -119,6 +119,28 @@ void check_overlaps(Scene& sc, System& s, double max_fraction) {
     }
 }
 
+/// Probe slabs of a packing without layers (random, file or list): `probes.n_slabs` slabs of equal
+/// thickness along z between the walls, or over the periodic box; by default one slab per mean diameter
+/// 2ā (random and file packings; list packings only when the key is given). A particle belongs wholly to
+/// the slab of its centre (diagnostics.h), so slabs much thinner than a diameter would average few spheres.
+void layerless_slabs(Scene& sc, const System& s, const std::string& type, RunSettings& rs) {
+  const Particles& P = s.particles;
+  double lo = s.box.lo.z, hi = s.box.hi.z;
+  for (const Wall& w : s.walls)
+    if (w.axis == 2) (w.side < 0 ? lo : hi) = w.position;
+  double a_mean = 0;
+  for (double a : P.radius) a_mean += a / double(P.size());
+  const double length = hi - lo;
+  const long long fallback = std::max(2LL, std::llround(length / (2.0 * a_mean)));
+  if (type == "list" && !sc.has("probes.n_slabs")) return;
+  const long long n = sc.get_int("probes.n_slabs", fallback, 2, std::max(2LL, std::llround(length / (0.5 * a_mean))));
+  rs.slabs.axis = 2;
+  rs.slabs.cross_section = s.box.length(0) * s.box.length(1);
+  rs.slabs.edges.clear();
+  for (long long k = 0; k <= n; ++k) rs.slabs.edges.push_back(lo + length * double(k) / double(n));
+  rs.slabs.edges.back() = hi;
+}
+
 /// [perturbation] (layer perturbations of a periodic column) and [probes].
 void read_perturbation_and_probes(Scene& sc, const System& s, RunSettings& rs) {
   using Kind = LayerPerturbation::Kind;
@@ -127,7 +149,8 @@ void read_perturbation_and_probes(Scene& sc, const System& s, RunSettings& rs) {
   LayerPerturbation& p = rs.perturbation;
   if (type != "none") {
     if (!s.box.periodic[2] || rs.slabs.size() == 0)
-      sc.fail("perturbation.type", "layer perturbations need a periodic regular column (boundary.z = \"periodic\"); "
+      sc.fail("perturbation.type", "layer perturbations need a periodic column (boundary.z = \"periodic\", or "
+                                   "packing.preparation.boundary = \"periodic\") with layers or probes.n_slabs; "
                                    "between walls, move a wall instead (walls.bottom.kind = \"moving\")");
     p.kind = type == "layer_shift" ? Kind::kShift : (type == "layer_kick" ? Kind::kKick : Kind::kSpin);
     p.layer = static_cast<int>(sc.get_int("perturbation.layer", 0, 0, static_cast<long long>(rs.slabs.size()) - 1));
@@ -207,6 +230,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
     rs.slabs.cross_section = s.box.length(0) * s.box.length(1);
     for (int l = 0; l <= spec.n_layers; ++l) rs.slabs.edges.push_back(s.particles.position[0].z + (l - 0.5) * h);
   }
+  if (type != "regular") layerless_slabs(sc, s, type, rs);
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double skin = sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m");
   s.list = NeighbourList(skin);

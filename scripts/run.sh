@@ -56,9 +56,14 @@ chain fig4_S seed_fig4_periodic yes --set 'perturbation.direction="x"'
 chain rotational seed_rotational no
 dem_only=""
 chain fig4_band_limited fig4_band_limited yes
+# Issue 7: the same kick in a random polydisperse column (prepared by compression and FIRE in each run,
+# bit-identical for the same seed): DEM long waves at the relaxed tensor's speeds, short waves scattered.
+chain random_P random_column yes
+chain random_S random_column yes --set 'perturbation.direction="x"'
 "$bin/wave_report" --gallery "$out/report" >/dev/null
 t1=$(date +%s.%N)
 /usr/bin/python3 "$here/scripts/speeds_table.py" "$out"/fig2_walls.json "$out"/fig3_friction.json \
-  "$out"/fig4_P.json "$out"/fig4_S.json "$out"/fig4_band_limited.json "$out"/rotational.json
+  "$out"/fig4_P.json "$out"/fig4_S.json "$out"/fig4_band_limited.json "$out"/rotational.json \
+  "$out"/random_P.json "$out"/random_S.json
 printf 'whole chain in %.1f s; run files and JSON summaries in %s\n' "$(echo "$t1 - $t0" | bc)" "$out"
 printf 'report: %s/report/index.html (opens offline in a browser)\n' "$out"

@@ -73,6 +73,16 @@ TEST_CASE("probe pairs: the driven wall to the other, and the layers nearest the
 
   spec.wall_drive = false;  // e.g. stress-controlled walls during a layer-perturbation run
   CHECK(probe_pairs(series(true), spec).size() == 1);
+  // A recorded source (the perturbed layer's centre) before the sender: the other-way pulse travels
+  // L − d_r to the receiver instead of d_r (source to receiver), extra = L − 2 d_r.
+  ProbeSeries sourced = series(true);
+  sourced.source = 0.015;  // d_r = 0.04: extra = 0.1 − 0.08
+  REQUIRE(probe_pairs(sourced, spec).size() == 1);
+  CHECK(std::abs(probe_pairs(sourced, spec)[0].extra_path - 0.02) < 1e-15);
+  sourced.source = 0.095;  // the image below the sender: d_r = 0.06 > L/2, the other way is shorter
+  CHECK(probe_pairs(sourced, spec).empty());
+  sourced.source = 0.035;  // between sender and receiver: the sender is not on the way
+  CHECK(probe_pairs(sourced, spec).empty());
   spec.period = 0.05;  // the other-way pulse would arrive first: no layer pair
   CHECK(probe_pairs(series(true), spec).empty());
   spec.periodic = false;  // between walls: the echo, 2 d later

@@ -156,7 +156,7 @@ TEST_CASE("layer perturbation keys are validated", "[unit][dem][scene]") {
   CHECK_NOTHROW(setup_and_run(column_scene(shift("1.0e-7"))));
   CHECK_NOTHROW(setup_and_run(column_scene(shift("1.0e-7", "half_width = 1\n"))));
   // Between walls there is no layer to shift: the wall is moved instead.
-  expect_error(regular_scene() + shift("1.0e-7"), "perturbation.type", "periodic regular column");
+  expect_error(regular_scene() + shift("1.0e-7"), "perturbation.type", "periodic column");
   // A spin without friction is not transmitted.
   expect_error(column_scene("[perturbation]\ntype = \"layer_spin\"\namplitude = 1.0\n", "0.0"), "perturbation.type",
                "layer_spin needs friction");

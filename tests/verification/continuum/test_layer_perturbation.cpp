@@ -53,12 +53,13 @@ std::vector<double> smoothed(const std::vector<ProbeSample>& s, const std::vecto
 
 TEST_CASE("layer shift / kick: box field of one layer with the layer's momentum", "[continuum][perturbation]") {
   // Layer l = 10 of mass M = rho A_xy h (rho = 1, A_xy = 0.01 m^2, h = 1/60 m) moved by A = 1e-6 (m or
-  // m/s) along x. The box is integrated piecewise, so the lumped projection keeps int rho u dV = M A
-  // (shift) to roundoff although the slab edges are not mesh nodes. A periodic column carries no
+  // m/s) along x; the kick less its mean A h / L (as the DEM: the column's centre of mass stays at rest).
+  // The box is integrated piecewise, so the lumped projection keeps int rho u dV = M A (shift) and 0
+  // (kick) to roundoff although the slab edges are not mesh nodes. A periodic column carries no
   // external force and 1^T K = 0 per component (K annihilates rigid translations), so
-  // sum_i m_i u_i^n is exactly linear in n: constant M A for the shift, M A t_n for the kick (the
-  // Taylor start adds only terms M^-1 K x, whose mass-weighted sums vanish). Bound 1e-10 relative:
-  // roundoff of ~200 steps on a sum of ~1e4 terms.
+  // sum_i m_i u_i^n is exactly linear in n: constant M A for the shift, 0 for the kick (the Taylor
+  // start adds only terms M^-1 K x, whose mass-weighted sums vanish). Bound 1e-10 of M A (M A t for the
+  // kick): roundoff of ~200 steps on a sum of ~1e4 terms.
   const double mass_amp = 1.0 * 0.01 * (1.0 / 60) * 1e-6;  // M A [kg m or kg m/s]
   for (const std::string type : {"layer_shift", "layer_kick"}) {
     gw::Scene scene = gw::Scene::from_string(periodic_scene(type, "x"), "periodic.toml");
@@ -69,8 +70,9 @@ TEST_CASE("layer shift / kick: box field of one layer with the layer's momentum"
     const bool shift = type == "layer_shift";
     const VectorField& f = shift ? run.problem.initial.displacement : run.problem.initial.velocity;
     REQUIRE(f);
-    CHECK(f({{0.05, 0.05, 10.5 / 60}})[0] == 1e-6);
-    CHECK(f({{0.05, 0.05, 9.5 / 60}})[0] == 0.0);
+    const double mean = shift ? 0.0 : 1e-6 / 60;  // A h / L
+    CHECK(f({{0.05, 0.05, 10.5 / 60}})[0] == Approx(1e-6 - mean).epsilon(1e-14));
+    CHECK(f({{0.05, 0.05, 9.5 / 60}})[0] == Approx(-mean).margin(1e-22));
     CHECK(f({{0.05, 0.05, 10.5 / 60}})[2] == 0.0);
     ElasticWaveSolver solver(run.problem);
     CHECK(solver.wall_names().empty());
@@ -79,10 +81,11 @@ TEST_CASE("layer shift / kick: box field of one layer with the layer's momentum"
     CHECK(std::abs(m0[2]) < 1e-12 * mass_amp);
     run_to(solver, 0.1);
     const auto m1 = solver.mass_moment();
-    const double expected = shift ? mass_amp : mass_amp * solver.time();
-    std::printf("[continuum] %s: int rho u dV / expected - 1 = %.2e at t = 0 (shift), %.2e at t = %.3f s\n",
-                type.c_str(), shift ? m0[0] / mass_amp - 1 : 0.0, m1[0] / expected - 1, solver.time());
-    CHECK(std::abs(m1[0] / expected - 1) < 1e-10);
+    const double scale = shift ? mass_amp : mass_amp * solver.time();  // what a kept kick's would be
+    const double expected = shift ? mass_amp : 0.0;
+    std::printf("[continuum] %s: (int rho u dV - expected) / M A = %.2e at t = 0, %.2e at t = %.3f s\n", type.c_str(),
+                (m0[0] - expected) / mass_amp, (m1[0] - expected) / scale, solver.time());
+    CHECK(std::abs(m1[0] - expected) < 1e-10 * scale);
   }
 }
 
@@ -118,7 +121,10 @@ TEST_CASE("layer shift / kick: P and S arrivals at z1 travel at sqrt(C33/rho), s
     const auto s = run_recorded(solver, 36.0 * h / k.exact);
     const bool shift = k.type == "layer_shift";
     std::vector<double> f;
+    // Less the first sample: after a kick the column outside the layer starts at −A h / L (the kick's
+    // mean is taken out), a constant the centroid must not see.
     for (const ProbeSample& x : s) f.push_back(shift ? x.displacement[1][k.component] : x.velocity[1][k.component]);
+    for (std::size_t i = f.size(); i-- > 0;) f[i] -= f[0];
     const std::vector<double> g = smoothed(s, f, 2.0 * h / k.exact);
     const double t1 = centroid(s, [&](const ProbeSample& x) { return g[static_cast<std::size_t>(&x - s.data())]; });
     const double speed = (z1 - z_l) / t1;

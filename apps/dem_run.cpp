@@ -43,6 +43,7 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
   const double r = gw::dem::restitution(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
   { gw::dem::Engine prepare(sys, rs.dt); }  // builds the contact network that the estimate reads
   const gw::dem::StabilityReport st = gw::dem::estimate_stability(sys);
+  if (!o.quiet && !rs.preparation.empty()) std::printf("%s\n", rs.preparation.c_str());
   if (!o.quiet)
     std::printf("scene %s: %zu particles, t_c = %.4e s, r = %.4f, omega_max = %.4e rad/s (translations %.4e, "
                 "rotations %.4e), stable dt < %.4e s, dt = %.4e s (t_c/%.1f)\n",

@@ -107,7 +107,7 @@ double RandomPackingScene::build(Scene& sc, System& s) {
                   prep.tol_force, rep.pressure_error, prep.tol_pressure);
     throw InputError(sc.file(), "packing.preparation.max_steps", msg);
   }
-  std::printf("%s\n", preparation_summary(rep).c_str());
+  summary_ = preparation_summary(rep);
   const std::string save = sc.get_string("packing.save", "");
   if (!save.empty()) write_packing_file(save, s, rep.stats, sc.file(), sc.text());
   return prep.pressure;

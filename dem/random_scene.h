@@ -3,6 +3,7 @@
 /// Scene keys of `packing.type = "random"` and `packing.type = "file"` (docs/scene_keys.md): the only
 /// place where those strings become a RadiusDistribution, PlacementSpec and PreparationSpec.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/scene.h"
@@ -20,14 +21,17 @@ public:
   /// Mass of the smallest sphere [kg] (the reference for t_c and the default dt).
   double reference_mass() const { return reference_mass_; }
   /// Places, compresses and relaxes into `s` (whose params and density are set); saves it when
-  /// packing.save is given; prints the summary. Returns the target pressure P0 (0 for a φ target).
+  /// packing.save is given; keeps the summary (summary()). Returns the target pressure P0 (0 for a φ target).
   /// A preparation that misses its criteria within max_steps is a gw::InputError naming the numbers.
   double build(Scene& sc, System& s);
+  /// preparation_summary() of the last build (empty before).
+  const std::string& summary() const { return summary_; }
 
 private:
   std::vector<double> radii_;
   std::uint64_t seed_ = 1;
   double reference_mass_ = 0;
+  std::string summary_;
 };
 
 /// Reads `packing.file` (relative paths are relative to the scene file's directory) into `s`.

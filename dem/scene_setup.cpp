@@ -207,7 +207,10 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
   // --- end issue 7 ---
   s.params = read_contact(sc, ref_mass);
   // --- issue 7 ---
-  if (random) rs.pressure = random->build(sc, s);
+  if (random) {
+    rs.pressure = random->build(sc, s);
+    rs.preparation = random->summary();
+  }
   if (type == "random" || type == "file") read_walls(sc, s);
   // --- end issue 7 ---
   if (type == "regular") {

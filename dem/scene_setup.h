@@ -29,6 +29,7 @@ struct RunSettings {
   bool require_linear = true;       ///< refuse a perturbation that would open contacts
   std::vector<double> probe_positions;  ///< positions along the axis for wave speeds [m]
   std::string probe_signal = "auto";    ///< which layer signal carries the wave (docs/scene_keys.md)
+  std::string preparation;              ///< summary line of a random packing's preparation (else empty)
 };
 
 /// Reads `scene` into `system` (particles, box, walls, contact parameters) and `settings`.

@@ -15,19 +15,14 @@ using nlohmann::json;
 
 namespace {
 
-/// A string attribute, empty when absent.
-std::string attr_or_empty(const gw::h5::File& f, const std::string& object, const std::string& name) {
-  return f.has_attr(object, name) ? f.get_attr_string(object, name) : std::string();
-}
-
 /// The scene a file was made from: its verbatim text with the `--set` overrides (docs/hdf5_schema.md
 /// provenance; the `--sweep` line is not an override of one run).
 gw::Scene scene_of(const gw::h5::File& f) {
   std::vector<std::string> overrides;
-  std::istringstream lines(attr_or_empty(f, "/", "overrides"));
+  std::istringstream lines(f.get_attr_string_or("/", "overrides", ""));
   for (std::string line; std::getline(lines, line);)
     if (!line.empty() && line.rfind("--", 0) != 0) overrides.push_back(line);
-  return gw::Scene::from_string(attr_or_empty(f, "/", "scene_text"), f.path() + " (scene_text)", overrides);
+  return gw::Scene::from_string(f.get_attr_string_or("/", "scene_text", ""), f.path() + " (scene_text)", overrides);
 }
 
 /// Every `stride`-th value of x, so that a figure's series stay small.
@@ -63,7 +58,7 @@ ModelProbes read_model(const std::string& path, const std::string& label, const 
   m.probes = an::read_probe_series(path, group);
   const gw::h5::File f(path, gw::h5::File::Mode::kRead);
   gw::Scene scene = scene_of(f);
-  m.scene_name = scene.get_string("scene.name", attr_or_empty(f, "/", "scene_file"), {});
+  m.scene_name = scene.get_string("scene.name", f.get_attr_string_or("/", "scene_file", ""), {});
   const std::string box = group.empty() ? "box" : group + "/box";  // a sweep keeps one box per run
   const std::vector<double> lo = f.get_attr_doubles(box, "lo"), hi = f.get_attr_doubles(box, "hi"),
                             periodic = f.get_attr_doubles(box, "periodic");

@@ -34,15 +34,6 @@ struct Options {
   double v_p = 0, v_s = 0;          ///< measured speeds from the command line [m/s]
 };
 
-/// A root or group string attribute, empty when absent.
-std::string attr_or_empty(const gw::h5::File& f, const std::string& object, const std::string& name) {
-  try {
-    return f.get_attr_string(object, name);
-  } catch (const gw::IoError&) {
-    return "";
-  }
-}
-
 /// "auto", "box", "walls" or "layers:i..j" (layers of /probes/layers, inclusive); sets `kind`.
 AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, const Fabric& fab, std::string& kind) {
   kind = spec == "auto" ? (fab.wall_contacts.empty() ? "box" : "walls") : spec;
@@ -60,7 +51,7 @@ AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, con
 }
 
 Eigen::Vector3d scene_axis(const gw::h5::File& f) {
-  const std::string axis = f.exists("probes") ? attr_or_empty(f, "probes", "axis") : "";
+  const std::string axis = f.exists("probes") ? f.get_attr_string_or("probes", "axis", "") : "";
   if (axis == "x") return Eigen::Vector3d::UnitX();
   if (axis == "y") return Eigen::Vector3d::UnitY();
   return Eigen::Vector3d::UnitZ();
@@ -77,9 +68,9 @@ int run(const Options& o) {
     r = compute_stiffness(fabric, vol, o.normal_only);
     stress = fabric_stress(fabric, vol);
     r.scene_direction = scene_axis(in);
-    scene_file = attr_or_empty(in, "/", "scene_file");
-    scene_text = attr_or_empty(in, "/", "scene_text");
-    overrides = attr_or_empty(in, "/", "overrides");
+    scene_file = in.get_attr_string_or("/", "scene_file", "");
+    scene_text = in.get_attr_string_or("/", "scene_text", "");
+    overrides = in.get_attr_string_or("/", "overrides", "");
   }
   const std::string tmp = o.output + ".tmp";
   try {

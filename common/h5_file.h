@@ -44,6 +44,10 @@ public:
   /// True when `object` exists and carries attribute `name`.
   bool has_attr(const std::string& object, const std::string& name) const;
   std::string get_attr_string(const std::string& object, const std::string& name) const;
+  /// The string attribute, or `fallback` when `object` or the attribute does not exist.
+  std::string get_attr_string_or(const std::string& object, const std::string& name, const std::string& fallback) const {
+    return has_attr(object, name) ? get_attr_string(object, name) : fallback;
+  }
   double get_attr_double(const std::string& object, const std::string& name) const;
   std::vector<double> get_attr_doubles(const std::string& object, const std::string& name) const;
 

@@ -136,6 +136,29 @@ private:
   double damp_ = 1.0;
 };
 
+/// Renumbers the spheres in cell order (cells of about one diameter, z slowest, x fastest) so that the
+/// partners of a sphere sit near it in memory and the pair loop's loads mostly hit the L1 cache (in the
+/// placement order, largest first, they are scattered over the whole arrays). The compression is nearly
+/// affine, so the order stays spatial. Only before any contact history exists.
+void sort_spatially(System& s) {
+  const Particles& P = s.particles;
+  if (P.size() == 0) return;
+  const double cell = 2.0 * *std::max_element(P.radius.begin(), P.radius.end());
+  long nc[3];
+  for (int a = 0; a < 3; ++a) nc[a] = std::max(1L, static_cast<long>(s.box.length(a) / cell));
+  std::vector<long> key(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    long c[3];
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<long>((P.position[i][a] - s.box.lo[a]) / s.box.length(a) * double(nc[a])), 0L, nc[a] - 1);
+    key[i] = c[0] + nc[0] * (c[1] + nc[1] * c[2]);
+  }
+  std::vector<std::uint32_t> order(P.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key[x] < key[y]; });
+  s.particles.reorder(order);
+}
+
 /// Targets σ_aa [Pa]: P0 ratio_a with the ratios normalised to mean 1.
 Vec3 stress_targets(const PreparationSpec& spec) {
   const Vec3& r = spec.stress_ratio;
@@ -214,6 +237,8 @@ struct Prep {
   Vec3 target;
   std::int64_t steps = 0;
   double kinetic_ratio = 0, force_ratio = 0;
+  bool loose = false;  ///< the last relaxation stopped early, at the loose force criterion
+  bool isotropic = true;  ///< the stress targets are equal on every controlled axis
 
   bool budget_left() const { return steps < spec.max_steps; }
   void run(int n) {
@@ -277,15 +302,32 @@ void compress(Prep& pr) {
   }
 }
 
-/// Relaxes at fixed box until the criteria hold (or, with a pressure target, P falls below P0/2);
-/// returns the last measurement.
+/// Largest force imbalance (relative to the mean contact force) at which a relaxation far from the target
+/// stress may stop for a correction.
+constexpr double kLooseForce = 0.05;
+
+/// Relaxes at fixed box until the criteria hold (or, with a pressure target, P falls below P0/2, or P is
+/// far from P0 and the forces are balanced well enough for a correction: pr.loose); returns the last
+/// measurement.
 Measure relax(Prep& pr) {
+  pr.loose = false;
   for (;;) {
     pr.run(pr.spec.check_every);
     const Measure m = measure(pr.s);
     if (pr.relaxed(m) || !pr.budget_left()) return m;
+    if (pr.spec.pressure <= 0) continue;
     // Far below the target the stress is corrected at once: relaxing near unjamming is slow and useless.
-    if (pr.spec.pressure > 0 && m.pressure() < 0.5 * pr.spec.pressure) return m;
+    if (m.pressure() < 0.5 * pr.spec.pressure) return m;
+    // Far from the target pressure, relaxing to the final tolerance is wasted (the next correction
+    // disturbs the packing again): the relaxation stops once the force imbalance, relative to its
+    // tolerance, is below the pressure error relative to its own (and below kLooseForce). Only the mean
+    // stress is corrected from such a state (cycles()).
+    // Isotropic targets only: with a stress anisotropy the deviator needs corrections that only a fully
+    // relaxed state gives, and mean-only corrections from loose states let it wander (the anisotropic
+    // verification test missed its criteria in 4e6 steps that way in an ASan build).
+    const double err = std::abs(m.pressure() - pr.spec.pressure) / (pr.spec.tol_pressure * pr.spec.pressure);
+    if (pr.isotropic && err > 2.0 && pr.force_ratio < std::min(kLooseForce, pr.spec.tol_force * err))
+      return pr.loose = true, m;
   }
 }
 
@@ -300,9 +342,11 @@ void split(const double* t, int n, double* mean, double dev[3]) {
 /// stress error split into its mean and deviator, by Gaussian elimination; C is the affine stiffness and
 /// ρ the measured ratios of relaxed to affine response (the deviatoric one → 0 at jamming: the relaxed
 /// shear modulus vanishes there while the bulk modulus does not, O'Hern et al. 2003, PRE 68:011306).
-Vec3 correction(const Measure& m, const Vec3& target, int n, const double rho[2]) {
+/// `mean_only`: the deviator of the error is left out.
+Vec3 correction(const Measure& m, const Vec3& target, int n, const double rho[2], bool mean_only) {
   double err[3] = {target[0] - m.stress[0], target[1] - m.stress[1], target[2] - m.stress[2]}, mean, dev[3];
   split(err, n, &mean, dev);
+  if (mean_only) dev[0] = dev[1] = dev[2] = 0.0;
   double a[3][4] = {};
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) a[i][j] = m.c[i][j];
@@ -327,17 +371,24 @@ Vec3 correction(const Measure& m, const Vec3& target, int n, const double rho[2]
   return eps;
 }
 
+/// Lower bound of the measured relaxed/affine ratio of the mean stress. Just above unjamming the relaxed
+/// response to a compression is far below the affine one (rearrangements take most of it back), and a
+/// larger bound makes the corrections too small: the pressure then creeps up over many cycles.
+constexpr double kMinBulkRatio = 0.05;
+
 /// Secant update of ρ from the last correction: measured change over the affine prediction, separately
-/// for the mean and the deviator, when the predicted change is above the noise `floor` [Pa].
-void update_ratios(const Measure& m, const Measure& prev, const Vec3& predicted, int n, double floor, double rho[2]) {
+/// for the mean and the deviator (unless `mean_only`), when the predicted change is above the noise
+/// `floor` [Pa].
+void update_ratios(const Measure& m, const Measure& prev, const Vec3& predicted, int n, double floor, bool mean_only,
+                   double rho[2]) {
   double got[3], want[3], got_m, want_m, got_d[3], want_d[3];
   for (int a = 0; a < 3; ++a) got[a] = m.stress[a] - prev.stress[a], want[a] = predicted[a];
   split(got, n, &got_m, got_d);
   split(want, n, &want_m, want_d);
-  if (std::abs(want_m) > 3 * floor) rho[0] = std::clamp(got_m / want_m, 0.3, 1.0);
+  if (std::abs(want_m) > 3 * floor) rho[0] = std::clamp(got_m / want_m, kMinBulkRatio, 1.0);
   const double num = got_d[0] * want_d[0] + got_d[1] * want_d[1] + got_d[2] * want_d[2];
   const double den = want_d[0] * want_d[0] + want_d[1] * want_d[1] + want_d[2] * want_d[2];
-  if (std::sqrt(den) > floor) rho[1] = std::clamp(num / den, 0.1, 1.0);
+  if (!mean_only && std::sqrt(den) > floor) rho[1] = std::clamp(num / den, 0.1, 1.0);
 }
 
 /// Walls "bottom" (fixed) and "top" at the ends of the box along z.
@@ -392,7 +443,7 @@ void cycles(Prep& pr, PreparationReport& rep) {
   double rho[2] = {1.0, 0.1};  // relaxed/affine response: mean stress, deviator (soft near jamming)
   Measure prev;
   Vec3 predicted;
-  bool have_prev = false;
+  bool have_prev = false, prev_mean_only = false;
   for (rep.n_cycles = 0; rep.n_cycles < sp.max_cycles && pr.budget_left();) {
     const Measure m = relax(pr);
     ++rep.n_cycles;
@@ -405,14 +456,19 @@ void cycles(Prep& pr, PreparationReport& rep) {
       have_prev = false;
       continue;
     }
-    if (have_prev) update_ratios(m, prev, predicted, n_axes, sp.tol_pressure * sp.pressure, rho);
-    Vec3 eps = correction(m, pr.target, n_axes, rho);
+    // After an early (loose) stop only the mean stress is trusted: the deviator of a state still relaxing
+    // is not, and its correction, amplified by 1/ρ_dev, would drive the shape the wrong way.
+    const bool mean_only = pr.loose;
+    if (have_prev)
+      update_ratios(m, prev, predicted, n_axes, sp.tol_pressure * sp.pressure, mean_only || prev_mean_only, rho);
+    Vec3 eps = correction(m, pr.target, n_axes, rho, mean_only);
     for (int a = 0; a < 3; ++a) eps[a] = std::clamp(eps[a], -0.01, 0.01);
     predicted = Vec3{};
     for (int a = 0; a < n_axes; ++a)
       for (int b = 0; b < n_axes; ++b) predicted[a] += m.c[a][b] * eps[b];
     prev = m;
     have_prev = true;
+    prev_mean_only = mean_only;
     rescale(pr.s, {1 - eps.x, 1 - eps.y, 1 - eps.z});
     pr.stepper.changed();
   }
@@ -425,9 +481,11 @@ PreparationReport prepare_packing(System& s, const PreparationSpec& spec) {
   const ContactParams run_params = s.params;
   s.params.mu = spec.mu;
   if (spec.walls && s.walls.empty()) add_walls(s);
+  sort_spatially(s);
   PreparationReport rep;
   rep.method = spec.method == PreparationSpec::Method::kFire ? "fire" : "damped";
   Prep pr{s, spec, Stepper(s, spec), stress_targets(spec)};
+  pr.isotropic = pr.target.x == pr.target.y && pr.target.y == pr.target.z;
   compress(pr);
   rep.n_compression_steps = pr.steps;
   if (spec.walls && spec.pressure > 0) release_top_wall(s, spec, pr.target.z);

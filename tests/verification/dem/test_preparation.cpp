@@ -15,6 +15,14 @@
 // - Damped dynamics reaches the same criteria, and FIRE needs fewer steps (the speed-up is the point of
 //   FIRE; measured, not assumed).
 // - A stress anisotropy σ_zz = 1.5 σ_xx is reached per axis within the tolerance.
+// - Between walls (the seed's protocol: a stress-controlled top wall, periodic x and y) both walls carry
+//   P0 and the bulk σ_xx, σ_yy equal it, within tol_pressure.
+// - Friction during preparation sets the coordination: at μ_prep = 1 the packing is looser and less
+//   connected than frictionless. Known results: frictional spheres are isostatic at Z = d + 1 = 4 and
+//   pack towards random loose packing, φ_RLP ≈ 0.55 (Song, Wang & Makse 2008, Nature 453:629); with
+//   μ = 1 simulations give φ ≈ 0.56–0.60 and Z ≈ 4.2–4.8 depending on the compression rate (Silbert et
+//   al. 2002, PRE 65:031304). Bounds: φ in [0.54, 0.61], Z' in [4, 5] (measured 0.564, 4.58 at N = 500),
+//   and both clearly below the frictionless packing of the same radii and seed (≥ 0.05 in φ, ≥ 1 in Z').
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -127,4 +135,34 @@ TEST_CASE("a stress anisotropy is reached per axis", "[preparation]") {
   CHECK(std::abs(st.stress[0] - sx) <= 0.02 * 62e3);
   CHECK(std::abs(st.stress[1] - sx) <= 0.02 * 62e3);
   CHECK(std::abs(st.stress[2] - sz) <= 0.02 * 62e3);
+}
+
+TEST_CASE("between walls a stress-controlled top wall brings both walls and the bulk to P0", "[preparation]") {
+  const double p0 = 62e3;
+  System s = build(scene(300, p0, kPoly, "boundary = \"walls\"\n"));
+  REQUIRE(s.walls.size() == 2);
+  CHECK_FALSE(s.box.periodic[2]);
+  const PackingStats st = packing_stats(s, 4);
+  CHECK(std::abs(st.stress[0] - p0) <= 0.02 * p0);
+  CHECK(std::abs(st.stress[1] - p0) <= 0.02 * p0);
+  evaluate_forces_readonly(s, 0.0);
+  for (const Wall& w : s.walls) {
+    INFO(w.name << " wall: sigma_n " << w.normal_stress() << " Pa");
+    CHECK(std::abs(w.normal_stress() - p0) <= 0.02 * p0);
+  }
+  CHECK(force_ratio(s) < 1e-3);
+}
+
+TEST_CASE("friction during preparation gives a looser, less connected packing", "[preparation]") {
+  System fr = build(scene(500, 62e3, kPoly, "mu = 1.0\n")), fl = build(scene(500, 62e3, kPoly, "mu = 0.0\n"));
+  const PackingStats a = packing_stats(fr, 2), b = packing_stats(fl, 4);  // rattlers: < 2 contacts with friction (the summary's rule), < 4 without
+  INFO("mu_prep = 1: phi " << a.volume_fraction << ", Z' " << a.coordination_no_rattlers << "; mu_prep = 0: phi "
+                           << b.volume_fraction << ", Z' " << b.coordination_no_rattlers);
+  CHECK(a.volume_fraction > 0.54);
+  CHECK(a.volume_fraction < 0.61);
+  CHECK(a.coordination_no_rattlers >= 4.0);
+  CHECK(a.coordination_no_rattlers < 5.0);
+  CHECK(a.volume_fraction < b.volume_fraction - 0.05);
+  CHECK(a.coordination_no_rattlers < b.coordination_no_rattlers - 1.0);
+  for (int k = 0; k < 3; ++k) CHECK(std::abs(a.stress[k] - 62e3) <= 0.02 * 62e3);
 }

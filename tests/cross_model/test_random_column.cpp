@@ -20,6 +20,12 @@
 // - The continuum with the relaxed tensor times its pulse at the relaxed speed within 0.5 % (measured
 //   1e-4) and passes every frequency, |H| = 1 within 0.05 (lossless, non-dispersive at 10 nodes per
 //   wavelength; measured 3e-3).
+// - Between walls (second case): a random packing of 1000 spheres compressed by a stress-controlled top
+//   wall (the seed's protocol) carries a pulse from the bottom wall (half-sine of 100 µs: f < 10 kHz,
+//   wavelengths > 8 diameters, where the scattering is weak) to the top wall; its cross-correlation speed
+//   is within 10 % of the relaxed Christoffel speed over the walls' volume (measured −5.5 %: the pulse
+//   has a broad band and the wall signal is bipolar, so the estimator is biased a few percent; the
+//   affine speed is 16 % above).
 // - Low-pass: the DEM's |H| receiver/sender of the direct arrival averages 1 within 0.15 for wavelengths
 //   above 20 mean diameters (measured 1.02; the window cut of a ringing coda leaves ~10 % ripple) and below
 //   0.6 for wavelengths of 5–8 diameters (measured 0.33): scattering takes the short waves out of the
@@ -135,4 +141,26 @@ TEST_CASE("random column: relaxed below affine, DEM long waves at the relaxed sp
   CHECK(std::abs(cont_short - 1) < 0.05);
   WARN("random column |H| of the direct arrival: DEM " << dem_long << " (lambda > 20 d), " << dem_short
                                                        << " (5-8 d); continuum " << cont_long << ", " << cont_short);
+}
+
+TEST_CASE("random packing between walls: the wall pulse crosses at the relaxed P speed", "[cross_model][random]") {
+  const std::string scene = "random_walls.toml", log = "random_walls.log";
+  std::ofstream(scene) << "[material]\ndensity = 2000.0\nk_n = 1.0e5\ngamma_n = 0.04\nk_t_ratio = 0.2\nmu = 0.5\n"
+                          "[packing]\ntype = \"random\"\nn_particles = 1000\nseed = 3\naspect = [1.0, 1.0, 4.0]\n"
+                          "[packing.radii]\ndistribution = \"uniform\"\nmin = 0.9e-3\nmax = 1.1e-3\n"
+                          "[packing.preparation]\nboundary = \"walls\"\npressure = 62.0e3\n"
+                          "[walls.bottom]\nkind = \"moving\"\n"
+                          "motion = { shape = \"half_sine\", amplitude = 1.0e-7, duration = 1.0e-4 }\n"
+                          "[output]\nprobe_every = 5\n[time]\nduration = 1.0e-3\n";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -o rw.h5 -q --summary rw.json", log) == 0);
+  REQUIRE(gw::test::run_tool(kStiffness + " rw.h5 -o rw.st.h5 --summary rw.st.json", log) == 0);
+  const nlohmann::json run = read_json("rw.json"), st = read_json("rw.st.json");
+  CHECK(st["volume_kind"] == "walls");
+  double v = 0;
+  for (const auto& w : run["wave_speeds"])
+    if (w["method"] == "cross_correlation") v = w["speed"].get<double>();
+  const double relaxed = st["speeds"]["relaxed"]["P"].get<double>(), affine = st["speeds"]["affine"]["P"].get<double>();
+  INFO("wall to wall " << v << " m/s, relaxed P " << relaxed << ", affine P " << affine);
+  CHECK(std::abs(v / relaxed - 1) < 0.10);
+  CHECK(affine / relaxed - 1 > 0.10);
 }

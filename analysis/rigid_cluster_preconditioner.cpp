@@ -83,7 +83,9 @@ RigidClusterPreconditioner::RigidClusterPreconditioner(const ContactHessian& h, 
     particle_inverse_[p] = block_inverse(blocks[p], k);
   }
   if (opt.cluster_particles <= 0 || n < 2 * static_cast<std::size_t>(opt.cluster_particles)) return;
-  cluster_ = grid_groups(position, lo, hi, opt.cluster_particles, n_clusters_);
+  const std::size_t cap = std::max<std::size_t>(1, static_cast<std::size_t>(std::max(opt.max_clusters, 1)));
+  const int per_cluster = std::max(opt.cluster_particles, static_cast<int>((n + cap - 1) / cap));
+  cluster_ = grid_groups(position, lo, hi, per_cluster, n_clusters_);
   build_coarse(position);
 }
 

@@ -30,6 +30,11 @@ namespace gw::analysis {
 /// Options of RigidClusterPreconditioner.
 struct RigidClusterOptions {
   int cluster_particles = 64;  ///< target particles per cluster; ≤ 0 disables the coarse level (block Jacobi only) [1]
+  /// Clusters grow beyond cluster_particles so that there are at most this many: the coarse matrix's
+  /// simplicial LDLᵀ fills in like a 3-D grid's, and at 1728 clusters (100 000 particles, 64 each) its
+  /// factorization and solves took 80 % of the time; 343 clusters of ~290 cost 5× less in all (40
+  /// instead of 33 iterations; docs/benchmarks.md) [1]
+  int max_clusters = 400;
   double omega = 0.9;          ///< smoother damping ω, in (0, 1) [1]
 };
 

@@ -10,6 +10,7 @@
 // Sizes: 10 × 10 × 60 (5700 particles after vacancies) and 26 × 26 × 160 (≈ 102 700).
 //   bench_stiffness [n_layers_small=60] [n_xy_large=26] [n_layers_large=160] [repeats=3]
 //                   [cluster_particles=64] [omega=0.9] [tolerance=1e-10] [check=0]
+//   bench_stiffness RUN.h5 [repeats=3] [cluster_particles]   the fabric of a run file instead
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "analysis/fabric.h"
@@ -119,6 +121,15 @@ void bench(const char* label, const an::Fabric& fab, int repeats, const an::Rela
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]).size() > 3 && std::string(argv[1]).substr(std::string(argv[1]).size() - 3) == ".h5") {
+    // A run file's fabric (e.g. a prepared random packing, dem_run with time.n_steps = 0): the relaxed
+    // tensor of what the tool would be given, timed the same way.
+    const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+    an::RelaxOptions opt;
+    if (argc > 3) opt.preconditioner.cluster_particles = std::atoi(argv[3]);
+    bench(argv[1], an::read_fabric(argv[1]), repeats, opt, false);
+    return 0;
+  }
   const int n_layers_small = argc > 1 ? std::atoi(argv[1]) : 60;
   const int n_xy_large = argc > 2 ? std::atoi(argv[2]) : 26;
   const int n_layers_large = argc > 3 ? std::atoi(argv[3]) : 160;

@@ -6,7 +6,7 @@
 #include "common/pulse.h"
 #include "dem/contact_params.h"
 #include "dem/regular_packing.h"
-#include "dem/random_scene.h"  // issue 7: random and file packings
+#include "dem/random_scene.h"
 
 namespace gw::dem {
 namespace {
@@ -194,7 +194,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
     read_list_packing(sc, s);
     ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
   }
-  // --- issue 7: random packings (prepared here) and saved packings (loaded) ---
+  // Random packings are prepared here (after the contact law is known), saved ones loaded.
   std::optional<RandomPackingScene> random;
   if (type == "random") {
     random.emplace(sc, s.density);
@@ -204,15 +204,12 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
     load_packing_from_scene(sc, s);
     ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
   }
-  // --- end issue 7 ---
   s.params = read_contact(sc, ref_mass);
-  // --- issue 7 ---
   if (random) {
     rs.pressure = random->build(sc, s);
     rs.preparation = random->summary();
   }
   if (type == "random" || type == "file") read_walls(sc, s);
-  // --- end issue 7 ---
   if (type == "regular") {
     RegularPackingSpec spec;
     spec.radius = a_ref;

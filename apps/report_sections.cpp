@@ -154,13 +154,14 @@ json spectra_section(const std::vector<const ModelProbes*>& models) {
     const an::PowerSpectrum p0 = an::power_spectrum(s0, pair.sampling.dt, opt), p1 = an::power_spectrum(s1, pair.sampling.dt, opt);
     const an::TransferFunction tf = an::transfer_function(s0, s1, pair.sampling.dt, opt);
     const std::vector<double> alpha = an::attenuation(tf, std::abs(pair.position1 - pair.position0));
-    // Shown up to the highest frequency where the sender still has 1e-2 of its peak amplitude: cutting
-    // the window while a disordered column's coda still rings leaves a leakage floor near 1e-2 of the
-    // peak (random_column: 6e-3), where |H| is the ratio of two leakage tails, not an attenuation.
+    // Shown up to the highest frequency where the sender still has 3e-2 of its peak amplitude: cutting
+    // the window while a disordered column's coda still rings leaves a leakage floor with ripples up to
+    // 1–2e-2 of the peak (random_column: P 6e-3, S 1.3e-2), where |H| is the ratio of two leakage
+    // tails, not an attenuation.
     const double a_max = *std::max_element(p0.amplitude.begin(), p0.amplitude.end());
     std::size_t top = 1;
     for (std::size_t k = 0; k < p0.amplitude.size(); ++k)
-      if (p0.amplitude[k] >= 1e-2 * a_max) top = k + 1;
+      if (p0.amplitude[k] >= 3e-2 * a_max) top = k + 1;
     const auto head = [top](const std::vector<double>& x) { return std::vector<double>(x.begin(), x.begin() + static_cast<long>(top)); };
     std::vector<double> mag = head(tf.magnitude), att = head(alpha);
     json att_json = json::array();

@@ -231,6 +231,8 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
     for (int l = 0; l <= spec.n_layers; ++l) rs.slabs.edges.push_back(s.particles.position[0].z + (l - 0.5) * h);
   }
   if (type != "regular") layerless_slabs(sc, s, type, rs);
+  if (type == "regular" && sc.has("probes.n_slabs"))
+    sc.fail("probes.n_slabs", "only for random, file and list packings: a regular packing's slabs are its layers (packing.n_layers)");
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double skin = sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m");
   s.list = NeighbourList(skin);

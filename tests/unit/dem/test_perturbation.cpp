@@ -70,4 +70,8 @@ TEST_CASE("a list packing needs probes.n_slabs for a layer perturbation", "[unit
   fails(scene(""), "perturbation.type");
   fails(scene("[probes]\nn_slabs = 1\n"), "probes.n_slabs");    // below 2
   fails(scene("[probes]\nn_slabs = 100\n"), "probes.n_slabs");  // slabs thinner than half a radius
+  // A regular packing's slabs are its layers.
+  fails("[material]\ndensity = 2000.0\nk_n = 1.0e5\n[packing]\ntype = \"regular\"\nradius = 1.0e-3\nn_x = 3\nn_y = 3\n"
+        "n_layers = 4\npressure = 62.0e3\n[boundary]\nz = \"periodic\"\n[time]\nn_steps = 0\n[probes]\nn_slabs = 4\n",
+        "probes.n_slabs");
 }

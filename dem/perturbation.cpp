@@ -4,28 +4,13 @@
 #include <cmath>
 #include <vector>
 
+#include "dem/packing_preparation.h"
+
 namespace gw::dem {
 namespace {
 
 int slab_of(const System& s, const Slabs& slabs, std::size_t i) {
   return slabs.find(s.box.wrap(s.particles.position[i])[slabs.axis]);
-}
-
-/// 1 for particles that touch another particle or a wall (overlap > 0), 0 for free ones.
-std::vector<char> touching(const System& s) {
-  const Particles& P = s.particles;
-  std::vector<char> t(P.size(), 0);
-  const auto& start = s.list.row_start();
-  for (std::uint32_t i = 0; i + 1 < start.size(); ++i)
-    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
-      const std::uint32_t j = s.list.partner()[e];
-      const double r = norm(P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]));
-      if (P.radius[i] + P.radius[j] > r) t[i] = t[j] = 1;
-    }
-  for (const Wall& w : s.walls)
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (w.inward() * (P.position[i][w.axis] - w.position) < P.radius[i]) t[i] = 1;
-  return t;
 }
 
 }  // namespace
@@ -69,12 +54,14 @@ std::size_t apply_perturbation(System& s, const Slabs& slabs, const LayerPerturb
   std::size_t n = 0;
   Particles& P = s.particles;
   const int n_s = static_cast<int>(slabs.size());
-  const std::vector<char> bound = touching(s);
+  // Free particles are the rattlers of the one-contact rule (walls count): with a threshold of 1 no
+  // removal cascades, so these are exactly the particles without any contact.
+  const std::vector<bool> free = find_rattlers(s, 1);
   double momentum = 0, mass = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    mass += bound[i] ? P.mass[i] : 0.0;
+    mass += free[i] ? 0.0 : P.mass[i];
     const double a = p.amplitude * p.weight(slab_of(s, slabs, i), n_s);
-    if (a == 0.0 || !bound[i]) continue;
+    if (a == 0.0 || free[i]) continue;
     ++n;
     if (p.kind == LayerPerturbation::Kind::kShift) P.position[i][p.direction] += a;
     if (p.kind == LayerPerturbation::Kind::kKick) P.velocity[i][p.direction] += a, momentum += P.mass[i] * a;
@@ -85,7 +72,7 @@ std::size_t apply_perturbation(System& s, const Slabs& slabs, const LayerPerturb
   // leaves the wave unchanged — a rigid translation strains no contact.
   if (p.kind == LayerPerturbation::Kind::kKick && s.walls.empty() && mass > 0)
     for (std::size_t i = 0; i < P.size(); ++i)
-      if (bound[i]) P.velocity[i][p.direction] -= momentum / mass;
+      if (!free[i]) P.velocity[i][p.direction] -= momentum / mass;
   return n;
 }
 

@@ -139,8 +139,9 @@ void select_viscosity(Scene& scene, ViscositySource mode, const std::string& sti
   }
 }
 
-/// A periodic DEM column: its layer shift / kick as an initial box field (column_setup.h).
-void read_layer_perturbation(Scene& scene, ColumnRun& run) {
+/// A periodic DEM column: its layer shift / kick as an initial box field (column_setup.h); `layered`: a
+/// regular packing (its layers), else the probe slabs of a random or file packing.
+void read_layer_perturbation(Scene& scene, bool layered, ColumnRun& run) {
   ColumnProblem& p = run.problem;
   const std::string type = scene.get_string("perturbation.type", "none", {"none", "layer_shift", "layer_kick", "layer_spin"});
   if (type == "none") scene.fail("perturbation.type", "a periodic column needs layer_shift or layer_kick to start a wave");
@@ -148,7 +149,6 @@ void read_layer_perturbation(Scene& scene, ColumnRun& run) {
     scene.fail("perturbation.type", "layer_spin has no continuum equivalent (a Cauchy continuum has no rotations)");
   // A regular packing's layers, or the probe slabs of a random or file packing (dem/scene_setup.cpp:
   // equal slabs over the periodic box, whose count the continuum cannot derive without the radii).
-  const bool layered = scene.get_string("packing.type", "regular", {}) == "regular";
   if (!layered && !scene.has("probes.n_slabs"))
     scene.fail("probes.n_slabs", "required for the continuum of a random or file packing: the DEM's slab count (2 or more)");
   const auto n_layers = layered ? scene.get_int("packing.n_layers", 60, 2, 1000000) : scene.get_int("probes.n_slabs", 2, 2, 1000000);
@@ -267,7 +267,7 @@ ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, con
   const bool layered = scene.get_string("packing.type", "regular", {}) == "regular";
   const bool layer_source = scene.get_string("perturbation.type", "none", {}) != "none";
   if (scene.get_string("boundary.z", "walls", {"walls", "periodic"}) == "periodic" || (!layered && layer_source)) {
-    read_layer_perturbation(scene, run);
+    read_layer_perturbation(scene, layered, run);
   } else {
     const std::string fallback = scene.has("perturbation.pulse") ? "perturbation.pulse" : "walls.bottom.motion";
     const std::string drive = scene.get_string("continuum.drive", fallback);

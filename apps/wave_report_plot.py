@@ -143,24 +143,24 @@ def report(folder):
     with open(os.path.join(folder, "report.json")) as f:
         r = json.load(f)
     scene = r.get("scene", "")
+    # (section = PNG name, drawer, title, caption); a figure for each section the report has.
+    kinds = [
+        ("walls", time_figure, lambda d: f"{scene}: wall stresses (seed Fig. 2)",
+         lambda d: "Wall stresses at the agitation and receiver walls"),
+        ("sweep", time_figure, lambda d: f"{scene}: receiver wall, sweep over {d['key']} (seed Fig. 3)",
+         lambda d: f"Receiver wall stress for each {d['key']}"),
+        ("layers", layers_figure, lambda d: f"{scene}: layers at z0 and z1 (seed Fig. 4)",
+         lambda d: "Layer signals at the sender z0 and receiver z1"),
+        ("spectra", spectra_figure, lambda d: f"{scene}: attenuation per frequency",
+         lambda d: "Spectra at sender and receiver; attenuation"),
+        ("dispersion", dispersion_figure, lambda d: f"{scene}: k-omega map ({d['wave']} wave)",
+         lambda d: "k-omega map with lattice branches and the continuum line"),
+    ]
     figures = []
-    if r.get("walls"):
-        time_figure(r["walls"], os.path.join(folder, "walls.png"), f"{scene}: wall stresses (seed Fig. 2)")
-        figures.append(("walls.png", "Wall stresses at the agitation and receiver walls"))
-    if r.get("sweep"):
-        time_figure(r["sweep"], os.path.join(folder, "sweep.png"),
-                    f"{scene}: receiver wall, sweep over {r['sweep']['key']} (seed Fig. 3)")
-        figures.append(("sweep.png", f"Receiver wall stress for each {r['sweep']['key']}"))
-    if r.get("layers"):
-        layers_figure(r["layers"], os.path.join(folder, "layers.png"), f"{scene}: layers at z0 and z1 (seed Fig. 4)")
-        figures.append(("layers.png", "Layer signals at the sender z0 and receiver z1"))
-    if r.get("spectra"):
-        spectra_figure(r["spectra"], os.path.join(folder, "spectra.png"), f"{scene}: attenuation per frequency")
-        figures.append(("spectra.png", "Spectra at sender and receiver; attenuation"))
-    if r.get("dispersion"):
-        dispersion_figure(r["dispersion"], os.path.join(folder, "dispersion.png"),
-                          f"{scene}: k-omega map ({r['dispersion']['wave']} wave)")
-        figures.append(("dispersion.png", "k-omega map with lattice branches and the continuum line"))
+    for key, draw, title, caption in kinds:
+        if r.get(key):
+            draw(r[key], os.path.join(folder, key + ".png"), title(r[key]))
+            figures.append((key + ".png", caption(r[key])))
     body = [f"<h1>{esc(scene)}</h1>", "<p>Inputs: " + ", ".join(
         f"{esc(k)} <code>{esc(v)}</code>" for k, v in r["inputs"].items() if v) + "</p>",
         "<h2>Wave speeds</h2>", speeds_table(r["speeds"])]

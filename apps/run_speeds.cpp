@@ -22,8 +22,7 @@ an::ProbeSeries probe_series_of(const gw::dem::System& s, const gw::dem::RunSett
   for (const gw::dem::Wall& w : s.walls) p.walls.names.push_back(w.name);
   p.walls.sigma_n = r.wall_stress;
   p.walls.position = r.wall_position;
-  if (rs.perturbation.kind != gw::dem::LayerPerturbation::Kind::kNone)
-    p.source = rs.slabs.centre(static_cast<std::size_t>(rs.perturbation.layer));
+  p.source = rs.source_position();
   return p;
 }
 

@@ -94,7 +94,7 @@ void write_probes(h5::File& f, const System& s, const RunSettings& rs, const Run
   f.write(p + "probes/time", r.probe_time, {nt}, "s");
   f.set_attr(p + "probes", "axis", std::string("xyz").substr(rs.slabs.axis, 1));
   if (rs.perturbation.kind != LayerPerturbation::Kind::kNone)
-    f.set_attr(p + "probes", "source", rs.slabs.centre(static_cast<std::size_t>(rs.perturbation.layer)));
+    f.set_attr(p + "probes", "source", rs.source_position());
   if (nw) {
     f.write(p + "probes/walls/sigma_n", r.wall_stress, {nt, nw}, "Pa");
     f.write(p + "probes/walls/position", r.wall_position, {nt, nw}, "m");

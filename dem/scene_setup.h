@@ -3,6 +3,7 @@
 /// Turns a scene file into a ready System and the run settings, validating every key (docs/scene_keys.md).
 /// This is the only place where scene strings become physics choices.
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "common/scene.h"
@@ -30,6 +31,11 @@ struct RunSettings {
   std::vector<double> probe_positions;  ///< positions along the axis for wave speeds [m]
   std::string probe_signal = "auto";    ///< which layer signal carries the wave (docs/scene_keys.md)
   std::string preparation;              ///< summary line of a random packing's preparation (else empty)
+  /// Centre of the perturbed slab along the axis [m] (where the wave starts), NaN without a perturbation.
+  double source_position() const {
+    return perturbation.kind == LayerPerturbation::Kind::kNone ? std::numeric_limits<double>::quiet_NaN()
+                                                                : slabs.centre(static_cast<std::size_t>(perturbation.layer));
+  }
 };
 
 /// Reads `scene` into `system` (particles, box, walls, contact parameters) and `settings`.

@@ -5,6 +5,8 @@ add_library(gw_dem STATIC
   neighbour_list.cpp
   engine.cpp
   contact_forces.cpp
+  pair_kernel_avx512.cpp
+  pair_runs.cpp
   regular_packing.cpp
   diagnostics.cpp
   stability.cpp
@@ -38,4 +40,4 @@ if(GW_NATIVE)
     list(APPEND GW_KERNEL_FLAGS -mprefer-vector-width=512)
   endif()
 endif()
-set_source_files_properties(contact_forces.cpp engine.cpp neighbour_list.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")
+set_source_files_properties(contact_forces.cpp pair_kernel_avx512.cpp engine.cpp neighbour_list.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")

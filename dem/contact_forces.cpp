@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dem/contact_law.h"
+#include "dem/pair_kernel_avx512.h"
 
 namespace gw::dem {
 namespace {
@@ -267,6 +268,8 @@ template <bool kFriction, bool kWriteHistory>
 void pair_forces(System& s, double dt, StepCounters& c) {
   if constexpr (kFriction) {
     if (s.params.gamma_t != 0.0) return pair_kernel<true, true, kWriteHistory>(s, dt, c);
+    if constexpr (kHaveAvx512PairKernel)
+      if (s.pair_spring.size() == s.list.n_pairs()) return pair_forces_avx512<kWriteHistory>(s, dt, c);
     return pair_kernel<true, false, kWriteHistory>(s, dt, c);
   } else {
     pair_kernel<false, false, kWriteHistory>(s, dt, c);

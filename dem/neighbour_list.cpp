@@ -1,6 +1,7 @@
 #include "dem/neighbour_list.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 
@@ -112,6 +113,8 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
   shift_.swap(new_shift);
   reference_ = x;
   ++n_builds_;
+  static std::atomic<std::uint64_t> serial{0};
+  build_serial_ = ++serial;
 }
 
 bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double extra) const {

@@ -28,6 +28,9 @@ public:
 
   std::size_t n_pairs() const { return j_.size(); }
   std::size_t n_builds() const { return n_builds_; }
+  /// Unique over all lists of the process and all their builds (0 before the first): a cache of
+  /// anything derived from the pairs is valid while this is unchanged.
+  std::uint64_t build_serial() const { return build_serial_; }
   double skin() const { return skin_; }
   const std::vector<std::uint32_t>& row_start() const { return row_start_; }  ///< size N+1
   const std::vector<std::uint32_t>& partner() const { return j_; }           ///< j of each pair
@@ -43,6 +46,7 @@ private:
   std::vector<Vec3> reference_;  // positions at the last build
   Vec3 shifts_[27];
   std::size_t n_builds_ = 0;
+  std::uint64_t build_serial_ = 0;
 };
 
 /// All pairs i < j with |x_i − x_j| < a_i + a_j + cutoff_extra (minimum image), by brute force (for tests).

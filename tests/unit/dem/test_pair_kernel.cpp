@@ -25,6 +25,8 @@
 
 #include "dem/contact_forces.h"
 #include "dem/engine.h"
+#include "dem/pair_runs.h"
+#include "dem/regular_packing.h"
 #include "dem/system.h"
 
 using namespace gw;
@@ -116,11 +118,35 @@ void randomise_state(System& s, std::mt19937_64& rng) {
   }
 }
 
-void check_kernel(double gamma_t) {
+/// The seed's regular packing, 8 × 9 × 10 spheres (rows of 8 and of 9 so that the lattice's pairs
+/// both fill whole runs of 8 and leave partial ones), fully periodic, with radii varied by ±5 % (so
+/// a_i ≠ a_j and some contacts open) and springs and velocities as in randomise_state.
+System make_lattice(double gamma_t) {
+  System s;
+  s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow};
+  RegularPackingSpec spec;
+  spec.n_x = 8, spec.n_y = 9, spec.n_layers = 10, spec.pressure = 62e3, spec.periodic_z = true;
+  build_regular_packing(spec, s.params.k_n, s);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> f(0.95, 1.05);
+  for (double& a : s.particles.radius) a *= f(rng);
+  s.list = NeighbourList(0.2e-3);
+  return s;
+}
+
+void check_kernel(double gamma_t, bool lattice) {
   std::mt19937_64 rng(gamma_t > 0 ? 11 : 12);
-  System s = make_pairs(gamma_t, rng);
+  System s = lattice ? make_lattice(gamma_t) : make_pairs(gamma_t, rng);
   Engine engine(s, 1e-7);  // builds the list, allocates springs and rotations
-  REQUIRE(s.list.n_pairs() == 300);
+  if (lattice) {
+    // Most pairs of a lattice lie in translation runs, the path of the vectorised kernel that loads
+    // 8 consecutive particles at once (pair_runs.h); the rest take its pair-by-pair path.
+    const PairRuns runs = find_translation_runs(s.list);
+    CHECK(runs.leftovers.size() * 10 < s.list.n_pairs());
+    CHECK(runs.n_runs() > 100);
+  } else {
+    REQUIRE(s.list.n_pairs() == 300);
+  }
   randomise_state(s, rng);
   const double dt = 1e-7;
   Expected ex{std::vector<Vec3>(s.particles.size()), std::vector<Vec3>(s.particles.size()),
@@ -135,6 +161,8 @@ void check_kernel(double gamma_t) {
   CHECK(ex.n_sliding > 30);                    // the Coulomb branch is exercised
   CHECK(ex.n_sliding + 30 < ex.n_contacts);    // and so is sticking
   CHECK(ex.n_contacts + 30 < s.list.n_pairs());  // and open pairs
+  // Every spring and force is checked, not only the counts: a run lane that read the wrong particle
+  // or wrote the wrong spring is off by far more than the bound.
   auto worst = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     double err = 0, scale = 0;
     for (std::size_t k = 0; k < a.size(); ++k) err = std::max(err, norm(a[k] - b[k])), scale = std::max(scale, norm(b[k]));
@@ -149,10 +177,16 @@ void check_kernel(double gamma_t) {
 
 TEST_CASE("batched pair kernel equals the contact law pair by pair, with a tangential dashpot",
           "[unit][dem][contact]") {
-  check_kernel(1e-2);
+  check_kernel(1e-2, false);
 }
 
 TEST_CASE("batched pair kernel equals the contact law pair by pair, without a tangential dashpot",
           "[unit][dem][contact]") {
-  check_kernel(0.0);
+  check_kernel(0.0, false);
+}
+
+TEST_CASE("pair kernel equals the contact law pair by pair on a polydisperse lattice (translation runs)",
+          "[unit][dem][contact]") {
+  check_kernel(0.0, true);   // the seed's model (γ_t = 0): the vectorised kernel where the CPU has AVX-512
+  check_kernel(1e-2, true);  // with a tangential dashpot: the batched kernel
 }

@@ -1,0 +1,463 @@
+#include "dem/pair_kernel_avx512.h"
+
+#if defined(__AVX512F__)
+// GCC 12's _mm*_undefined_pd() (a self-initialised variable inside several intrinsics) trips
+// -W(maybe-)uninitialized once inlined (GCC bug 105593); nothing here reads an undefined value.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#include <immintrin.h>
+
+#include <cstring>
+#include <vector>
+
+#include "dem/pair_runs.h"
+
+// Why intrinsics, and why runs. The batched kernel of contact_forces.cpp spends most of its time
+// moving data: one scalar store per value and pair into its lane arrays (15 per pair), a scalar
+// read–modify–write of both particles per pair, and its law loop waits on vsqrtpd/vdivpd. Here:
+//  1. pairs in a translation run (pair_runs.h: up to 8 pairs (i0 + k, j0 + k), one image shift) read
+//     8 consecutive particles on each side: each vector quantity is 3 contiguous 512-bit loads put
+//     into x, y, z lanes by 6 permutes, the i side once per block of runs with the same i0, and the
+//     sums are vector read–modify–writes of per-component arrays (the i side's kept in registers
+//     for the block). No gather, no per-value store. The pairs of no run are gathered with scalar
+//     loads into lane arrays, 64 at a time;
+//  2. the law runs on 8 lanes with 1/sqrt from vrsqrt14pd refined by two Newton steps (relative
+//     error ≈ 1e-16, like a correctly rounded operation) instead of sqrt and division, and the
+//     Coulomb cap's 1/sqrt only when a lane slides;
+//  3. the lever arms enter as arm_i ω_i + arm_j ω_j = (a_i ω_i + a_j ω_j) − (δ/2)(ω_i + ω_j), with
+//     arm = a − δ/2 (contact_law.h), so the law needs 16 inputs per pair.
+// Measured side by side in docs/benchmarks.md (DEM engine).
+
+namespace gw::dem {
+namespace {
+
+using V = __m512d;
+using Y = __m256d;
+
+/// The force and torque sums of the pairs, one array per component (f_x, f_y, f_z, t_x, t_y, t_z),
+/// each padded by 8 so that a vector at i ≤ n − 8 never leaves its array.
+struct Sums {
+  std::vector<double> buf;
+  std::size_t stride = 0;
+  double* operator[](int q) { return buf.data() + static_cast<std::size_t>(q) * stride; }
+};
+
+/// The arrays the pairs read: u the predicted velocity (dashpots), v mid-step (springs).
+struct State {
+  const Vec3 *x, *u, *v, *w;
+  const double* a;
+};
+
+/// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back (the spring shuffles of contact
+/// order: element 3 k + d of the 24 sits in vector (3 k + d) / 8).
+inline void deinterleave(const double* p, V& x, V& y, V& z) {
+  const V s0 = _mm512_loadu_pd(p), s1 = _mm512_loadu_pd(p + 8), s2 = _mm512_loadu_pd(p + 16);
+  x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(s0, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), s1),
+                             _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13), s2);
+  y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(s0, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), s1),
+                             _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14), s2);
+  z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(s0, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), s1),
+                             _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15), s2);
+}
+
+inline void interleave(double* p, V x, V y, V z) {
+  const V t0 = _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y);
+  const V t1 = _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y);
+  const V t2 = _mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y);
+  _mm512_storeu_pd(p, _mm512_permutex2var_pd(t0, _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7), z));
+  _mm512_storeu_pd(p + 8, _mm512_permutex2var_pd(t1, _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7), z));
+  _mm512_storeu_pd(p + 16, _mm512_permutex2var_pd(t2, _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15), z));
+}
+
+/// Adds the sums into the particles' force and torque.
+void unpack(Sums& S, Particles& P) {
+  const std::size_t n = P.size();
+  Vec3* dst[2] = {P.force.data(), P.torque.data()};
+  for (int g = 0; g < 2; ++g) {
+    const double *sx = S[3 * g], *sy = S[3 * g + 1], *sz = S[3 * g + 2];
+    Vec3* v = dst[g];
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      V x, y, z;
+      deinterleave(&v[i].x, x, y, z);
+      interleave(&v[i].x, _mm512_add_pd(x, _mm512_loadu_pd(sx + i)), _mm512_add_pd(y, _mm512_loadu_pd(sy + i)),
+                 _mm512_add_pd(z, _mm512_loadu_pd(sz + i)));
+    }
+    for (; i < n; ++i) v[i] += Vec3{sx[i], sy[i], sz[i]};
+  }
+}
+
+/// The 16 law inputs of 8 pairs (layout of Law) from their state in lanes.
+struct PairState {
+  V x[3], u[3], v[3], w[3], a;
+};
+
+inline void law_inputs(const PairState& I, const PairState& J, const double shift[3], V in[16]) {
+  for (int d = 0; d < 3; ++d) {
+    in[d] = _mm512_add_pd(_mm512_sub_pd(I.x[d], J.x[d]), _mm512_set1_pd(shift[d]));
+    in[4 + d] = _mm512_sub_pd(I.u[d], J.u[d]);
+    in[8 + d] = _mm512_sub_pd(I.v[d], J.v[d]);
+    in[12 + d] = _mm512_fmadd_pd(I.a, I.w[d], _mm512_mul_pd(J.a, J.w[d]));
+  }
+  in[3] = _mm512_add_pd(I.a, J.a);
+  in[7] = _mm512_add_pd(I.w[0], J.w[0]), in[11] = _mm512_add_pd(I.w[1], J.w[1]), in[15] = _mm512_add_pd(I.w[2], J.w[2]);
+}
+
+/// State of the 8 consecutive particles i0 … i0+7 (24 contiguous doubles per vector quantity).
+inline PairState load_run(const State& st, std::uint32_t i0) {
+  PairState p;
+  deinterleave(&st.x[i0].x, p.x[0], p.x[1], p.x[2]);
+  deinterleave(&st.u[i0].x, p.u[0], p.u[1], p.u[2]);
+  deinterleave(&st.v[i0].x, p.v[0], p.v[1], p.v[2]);
+  deinterleave(&st.w[i0].x, p.w[0], p.w[1], p.w[2]);
+  p.a = _mm512_loadu_pd(st.a + i0);
+  return p;
+}
+
+/// The springs of the 8 pairs at list indices e[k] for the lanes k in `mask` (3 doubles each, not
+/// contiguous) to lanes (zero elsewhere) and back: 4 doubles per pair (the 4th masked off)
+/// transposed like a 4 × 8 matrix.
+inline void springs_in(const double* spring, const std::uint32_t* e, __mmask8 mask, V& sx, V& sy, V& sz) {
+  Y r[8];
+  for (int k = 0; k < 8; ++k)
+    r[k] = (mask >> k) & 1 ? _mm256_maskz_loadu_pd(0x7, spring + 3 * std::size_t{e[k]}) : _mm256_setzero_pd();
+  V a[4];
+  for (int k = 0; k < 4; ++k) a[k] = _mm512_insertf64x4(_mm512_castpd256_pd512(r[k]), r[k + 4], 1);
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  const V u0 = _mm512_unpacklo_pd(a[0], a[1]), u1 = _mm512_unpackhi_pd(a[0], a[1]);
+  const V u2 = _mm512_unpacklo_pd(a[2], a[3]), u3 = _mm512_unpackhi_pd(a[2], a[3]);
+  sx = _mm512_permutex2var_pd(u0, lo, u2), sy = _mm512_permutex2var_pd(u1, lo, u3);
+  sz = _mm512_permutex2var_pd(u0, hi, u2);
+}
+
+/// Lane vectors (a, b, c, 0) to one (a_k, b_k, c_k, 0) per pair k.
+inline void transpose_out(V a, V b, V c, Y out[8]) {
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), hi = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  const V z = _mm512_setzero_pd();
+  const V u0 = _mm512_unpacklo_pd(a, b), u1 = _mm512_unpackhi_pd(a, b);  // pairs 0 2 4 6 / 1 3 5 7: (a, b)
+  const V u2 = _mm512_unpacklo_pd(c, z), u3 = _mm512_unpackhi_pd(c, z);  // the same: (c, 0)
+  const V p02 = _mm512_permutex2var_pd(u0, lo, u2), p46 = _mm512_permutex2var_pd(u0, hi, u2);
+  const V p13 = _mm512_permutex2var_pd(u1, lo, u3), p57 = _mm512_permutex2var_pd(u1, hi, u3);
+  out[0] = _mm512_castpd512_pd256(p02), out[2] = _mm512_extractf64x4_pd(p02, 1);
+  out[4] = _mm512_castpd512_pd256(p46), out[6] = _mm512_extractf64x4_pd(p46, 1);
+  out[1] = _mm512_castpd512_pd256(p13), out[3] = _mm512_extractf64x4_pd(p13, 1);
+  out[5] = _mm512_castpd512_pd256(p57), out[7] = _mm512_extractf64x4_pd(p57, 1);
+}
+
+inline void springs_out(double* spring, const std::uint32_t* e, __mmask8 mask, V sx, V sy, V sz) {
+  Y r[8];
+  transpose_out(sx, sy, sz, r);
+  for (int k = 0; k < 8; ++k)
+    if ((mask >> k) & 1) _mm256_mask_storeu_pd(spring + 3 * std::size_t{e[k]}, 0x7, r[k]);
+}
+
+/// 1/sqrt(x): vrsqrt14pd (relative error < 2^-14) and two Newton steps y ← y (3/2 − x y²/2), each
+/// squaring the error (2^-14 → 1.7e-9 → 4e-18, below round-off).
+inline V rsqrt(V x) {
+  const V h = _mm512_mul_pd(_mm512_set1_pd(0.5), x), c = _mm512_set1_pd(1.5);
+  V y = _mm512_rsqrt14_pd(x);
+  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), c));
+  return _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), c));
+}
+
+/// W independent groups of 8 lanes, computed statement by statement side by side: the law is one
+/// long dependency chain (three 1/sqrt in sequence), and two groups interleaved give the
+/// out-of-order core a second chain to fill the latency with.
+template <int W>
+struct Lv {
+  V v[W];
+};
+template <int W>
+struct M {
+  __mmask8 m[W];
+};
+
+#define GW_LANES_2(name, expr)                                         \
+  template <int W>                                                     \
+  inline Lv<W> name(const Lv<W>& a, const Lv<W>& b) {                     \
+    Lv<W> r;                                                            \
+    for (int w = 0; w < W; ++w) r.v[w] = expr(a.v[w], b.v[w]);         \
+    return r;                                                          \
+  }
+#define GW_LANES_3(name, expr)                                         \
+  template <int W>                                                     \
+  inline Lv<W> name(const Lv<W>& a, const Lv<W>& b, const Lv<W>& c) {      \
+    Lv<W> r;                                                            \
+    for (int w = 0; w < W; ++w) r.v[w] = expr(a.v[w], b.v[w], c.v[w]); \
+    return r;                                                          \
+  }
+GW_LANES_2(operator+, _mm512_add_pd)
+GW_LANES_2(operator-, _mm512_sub_pd)
+GW_LANES_2(operator*, _mm512_mul_pd)
+GW_LANES_2(max, _mm512_max_pd)
+GW_LANES_3(fma, _mm512_fmadd_pd)    // a b + c
+GW_LANES_3(fnma, _mm512_fnmadd_pd)  // c − a b
+GW_LANES_3(fms, _mm512_fmsub_pd)    // a b − c
+#undef GW_LANES_2
+#undef GW_LANES_3
+
+template <int W>
+inline Lv<W> splat(V x) {
+  Lv<W> r;
+  for (int w = 0; w < W; ++w) r.v[w] = x;
+  return r;
+}
+template <int W>
+inline Lv<W> rsqrt(const Lv<W>& x) {
+  Lv<W> r;
+  for (int w = 0; w < W; ++w) r.v[w] = rsqrt(x.v[w]);
+  return r;
+}
+template <int W, int kCmp>
+inline M<W> cmp(const M<W>* k, const Lv<W>& a, const Lv<W>& b) {
+  M<W> r;
+  for (int w = 0; w < W; ++w)
+    r.m[w] = k ? _mm512_mask_cmp_pd_mask(k->m[w], a.v[w], b.v[w], kCmp) : _mm512_cmp_pd_mask(a.v[w], b.v[w], kCmp);
+  return r;
+}
+/// k ? a : 0 and k ? b : a, lane by lane.
+template <int W>
+inline Lv<W> keep(const M<W>& k, const Lv<W>& a) {
+  Lv<W> r;
+  for (int w = 0; w < W; ++w) r.v[w] = _mm512_maskz_mov_pd(k.m[w], a.v[w]);
+  return r;
+}
+template <int W>
+inline Lv<W> select(const M<W>& k, const Lv<W>& a, const Lv<W>& b) {
+  Lv<W> r;
+  for (int w = 0; w < W; ++w) r.v[w] = _mm512_mask_mov_pd(a.v[w], k.m[w], b.v[w]);
+  return r;
+}
+template <int W>
+inline Lv<W> cross_x(const Lv<W>& ay, const Lv<W>& az, const Lv<W>& by, const Lv<W>& bz) {
+  return fms(ay, bz, az * by);
+}
+template <int W>
+inline Lv<W> dot(const Lv<W>& ax, const Lv<W>& ay, const Lv<W>& az, const Lv<W>& bx, const Lv<W>& by, const Lv<W>& bz) {
+  return fma(ax, bx, fma(ay, by, az * bz));
+}
+
+/// A batch in lane form, written and read by whole vectors: in[q][k] is input q of pair k (layout
+/// of Law), out[q][k] its results (f (3), n × f_t (3), δ/2); e[g] and mask[g] name group g's pairs.
+constexpr std::size_t kBatch = 64;
+struct alignas(64) Lanes {
+  double in[16][kBatch], out[7][kBatch];
+  const std::uint32_t* e[kBatch / 8];
+  __mmask8 mask[kBatch / 8];
+};
+
+/// Running counts (integers).
+struct Counts {
+  std::size_t on = 0, slide = 0, tension = 0;
+};
+
+/// The contact laws of contact_law.h on lanes. Inputs per pair: in[0..2] l = x_i − x_j + shift,
+/// in[3] a_i + a_j, in[4..6] u_i − u_j (predicted velocities, the normal dashpot), in[8..10]
+/// v_i − v_j (mid-step, the spring), in[12..14] a_i ω_i + a_j ω_j, in[7, 11, 15] ω_i + ω_j; the
+/// lever arms enter as arm_i ω_i + arm_j ω_j = (a_i ω_i + a_j ω_j) − (δ/2)(ω_i + ω_j), since
+/// arm = a − δ/2. Lanes out of contact give zero force and a zero spring.
+struct Law {
+  V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
+
+  /// x: the 16 inputs of W groups of pairs; e[w]: the list indices of group w's pairs, mask[w] its
+  /// lanes with a pair;
+  /// out: f (3), n × f_t (3), δ/2.
+  template <int W, bool kWriteHistory>
+  [[gnu::always_inline]] inline void operator()(const Lv<W> x[16], const std::uint32_t* const e[W], const __mmask8 mask[W], double* spring,
+                  Lv<W> out[7], Counts& cnt) const {
+    Lv<W> sx, sy, sz;
+    for (int w = 0; w < W; ++w) springs_in(spring, e[w], mask[w], sx.v[w], sy.v[w], sz.v[w]);
+    const Lv<W> &lx = x[0], &ly = x[1], &lz = x[2], &asum = x[3];
+    const Lv<W> r2 = dot(lx, ly, lz, lx, ly, lz);
+    M<W> on = cmp<W, _CMP_LT_OQ>(nullptr, r2, asum * asum);
+    for (int w = 0; w < W; ++w) on.m[w] &= mask[w];
+    const Lv<W> inv_r = rsqrt(r2), r = r2 * inv_r;
+    const Lv<W> nx = lx * inv_r, ny = ly * inv_r, nz = lz * inv_r;
+    const Lv<W> delta = asum - r, hd = splat<W>(_mm512_set1_pd(0.5)) * delta;
+    // f_n = k δ + γ_n δ̇ with δ̇ = −(u_i − u_j)·n (seed §2.1; contact_law.h normal_force).
+    const Lv<W> ul = dot(x[4], x[5], x[6], lx, ly, lz);
+    const Lv<W> fn = keep(on, max(fnma(splat<W>(gn) * inv_r, ul, splat<W>(kn) * delta), splat<W>(floor_n)));
+    const M<W> tension = cmp<W, _CMP_LT_OQ>(&on, fn, splat<W>(_mm512_setzero_pd()));
+    // The spring projected on the tangent plane and rescaled to its old length (contact_law.h,
+    // spring_rescale): in terms of l, independent of 1/r so that the two 1/sqrt run side by side,
+    // with q = |ξ|² r² and D = q − (ξ·l)² = r² |proj|² the factor is sqrt(q/D) = q / sqrt(q D). The
+    // floor of |ξ|² is 1e-100 (not 1e-200) so that q D stays a normal double for ξ = 0 (factor 1).
+    const Lv<W> s2 = dot(sx, sy, sz, sx, sy, sz), sl = dot(sx, sy, sz, lx, ly, lz);
+    const Lv<W> q = max(s2, splat<W>(_mm512_set1_pd(1e-100))) * r2;
+    const Lv<W> dd = max(fnma(sl, sl, q), splat<W>(_mm512_set1_pd(1e-30)) * q);
+    const Lv<W> rescale = q * rsqrt(q * dd), sn = sl * inv_r;
+    // Contact-point velocity v_c = (v_i − v_j) − (arm_i ω_i + arm_j ω_j) × n; its normal part is
+    // (v_i − v_j)·n since the rotational term is normal to n.
+    const Lv<W> wsx = fnma(hd, x[7], x[12]), wsy = fnma(hd, x[11], x[13]), wsz = fnma(hd, x[15], x[14]);
+    const Lv<W> vcn = dot(x[8], x[9], x[10], lx, ly, lz) * inv_r;
+    const Lv<W> vcx = x[8] - cross_x(wsy, wsz, ny, nz), vcy = x[9] - cross_x(wsz, wsx, nz, nx),
+               vcz = x[10] - cross_x(wsx, wsy, nx, ny);
+    // ξ' = rescale (ξ − (ξ·n) n) + v_t dt, f_t = −k_t ξ' (γ_t = 0; contact_law.h spring_force).
+    const Lv<W> dtv = splat<W>(dt);
+    auto advance = [&](const Lv<W>& s, const Lv<W>& nn, const Lv<W>& vc) {
+      return fma(rescale, fnma(sn, nn, s), dtv * fnma(vcn, nn, vc));
+    };
+    const Lv<W> xx = advance(sx, nx, vcx), xy = advance(sy, ny, vcy), xz = advance(sz, nz, vcz);
+    // Coulomb: |f_t| = k_t |ξ'| ≤ μ max(f_n, 0); beyond it f_t = −μ f_n ξ'/|ξ'| (on the cone) and
+    // ξ = −f_t / k_t.
+    const Lv<W> x2 = dot(xx, xy, xz, xx, xy, xz);
+    const Lv<W> lim = splat<W>(mu_kt) * max(fn, splat<W>(_mm512_setzero_pd()));  // μ f_n / k_t
+    const M<W> slide = cmp<W, _CMP_GT_OQ>(&on, x2, lim * lim);
+    Lv<W> scale = splat<W>(_mm512_sub_pd(_mm512_setzero_pd(), kt));  // f_t = scale ξ'
+    bool any = false;
+    for (int w = 0; w < W; ++w) any |= slide.m[w] != 0;
+    if (any) {  // the cap's 1/sqrt only where some lane slides (a static packing: rarely)
+      const Lv<W> cap = splat<W>(kt) * lim * rsqrt(max(x2, splat<W>(_mm512_set1_pd(1e-300))));
+      scale = select(slide, scale, splat<W>(_mm512_setzero_pd()) - cap);
+    }
+    const Lv<W> ftx = keep(on, scale * xx), fty = keep(on, scale * xy), ftz = keep(on, scale * xz);
+    // New spring: ξ' sticking, −f_t/k_t sliding, 0 out of contact (an open contact forgets it).
+    const Lv<W> nik = splat<W>(neg_inv_kt);
+    sx = keep(on, select(slide, xx, nik * ftx));
+    sy = keep(on, select(slide, xy, nik * fty));
+    sz = keep(on, select(slide, xz, nik * ftz));
+    out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
+    out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
+    out[6] = hd;
+    for (int w = 0; w < W; ++w) {
+      if constexpr (kWriteHistory) springs_out(spring, e[w], mask[w], sx.v[w], sy.v[w], sz.v[w]);
+      cnt.on += static_cast<std::size_t>(__builtin_popcount(on.m[w]));
+      cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide.m[w]));
+      cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension.m[w]));
+    }
+  }
+
+  /// Group g of a batch in lane form (the leftovers).
+  template <bool kWriteHistory>
+  void group(Lanes& L, std::size_t g, double* spring, Counts& cnt) const {
+    Lv<1> x[16], out[7];
+    for (int q = 0; q < 16; ++q) x[q].v[0] = _mm512_load_pd(&L.in[q][8 * g]);
+    operator()<1, kWriteHistory>(x, &L.e[g], &L.mask[g], spring, out, cnt);
+    for (int q = 0; q < 7; ++q) _mm512_store_pd(&L.out[q][8 * g], out[q].v[0]);
+  }
+};
+
+/// Reused between steps (no allocation once the sizes are reached); the runs are found again only
+/// when the list was rebuilt.
+struct Workspace {
+  Sums sums;
+  Lanes lanes;
+  PairRuns runs;
+  std::uint64_t runs_serial = 0;
+};
+
+}  // namespace
+
+template <bool kWriteHistory>
+void pair_forces_avx512(System& s, double dt, StepCounters& c) {
+  Particles& P = s.particles;
+  const std::size_t n = P.size();
+  static thread_local Workspace ws;
+  if (ws.runs_serial != s.list.build_serial() || s.list.build_serial() == 0)
+    ws.runs = find_translation_runs(s.list), ws.runs_serial = s.list.build_serial();
+  Sums& S = ws.sums;
+  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);
+  else std::memset(S.buf.data(), 0, S.buf.size() * sizeof(double));
+  const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
+                 P.velocity.data(), P.omega.data(), P.radius.data()};
+  const ContactParams& p = s.params;
+  const Law law{_mm512_set1_pd(p.k_n),
+                _mm512_set1_pd(p.gamma_n),
+                _mm512_set1_pd(p.k_t),
+                _mm512_set1_pd(p.mu / p.k_t),
+                _mm512_set1_pd(dt),
+                _mm512_set1_pd(p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL),
+                _mm512_set1_pd(-1.0 / p.k_t)};
+  const std::uint32_t *pi = s.list.first().data(), *pj = s.list.partner().data();
+  const std::uint8_t* code = s.list.shift_code().data();
+  double* spring = &s.pair_spring[0].x;
+  Lanes& L = ws.lanes;
+  Counts cnt;
+
+  // Runs: inputs from contiguous loads, the i side loaded once while i0 repeats (runs come in blocks
+  // with the same i0, one per lattice direction, pair_runs.h) and its sums kept in registers; the j
+  // sums as vector read–modify–writes in sequence (overlapping ranges add correctly).
+  const std::uint32_t kNone = ~std::uint32_t{0};
+  std::uint32_t i_blk = kNone;
+  PairState I{};
+  V fi[3], ti[3];
+  auto flush = [&] {
+    if (i_blk == kNone) return;
+    for (int d = 0; d < 3; ++d) {
+      double *F = S[d] + i_blk, *T = S[3 + d] + i_blk;
+      _mm512_storeu_pd(F, _mm512_add_pd(_mm512_loadu_pd(F), fi[d]));
+      _mm512_storeu_pd(T, _mm512_add_pd(_mm512_loadu_pd(T), ti[d]));
+    }
+  };
+  const PairRuns& R = ws.runs;
+  for (std::size_t r = 0; r < R.n_runs(); ++r) {
+    const std::uint32_t i0 = R.i0[r], j0 = R.j0[r];
+    const std::uint32_t* e = R.pairs.data() + 8 * r;
+    const __mmask8 mask = R.mask[r];
+    if (i0 != i_blk) {
+      flush();
+      I = load_run(st, i0), i_blk = i0;
+      for (int d = 0; d < 3; ++d) fi[d] = ti[d] = _mm512_setzero_pd();
+    }
+    const Vec3& sh = s.list.shift(R.code[r]);
+    const double shift[3] = {sh.x, sh.y, sh.z};
+    const PairState J = load_run(st, j0);
+    V x[16];
+    law_inputs(I, J, shift, x);
+    Lv<1> in[16], o[7];
+    for (int q = 0; q < 16; ++q) in[q].v[0] = x[q];
+    law.operator()<1, kWriteHistory>(in, &e, &mask, spring, o, cnt);
+    const V arm_i = _mm512_sub_pd(I.a, o[6].v[0]), arm_j = _mm512_sub_pd(J.a, o[6].v[0]);
+    for (int d = 0; d < 3; ++d) {
+      const V f = o[d].v[0], cr = o[3 + d].v[0];
+      fi[d] = _mm512_add_pd(fi[d], f);
+      ti[d] = _mm512_fnmadd_pd(arm_i, cr, ti[d]);
+      double *F = S[d] + j0, *T = S[3 + d] + j0;
+      _mm512_storeu_pd(F, _mm512_sub_pd(_mm512_loadu_pd(F), f));
+      _mm512_storeu_pd(T, _mm512_fnmadd_pd(arm_j, cr, _mm512_loadu_pd(T)));
+    }
+  }
+  flush();
+
+  // Leftovers, 64 per batch: the same law on lanes filled pair by pair (scalar loads and stores),
+  // the sums added pair by pair.
+  const std::vector<std::uint32_t>& rest = ws.runs.leftovers;
+  for (std::size_t b0 = 0; b0 < rest.size(); b0 += kBatch) {
+    const std::size_t mb = rest.size() - b0 < kBatch ? rest.size() - b0 : kBatch;
+    const std::uint32_t* e = rest.data() + b0;
+    for (std::size_t k = 0; k < mb; ++k) {
+      const std::uint32_t i = pi[e[k]], j = pj[e[k]];
+      const Vec3 l = st.x[i] - st.x[j] + s.list.shift(code[e[k]]), du = st.u[i] - st.u[j], dv = st.v[i] - st.v[j];
+      const Vec3 &wi = st.w[i], &wj = st.w[j];
+      const double ai = st.a[i], aj = st.a[j];
+      const Vec3 wp = wi + wj, aw = ai * wi + aj * wj;
+      const double v16[16] = {l.x, l.y, l.z, ai + aj, du.x, du.y, du.z, wp.x, dv.x, dv.y, dv.z, wp.y, aw.x, aw.y, aw.z, wp.z};
+      for (int q = 0; q < 16; ++q) L.in[q][k] = v16[q];
+    }
+    for (std::size_t k = mb; k % 8 != 0; ++k)  // padding lanes: r = 1 m, out of contact
+      for (int q = 0; q < 16; ++q) L.in[q][k] = q == 0 ? 1.0 : 0.0;
+    const std::size_t ng = (mb + 7) / 8;
+    for (std::size_t g = 0; g < ng; ++g)
+      L.e[g] = e + 8 * g, L.mask[g] = static_cast<__mmask8>(mb - 8 * g >= 8 ? 0xff : (1u << (mb - 8 * g)) - 1u);
+    for (std::size_t g = 0; g < ng; ++g) law.group<kWriteHistory>(L, g, spring, cnt);
+    for (std::size_t k = 0; k < mb; ++k) {
+      const std::uint32_t i = pi[e[k]], j = pj[e[k]];
+      const double arm_i = st.a[i] - L.out[6][k], arm_j = st.a[j] - L.out[6][k];
+      for (int d = 0; d < 3; ++d) {
+        S[d][i] += L.out[d][k], S[d][j] -= L.out[d][k];
+        S[3 + d][i] -= arm_i * L.out[3 + d][k], S[3 + d][j] -= arm_j * L.out[3 + d][k];
+      }
+    }
+  }
+  unpack(S, P);
+  c.n_contacts += cnt.on;
+  c.n_sliding += cnt.slide;
+  c.n_tension += cnt.tension;
+}
+
+template void pair_forces_avx512<false>(System&, double, StepCounters&);
+template void pair_forces_avx512<true>(System&, double, StepCounters&);
+
+}  // namespace gw::dem
+
+#endif  // __AVX512F__

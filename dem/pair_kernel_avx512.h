@@ -1,0 +1,24 @@
+#pragma once
+/// \file pair_kernel_avx512.h
+/// The frictional pair kernel without a tangential dashpot (the seed's contact model: μ > 0, k_t > 0,
+/// γ_t = 0) written in AVX-512 intrinsics, for builds whose target has AVX-512F (GW_NATIVE on such a
+/// CPU). Same laws and results as the batched kernel of contact_forces.cpp to round-off; only the data
+/// movement differs (see pair_kernel_avx512.cpp). Other builds compile it out and kHaveAvx512PairKernel
+/// is false; contact_forces.cpp's pair_forces is the one place that picks it.
+#include "dem/system.h"
+
+namespace gw::dem {
+
+#if defined(__AVX512F__)
+inline constexpr bool kHaveAvx512PairKernel = true;
+#else
+inline constexpr bool kHaveAvx512PairKernel = false;
+#endif
+
+/// Adds the pair forces and torques (μ > 0, γ_t = 0) to the particles and counts into `c`; with
+/// kWriteHistory = false the springs are left untouched. Requires the rotational arrays and one spring
+/// per pair (s.pair_spring.size() == s.list.n_pairs()). Defined only when kHaveAvx512PairKernel.
+template <bool kWriteHistory>
+void pair_forces_avx512(System& s, double dt, StepCounters& c);
+
+}  // namespace gw::dem

@@ -266,10 +266,15 @@ void pair_kernel(System& s, double dt, StepCounters& c) {
 
 template <bool kFriction, bool kWriteHistory>
 void pair_forces(System& s, double dt, StepCounters& c) {
+  if constexpr (kFriction && kHaveAvx512PairKernel)  // sets forces and torques itself
+    if (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs())
+      return pair_forces_avx512<kWriteHistory>(s, dt, c);
+  // The batched kernel adds into the particles.
+  for (auto& f : s.particles.force) f = Vec3{};
+  if constexpr (kFriction)
+    for (auto& t : s.particles.torque) t = Vec3{};
   if constexpr (kFriction) {
     if (s.params.gamma_t != 0.0) return pair_kernel<true, true, kWriteHistory>(s, dt, c);
-    if constexpr (kHaveAvx512PairKernel)
-      if (s.pair_spring.size() == s.list.n_pairs()) return pair_forces_avx512<kWriteHistory>(s, dt, c);
     return pair_kernel<true, false, kWriteHistory>(s, dt, c);
   } else {
     pair_kernel<false, false, kWriteHistory>(s, dt, c);

@@ -7,7 +7,8 @@
 
 namespace gw::dem {
 
-/// Adds pair forces (and torques when kFriction) to the particles; counts into `c`.
+/// Sets the particles' forces (and torques when kFriction) to the sums of their pair forces; counts
+/// into `c`.
 template <bool kFriction, bool kWriteHistory>
 void pair_forces(System& s, double dt, StepCounters& c);
 

@@ -9,12 +9,8 @@ namespace {
 
 template <bool kFriction, bool kWalls, bool kWriteHistory>
 void compute_forces(System& s, double dt) {
-  Particles& P = s.particles;
-  for (auto& f : P.force) f = Vec3{};
-  if constexpr (kFriction)
-    for (auto& t : P.torque) t = Vec3{};
   StepCounters c;
-  pair_forces<kFriction, kWriteHistory>(s, dt, c);
+  pair_forces<kFriction, kWriteHistory>(s, dt, c);  // sets the forces (and torques), the walls add
   if constexpr (kWalls) wall_forces<kFriction, kWriteHistory>(s, dt, c);
   s.counters = c;
 }

@@ -48,6 +48,9 @@ struct State {
   const double* a;
 };
 
+/// Inputs and outputs of the law per pair (layout of Law).
+constexpr int kInputs = 17, kOutputs = 8;
+
 /// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back (the spring shuffles of contact
 /// order: element 3 k + d of the 24 sits in vector (3 k + d) / 8).
 inline void deinterleave(const double* p, V& x, V& y, V& z) {
@@ -69,38 +72,38 @@ inline void interleave(double* p, V x, V y, V z) {
   _mm512_storeu_pd(p + 16, _mm512_permutex2var_pd(t2, _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15), z));
 }
 
-/// Adds the sums into the particles' force and torque.
+/// Writes the sums into the particles' force and torque and zeroes them for the next call (the
+/// lines are in cache now; a memset at the start would touch them cold).
 void unpack(Sums& S, Particles& P) {
   const std::size_t n = P.size();
   Vec3* dst[2] = {P.force.data(), P.torque.data()};
+  const V zero = _mm512_setzero_pd();
   for (int g = 0; g < 2; ++g) {
-    const double *sx = S[3 * g], *sy = S[3 * g + 1], *sz = S[3 * g + 2];
+    double *sx = S[3 * g], *sy = S[3 * g + 1], *sz = S[3 * g + 2];
     Vec3* v = dst[g];
     std::size_t i = 0;
     for (; i + 8 <= n; i += 8) {
-      V x, y, z;
-      deinterleave(&v[i].x, x, y, z);
-      interleave(&v[i].x, _mm512_add_pd(x, _mm512_loadu_pd(sx + i)), _mm512_add_pd(y, _mm512_loadu_pd(sy + i)),
-                 _mm512_add_pd(z, _mm512_loadu_pd(sz + i)));
+      interleave(&v[i].x, _mm512_loadu_pd(sx + i), _mm512_loadu_pd(sy + i), _mm512_loadu_pd(sz + i));
+      _mm512_storeu_pd(sx + i, zero), _mm512_storeu_pd(sy + i, zero), _mm512_storeu_pd(sz + i, zero);
     }
-    for (; i < n; ++i) v[i] += Vec3{sx[i], sy[i], sz[i]};
+    for (; i < n; ++i) v[i] = Vec3{sx[i], sy[i], sz[i]}, sx[i] = sy[i] = sz[i] = 0.0;
   }
 }
 
-/// The 16 law inputs of 8 pairs (layout of Law) from their state in lanes.
+/// The state of 8 particles in lanes.
 struct PairState {
   V x[3], u[3], v[3], w[3], a;
 };
 
-inline void law_inputs(const PairState& I, const PairState& J, const double shift[3], V in[16]) {
+/// The law's inputs of 8 pairs (layout of Law) from their particles' state.
+inline void law_inputs(const PairState& I, const PairState& J, const double shift[3], V in[kInputs]) {
   for (int d = 0; d < 3; ++d) {
     in[d] = _mm512_add_pd(_mm512_sub_pd(I.x[d], J.x[d]), _mm512_set1_pd(shift[d]));
-    in[4 + d] = _mm512_sub_pd(I.u[d], J.u[d]);
-    in[8 + d] = _mm512_sub_pd(I.v[d], J.v[d]);
-    in[12 + d] = _mm512_fmadd_pd(I.a, I.w[d], _mm512_mul_pd(J.a, J.w[d]));
+    in[3 + d] = _mm512_sub_pd(I.u[d], J.u[d]);
+    in[6 + d] = _mm512_sub_pd(I.v[d], J.v[d]);
+    in[9 + d] = I.w[d], in[12 + d] = J.w[d];
   }
-  in[3] = _mm512_add_pd(I.a, J.a);
-  in[7] = _mm512_add_pd(I.w[0], J.w[0]), in[11] = _mm512_add_pd(I.w[1], J.w[1]), in[15] = _mm512_add_pd(I.w[2], J.w[2]);
+  in[15] = I.a, in[16] = J.a;
 }
 
 /// State of the 8 consecutive particles i0 … i0+7 (24 contiguous doubles per vector quantity).
@@ -151,13 +154,16 @@ inline void springs_out(double* spring, const std::uint32_t* e, __mmask8 mask, V
     if ((mask >> k) & 1) _mm256_mask_storeu_pd(spring + 3 * std::size_t{e[k]}, 0x7, r[k]);
 }
 
-/// 1/sqrt(x): vrsqrt14pd (relative error < 2^-14) and two Newton steps y ← y (3/2 − x y²/2), each
-/// squaring the error (2^-14 → 1.7e-9 → 4e-18, below round-off).
+/// 1/sqrt(x): y0 from vrsqrt14pd (relative error |ε| < 2^-14), then one step of third order: with
+/// e = 1 − x y0² (|e| < 2^-13), 1/sqrt(x) = y0 (1 − e)^(-1/2) = y0 (1 + e/2 + 3e²/8 + 5e³/16 + …),
+/// truncated after e³ (the next term, 35e⁴/128 < 2^-53.9, is below round-off). 6 operations after
+/// the estimate, against 7 for two Newton steps.
 inline V rsqrt(V x) {
-  const V h = _mm512_mul_pd(_mm512_set1_pd(0.5), x), c = _mm512_set1_pd(1.5);
-  V y = _mm512_rsqrt14_pd(x);
-  y = _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), c));
-  return _mm512_mul_pd(y, _mm512_fnmadd_pd(h, _mm512_mul_pd(y, y), c));
+  const V y0 = _mm512_rsqrt14_pd(x);
+  const V e = _mm512_fnmadd_pd(x, _mm512_mul_pd(y0, y0), _mm512_set1_pd(1.0));
+  V p = _mm512_fmadd_pd(e, _mm512_set1_pd(5.0 / 16.0), _mm512_set1_pd(3.0 / 8.0));
+  p = _mm512_fmadd_pd(p, e, _mm512_set1_pd(0.5));
+  return _mm512_fmadd_pd(_mm512_mul_pd(y0, e), p, y0);
 }
 
 /// W independent groups of 8 lanes, computed statement by statement side by side: the law is one
@@ -238,10 +244,10 @@ inline Lv<W> dot(const Lv<W>& ax, const Lv<W>& ay, const Lv<W>& az, const Lv<W>&
 }
 
 /// A batch in lane form, written and read by whole vectors: in[q][k] is input q of pair k (layout
-/// of Law), out[q][k] its results (f (3), n × f_t (3), δ/2); e[g] and mask[g] name group g's pairs.
+/// of Law), out[q][k] its results; e[g] and mask[g] name group g's pairs.
 constexpr std::size_t kBatch = 64;
 struct alignas(64) Lanes {
-  double in[16][kBatch], out[7][kBatch];
+  double in[kInputs][kBatch], out[kOutputs][kBatch];
   const std::uint32_t* e[kBatch / 8];
   __mmask8 mask[kBatch / 8];
 };
@@ -252,10 +258,10 @@ struct Counts {
 };
 
 /// The contact laws of contact_law.h on lanes. Inputs per pair: in[0..2] l = x_i − x_j + shift,
-/// in[3] a_i + a_j, in[4..6] u_i − u_j (predicted velocities, the normal dashpot), in[8..10]
-/// v_i − v_j (mid-step, the spring), in[12..14] a_i ω_i + a_j ω_j, in[7, 11, 15] ω_i + ω_j; the
-/// lever arms enter as arm_i ω_i + arm_j ω_j = (a_i ω_i + a_j ω_j) − (δ/2)(ω_i + ω_j), since
-/// arm = a − δ/2. Lanes out of contact give zero force and a zero spring.
+/// in[3..5] u_i − u_j (predicted velocities: the normal dashpot), in[6..8] v_i − v_j (mid-step: the
+/// spring), in[9..11] ω_i, in[12..14] ω_j, in[15] a_i, in[16] a_j. Outputs: f on i (3), n × f_t (3),
+/// the lever arms a_i − δ/2 and a_j − δ/2 (torques −arm n × f_t). Lanes out of contact give zero
+/// force and a zero spring.
 struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
@@ -263,11 +269,12 @@ struct Law {
   /// lanes with a pair;
   /// out: f (3), n × f_t (3), δ/2.
   template <int W, bool kWriteHistory>
-  [[gnu::always_inline]] inline void operator()(const Lv<W> x[16], const std::uint32_t* const e[W], const __mmask8 mask[W], double* spring,
-                  Lv<W> out[7], Counts& cnt) const {
+  [[gnu::always_inline]] inline void operator()(const Lv<W> x[kInputs], const std::uint32_t* const e[W], const __mmask8 mask[W], double* spring,
+                  Lv<W> out[kOutputs], Counts& cnt) const {
     Lv<W> sx, sy, sz;
     for (int w = 0; w < W; ++w) springs_in(spring, e[w], mask[w], sx.v[w], sy.v[w], sz.v[w]);
-    const Lv<W> &lx = x[0], &ly = x[1], &lz = x[2], &asum = x[3];
+    const Lv<W> &lx = x[0], &ly = x[1], &lz = x[2], &ai = x[15], &aj = x[16];
+    const Lv<W> asum = ai + aj;
     const Lv<W> r2 = dot(lx, ly, lz, lx, ly, lz);
     M<W> on = cmp<W, _CMP_LT_OQ>(nullptr, r2, asum * asum);
     for (int w = 0; w < W; ++w) on.m[w] &= mask[w];
@@ -275,7 +282,7 @@ struct Law {
     const Lv<W> nx = lx * inv_r, ny = ly * inv_r, nz = lz * inv_r;
     const Lv<W> delta = asum - r, hd = splat<W>(_mm512_set1_pd(0.5)) * delta;
     // f_n = k δ + γ_n δ̇ with δ̇ = −(u_i − u_j)·n (seed §2.1; contact_law.h normal_force).
-    const Lv<W> ul = dot(x[4], x[5], x[6], lx, ly, lz);
+    const Lv<W> ul = dot(x[3], x[4], x[5], lx, ly, lz);
     const Lv<W> fn = keep(on, max(fnma(splat<W>(gn) * inv_r, ul, splat<W>(kn) * delta), splat<W>(floor_n)));
     const M<W> tension = cmp<W, _CMP_LT_OQ>(&on, fn, splat<W>(_mm512_setzero_pd()));
     // The spring projected on the tangent plane and rescaled to its old length (contact_law.h,
@@ -288,10 +295,13 @@ struct Law {
     const Lv<W> rescale = q * rsqrt(q * dd), sn = sl * inv_r;
     // Contact-point velocity v_c = (v_i − v_j) − (arm_i ω_i + arm_j ω_j) × n; its normal part is
     // (v_i − v_j)·n since the rotational term is normal to n.
-    const Lv<W> wsx = fnma(hd, x[7], x[12]), wsy = fnma(hd, x[11], x[13]), wsz = fnma(hd, x[15], x[14]);
-    const Lv<W> vcn = dot(x[8], x[9], x[10], lx, ly, lz) * inv_r;
-    const Lv<W> vcx = x[8] - cross_x(wsy, wsz, ny, nz), vcy = x[9] - cross_x(wsz, wsx, nz, nx),
-               vcz = x[10] - cross_x(wsx, wsy, nx, ny);
+    const Lv<W> arm_i = ai - hd, arm_j = aj - hd;  // contact point mid-overlap (contact_law.h)
+    const Lv<W> wsx = fma(arm_i, x[9], arm_j * x[12]), wsy = fma(arm_i, x[10], arm_j * x[13]),
+                wsz = fma(arm_i, x[11], arm_j * x[14]);
+    const Lv<W> vcn = dot(x[6], x[7], x[8], lx, ly, lz) * inv_r;
+    // v_c,x = Δv_x − (ws_y n_z − ws_z n_y), as two fused operations, and so on.
+    const Lv<W> vcx = fma(wsz, ny, fnma(wsy, nz, x[6])), vcy = fma(wsx, nz, fnma(wsz, nx, x[7])),
+                vcz = fma(wsy, nx, fnma(wsx, ny, x[8]));
     // ξ' = rescale (ξ − (ξ·n) n) + v_t dt, f_t = −k_t ξ' (γ_t = 0; contact_law.h spring_force).
     const Lv<W> dtv = splat<W>(dt);
     auto advance = [&](const Lv<W>& s, const Lv<W>& nn, const Lv<W>& vc) {
@@ -312,13 +322,14 @@ struct Law {
     }
     const Lv<W> ftx = keep(on, scale * xx), fty = keep(on, scale * xy), ftz = keep(on, scale * xz);
     // New spring: ξ' sticking, −f_t/k_t sliding, 0 out of contact (an open contact forgets it).
-    const Lv<W> nik = splat<W>(neg_inv_kt);
-    sx = keep(on, select(slide, xx, nik * ftx));
-    sy = keep(on, select(slide, xy, nik * fty));
-    sz = keep(on, select(slide, xz, nik * ftz));
+    sx = keep(on, xx), sy = keep(on, xy), sz = keep(on, xz);
+    if (any) {
+      const Lv<W> nik = splat<W>(neg_inv_kt);
+      sx = select(slide, sx, nik * ftx), sy = select(slide, sy, nik * fty), sz = select(slide, sz, nik * ftz);
+    }
     out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
     out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
-    out[6] = hd;
+    out[6] = arm_i, out[7] = arm_j;
     for (int w = 0; w < W; ++w) {
       if constexpr (kWriteHistory) springs_out(spring, e[w], mask[w], sx.v[w], sy.v[w], sz.v[w]);
       cnt.on += static_cast<std::size_t>(__builtin_popcount(on.m[w]));
@@ -330,10 +341,10 @@ struct Law {
   /// Group g of a batch in lane form (the leftovers).
   template <bool kWriteHistory>
   void group(Lanes& L, std::size_t g, double* spring, Counts& cnt) const {
-    Lv<1> x[16], out[7];
-    for (int q = 0; q < 16; ++q) x[q].v[0] = _mm512_load_pd(&L.in[q][8 * g]);
+    Lv<1> x[kInputs], out[kOutputs];
+    for (int q = 0; q < kInputs; ++q) x[q].v[0] = _mm512_load_pd(&L.in[q][8 * g]);
     operator()<1, kWriteHistory>(x, &L.e[g], &L.mask[g], spring, out, cnt);
-    for (int q = 0; q < 7; ++q) _mm512_store_pd(&L.out[q][8 * g], out[q].v[0]);
+    for (int q = 0; q < kOutputs; ++q) _mm512_store_pd(&L.out[q][8 * g], out[q].v[0]);
   }
 };
 
@@ -356,8 +367,7 @@ void pair_forces_avx512(System& s, double dt, StepCounters& c) {
   if (ws.runs_serial != s.list.build_serial() || s.list.build_serial() == 0)
     ws.runs = find_translation_runs(s.list), ws.runs_serial = s.list.build_serial();
   Sums& S = ws.sums;
-  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);
-  else std::memset(S.buf.data(), 0, S.buf.size() * sizeof(double));
+  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
                  P.velocity.data(), P.omega.data(), P.radius.data()};
   const ContactParams& p = s.params;
@@ -402,12 +412,12 @@ void pair_forces_avx512(System& s, double dt, StepCounters& c) {
     const Vec3& sh = s.list.shift(R.code[r]);
     const double shift[3] = {sh.x, sh.y, sh.z};
     const PairState J = load_run(st, j0);
-    V x[16];
+    V x[kInputs];
     law_inputs(I, J, shift, x);
-    Lv<1> in[16], o[7];
-    for (int q = 0; q < 16; ++q) in[q].v[0] = x[q];
+    Lv<1> in[kInputs], o[kOutputs];
+    for (int q = 0; q < kInputs; ++q) in[q].v[0] = x[q];
     law.operator()<1, kWriteHistory>(in, &e, &mask, spring, o, cnt);
-    const V arm_i = _mm512_sub_pd(I.a, o[6].v[0]), arm_j = _mm512_sub_pd(J.a, o[6].v[0]);
+    const V arm_i = o[6].v[0], arm_j = o[7].v[0];
     for (int d = 0; d < 3; ++d) {
       const V f = o[d].v[0], cr = o[3 + d].v[0];
       fi[d] = _mm512_add_pd(fi[d], f);
@@ -429,20 +439,19 @@ void pair_forces_avx512(System& s, double dt, StepCounters& c) {
       const std::uint32_t i = pi[e[k]], j = pj[e[k]];
       const Vec3 l = st.x[i] - st.x[j] + s.list.shift(code[e[k]]), du = st.u[i] - st.u[j], dv = st.v[i] - st.v[j];
       const Vec3 &wi = st.w[i], &wj = st.w[j];
-      const double ai = st.a[i], aj = st.a[j];
-      const Vec3 wp = wi + wj, aw = ai * wi + aj * wj;
-      const double v16[16] = {l.x, l.y, l.z, ai + aj, du.x, du.y, du.z, wp.x, dv.x, dv.y, dv.z, wp.y, aw.x, aw.y, aw.z, wp.z};
-      for (int q = 0; q < 16; ++q) L.in[q][k] = v16[q];
+      const double v[kInputs] = {l.x,  l.y,  l.z,  du.x, du.y, du.z, dv.x,    dv.y,   dv.z,
+                                 wi.x, wi.y, wi.z, wj.x, wj.y, wj.z, st.a[i], st.a[j]};
+      for (int q = 0; q < kInputs; ++q) L.in[q][k] = v[q];
     }
     for (std::size_t k = mb; k % 8 != 0; ++k)  // padding lanes: r = 1 m, out of contact
-      for (int q = 0; q < 16; ++q) L.in[q][k] = q == 0 ? 1.0 : 0.0;
+      for (int q = 0; q < kInputs; ++q) L.in[q][k] = q == 0 ? 1.0 : 0.0;
     const std::size_t ng = (mb + 7) / 8;
     for (std::size_t g = 0; g < ng; ++g)
       L.e[g] = e + 8 * g, L.mask[g] = static_cast<__mmask8>(mb - 8 * g >= 8 ? 0xff : (1u << (mb - 8 * g)) - 1u);
     for (std::size_t g = 0; g < ng; ++g) law.group<kWriteHistory>(L, g, spring, cnt);
     for (std::size_t k = 0; k < mb; ++k) {
       const std::uint32_t i = pi[e[k]], j = pj[e[k]];
-      const double arm_i = st.a[i] - L.out[6][k], arm_j = st.a[j] - L.out[6][k];
+      const double arm_i = L.out[6][k], arm_j = L.out[7][k];
       for (int d = 0; d < 3; ++d) {
         S[d][i] += L.out[d][k], S[d][j] -= L.out[d][k];
         S[3 + d][i] -= arm_i * L.out[3 + d][k], S[3 + d][j] -= arm_j * L.out[3 + d][k];

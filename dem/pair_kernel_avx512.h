@@ -15,7 +15,7 @@ inline constexpr bool kHaveAvx512PairKernel = true;
 inline constexpr bool kHaveAvx512PairKernel = false;
 #endif
 
-/// Adds the pair forces and torques (μ > 0, γ_t = 0) to the particles and counts into `c`; with
+/// Sets the particles' forces and torques to their pair sums (μ > 0, γ_t = 0) and counts into `c`; with
 /// kWriteHistory = false the springs are left untouched. Requires the rotational arrays and one spring
 /// per pair (s.pair_spring.size() == s.list.n_pairs()). Defined only when kHaveAvx512PairKernel.
 template <bool kWriteHistory>

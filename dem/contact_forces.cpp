@@ -266,9 +266,9 @@ void pair_kernel(System& s, double dt, StepCounters& c) {
 
 template <bool kFriction, bool kWriteHistory>
 void pair_forces(System& s, double dt, StepCounters& c) {
-  if constexpr (kFriction && kHaveAvx512PairKernel)  // sets forces and torques itself
-    if (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs())
-      return pair_forces_avx512<kWriteHistory>(s, dt, c);
+  if constexpr (kFriction && kHaveAvx512PairKernel)  // sets forces and torques itself, if it pays
+    if (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs() && pair_forces_avx512<kWriteHistory>(s, dt, c))
+      return;
   // The batched kernel adds into the particles.
   for (auto& f : s.particles.force) f = Vec3{};
   if constexpr (kFriction)

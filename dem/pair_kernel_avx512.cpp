@@ -166,82 +166,15 @@ inline V rsqrt(V x) {
   return _mm512_fmadd_pd(_mm512_mul_pd(y0, e), p, y0);
 }
 
-/// W independent groups of 8 lanes, computed statement by statement side by side: the law is one
-/// long dependency chain (three 1/sqrt in sequence), and two groups interleaved give the
-/// out-of-order core a second chain to fill the latency with.
-template <int W>
-struct Lv {
-  V v[W];
-};
-template <int W>
-struct M {
-  __mmask8 m[W];
-};
-
-#define GW_LANES_2(name, expr)                                         \
-  template <int W>                                                     \
-  inline Lv<W> name(const Lv<W>& a, const Lv<W>& b) {                     \
-    Lv<W> r;                                                            \
-    for (int w = 0; w < W; ++w) r.v[w] = expr(a.v[w], b.v[w]);         \
-    return r;                                                          \
-  }
-#define GW_LANES_3(name, expr)                                         \
-  template <int W>                                                     \
-  inline Lv<W> name(const Lv<W>& a, const Lv<W>& b, const Lv<W>& c) {      \
-    Lv<W> r;                                                            \
-    for (int w = 0; w < W; ++w) r.v[w] = expr(a.v[w], b.v[w], c.v[w]); \
-    return r;                                                          \
-  }
-GW_LANES_2(operator+, _mm512_add_pd)
-GW_LANES_2(operator-, _mm512_sub_pd)
-GW_LANES_2(operator*, _mm512_mul_pd)
-GW_LANES_2(max, _mm512_max_pd)
-GW_LANES_3(fma, _mm512_fmadd_pd)    // a b + c
-GW_LANES_3(fnma, _mm512_fnmadd_pd)  // c − a b
-GW_LANES_3(fms, _mm512_fmsub_pd)    // a b − c
-#undef GW_LANES_2
-#undef GW_LANES_3
-
-template <int W>
-inline Lv<W> splat(V x) {
-  Lv<W> r;
-  for (int w = 0; w < W; ++w) r.v[w] = x;
-  return r;
-}
-template <int W>
-inline Lv<W> rsqrt(const Lv<W>& x) {
-  Lv<W> r;
-  for (int w = 0; w < W; ++w) r.v[w] = rsqrt(x.v[w]);
-  return r;
-}
-template <int W, int kCmp>
-inline M<W> cmp(const M<W>* k, const Lv<W>& a, const Lv<W>& b) {
-  M<W> r;
-  for (int w = 0; w < W; ++w)
-    r.m[w] = k ? _mm512_mask_cmp_pd_mask(k->m[w], a.v[w], b.v[w], kCmp) : _mm512_cmp_pd_mask(a.v[w], b.v[w], kCmp);
-  return r;
-}
-/// k ? a : 0 and k ? b : a, lane by lane.
-template <int W>
-inline Lv<W> keep(const M<W>& k, const Lv<W>& a) {
-  Lv<W> r;
-  for (int w = 0; w < W; ++w) r.v[w] = _mm512_maskz_mov_pd(k.m[w], a.v[w]);
-  return r;
-}
-template <int W>
-inline Lv<W> select(const M<W>& k, const Lv<W>& a, const Lv<W>& b) {
-  Lv<W> r;
-  for (int w = 0; w < W; ++w) r.v[w] = _mm512_mask_mov_pd(a.v[w], k.m[w], b.v[w]);
-  return r;
-}
-template <int W>
-inline Lv<W> cross_x(const Lv<W>& ay, const Lv<W>& az, const Lv<W>& by, const Lv<W>& bz) {
-  return fms(ay, bz, az * by);
-}
-template <int W>
-inline Lv<W> dot(const Lv<W>& ax, const Lv<W>& ay, const Lv<W>& az, const Lv<W>& bx, const Lv<W>& by, const Lv<W>& bz) {
-  return fma(ax, bx, fma(ay, by, az * bz));
-}
+/// Lane-wise operations on 8 doubles (GCC's vector extensions give +, − and * on __m512d).
+inline V fma(V a, V b, V c) { return _mm512_fmadd_pd(a, b, c); }    // a b + c
+inline V fnma(V a, V b, V c) { return _mm512_fnmadd_pd(a, b, c); }  // c − a b
+inline V vmax(V a, V b) { return _mm512_max_pd(a, b); }
+inline V splat(double x) { return _mm512_set1_pd(x); }
+inline V dot(V ax, V ay, V az, V bx, V by, V bz) { return fma(ax, bx, fma(ay, by, az * bz)); }
+inline V cross_x(V ay, V az, V by, V bz) { return _mm512_fmsub_pd(ay, bz, az * by); }  // (a × b)_x
+inline V keep(__mmask8 k, V a) { return _mm512_maskz_mov_pd(k, a); }                    // k ? a : 0
+inline V select(__mmask8 k, V a, V b) { return _mm512_mask_mov_pd(a, k, b); }           // k ? b : a
 
 /// A batch in lane form, written and read by whole vectors: in[q][k] is input q of pair k (layout
 /// of Law), out[q][k] its results; e[g] and mask[g] name group g's pairs.
@@ -265,86 +198,74 @@ struct Counts {
 struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
-  /// x: the 16 inputs of W groups of pairs; e[w]: the list indices of group w's pairs, mask[w] its
-  /// lanes with a pair;
-  /// out: f (3), n × f_t (3), δ/2.
-  template <int W, bool kWriteHistory>
-  [[gnu::always_inline]] inline void operator()(const Lv<W> x[kInputs], const std::uint32_t* const e[W], const __mmask8 mask[W], double* spring,
-                  Lv<W> out[kOutputs], Counts& cnt) const {
-    Lv<W> sx, sy, sz;
-    for (int w = 0; w < W; ++w) springs_in(spring, e[w], mask[w], sx.v[w], sy.v[w], sz.v[w]);
-    const Lv<W> &lx = x[0], &ly = x[1], &lz = x[2], &ai = x[15], &aj = x[16];
-    const Lv<W> asum = ai + aj;
-    const Lv<W> r2 = dot(lx, ly, lz, lx, ly, lz);
-    M<W> on = cmp<W, _CMP_LT_OQ>(nullptr, r2, asum * asum);
-    for (int w = 0; w < W; ++w) on.m[w] &= mask[w];
-    const Lv<W> inv_r = rsqrt(r2), r = r2 * inv_r;
-    const Lv<W> nx = lx * inv_r, ny = ly * inv_r, nz = lz * inv_r;
-    const Lv<W> delta = asum - r, hd = splat<W>(_mm512_set1_pd(0.5)) * delta;
+  /// The 8 pairs at list indices e[k], k in `mask` (other lanes count as out of contact): inputs x,
+  /// outputs out (layout above); springs read and, with kWriteHistory, written.
+  template <bool kWriteHistory>
+  [[gnu::always_inline]] inline void operator()(const V x[kInputs], const std::uint32_t* e, __mmask8 mask,
+                                                double* spring, V out[kOutputs], Counts& cnt) const {
+    V sx, sy, sz;
+    springs_in(spring, e, mask, sx, sy, sz);
+    const V lx = x[0], ly = x[1], lz = x[2], ai = x[15], aj = x[16], asum = ai + aj;
+    const V r2 = dot(lx, ly, lz, lx, ly, lz);
+    const __mmask8 on = _mm512_mask_cmp_pd_mask(mask, r2, asum * asum, _CMP_LT_OQ);
+    const V inv_r = rsqrt(r2), r = r2 * inv_r;
+    const V nx = lx * inv_r, ny = ly * inv_r, nz = lz * inv_r;
+    const V delta = asum - r, hd = splat(0.5) * delta;
     // f_n = k δ + γ_n δ̇ with δ̇ = −(u_i − u_j)·n (seed §2.1; contact_law.h normal_force).
-    const Lv<W> ul = dot(x[3], x[4], x[5], lx, ly, lz);
-    const Lv<W> fn = keep(on, max(fnma(splat<W>(gn) * inv_r, ul, splat<W>(kn) * delta), splat<W>(floor_n)));
-    const M<W> tension = cmp<W, _CMP_LT_OQ>(&on, fn, splat<W>(_mm512_setzero_pd()));
+    const V ul = dot(x[3], x[4], x[5], lx, ly, lz);
+    const V fn = keep(on, vmax(fnma(gn * inv_r, ul, kn * delta), floor_n));
+    const __mmask8 tension = _mm512_mask_cmp_pd_mask(on, fn, _mm512_setzero_pd(), _CMP_LT_OQ);
     // The spring projected on the tangent plane and rescaled to its old length (contact_law.h,
     // spring_rescale): in terms of l, independent of 1/r so that the two 1/sqrt run side by side,
     // with q = |ξ|² r² and D = q − (ξ·l)² = r² |proj|² the factor is sqrt(q/D) = q / sqrt(q D). The
     // floor of |ξ|² is 1e-100 (not 1e-200) so that q D stays a normal double for ξ = 0 (factor 1).
-    const Lv<W> s2 = dot(sx, sy, sz, sx, sy, sz), sl = dot(sx, sy, sz, lx, ly, lz);
-    const Lv<W> q = max(s2, splat<W>(_mm512_set1_pd(1e-100))) * r2;
-    const Lv<W> dd = max(fnma(sl, sl, q), splat<W>(_mm512_set1_pd(1e-30)) * q);
-    const Lv<W> rescale = q * rsqrt(q * dd), sn = sl * inv_r;
-    // Contact-point velocity v_c = (v_i − v_j) − (arm_i ω_i + arm_j ω_j) × n; its normal part is
-    // (v_i − v_j)·n since the rotational term is normal to n.
-    const Lv<W> arm_i = ai - hd, arm_j = aj - hd;  // contact point mid-overlap (contact_law.h)
-    const Lv<W> wsx = fma(arm_i, x[9], arm_j * x[12]), wsy = fma(arm_i, x[10], arm_j * x[13]),
-                wsz = fma(arm_i, x[11], arm_j * x[14]);
-    const Lv<W> vcn = dot(x[6], x[7], x[8], lx, ly, lz) * inv_r;
-    // v_c,x = Δv_x − (ws_y n_z − ws_z n_y), as two fused operations, and so on.
-    const Lv<W> vcx = fma(wsz, ny, fnma(wsy, nz, x[6])), vcy = fma(wsx, nz, fnma(wsz, nx, x[7])),
-                vcz = fma(wsy, nx, fnma(wsx, ny, x[8]));
+    const V s2 = dot(sx, sy, sz, sx, sy, sz), sl = dot(sx, sy, sz, lx, ly, lz);
+    const V q = vmax(s2, splat(1e-100)) * r2;
+    const V dd = vmax(fnma(sl, sl, q), splat(1e-30) * q);
+    const V rescale = q * rsqrt(q * dd), sn = sl * inv_r;
+    // Contact-point velocity v_c = (v_i − v_j) − (arm_i ω_i + arm_j ω_j) × n, the contact point
+    // mid-overlap (arm = a − δ/2, contact_law.h); its normal part is (v_i − v_j)·n since the
+    // rotational term is normal to n. v_c,x = Δv_x − (ws_y n_z − ws_z n_y) as two fused operations.
+    const V arm_i = ai - hd, arm_j = aj - hd;
+    const V wsx = fma(arm_i, x[9], arm_j * x[12]), wsy = fma(arm_i, x[10], arm_j * x[13]),
+            wsz = fma(arm_i, x[11], arm_j * x[14]);
+    const V vcn = dot(x[6], x[7], x[8], lx, ly, lz) * inv_r;
+    const V vcx = fma(wsz, ny, fnma(wsy, nz, x[6])), vcy = fma(wsx, nz, fnma(wsz, nx, x[7])),
+            vcz = fma(wsy, nx, fnma(wsx, ny, x[8]));
     // ξ' = rescale (ξ − (ξ·n) n) + v_t dt, f_t = −k_t ξ' (γ_t = 0; contact_law.h spring_force).
-    const Lv<W> dtv = splat<W>(dt);
-    auto advance = [&](const Lv<W>& s, const Lv<W>& nn, const Lv<W>& vc) {
-      return fma(rescale, fnma(sn, nn, s), dtv * fnma(vcn, nn, vc));
-    };
-    const Lv<W> xx = advance(sx, nx, vcx), xy = advance(sy, ny, vcy), xz = advance(sz, nz, vcz);
+    auto advance = [&](V sp, V nn, V vc) { return fma(rescale, fnma(sn, nn, sp), dt * fnma(vcn, nn, vc)); };
+    const V xx = advance(sx, nx, vcx), xy = advance(sy, ny, vcy), xz = advance(sz, nz, vcz);
     // Coulomb: |f_t| = k_t |ξ'| ≤ μ max(f_n, 0); beyond it f_t = −μ f_n ξ'/|ξ'| (on the cone) and
     // ξ = −f_t / k_t.
-    const Lv<W> x2 = dot(xx, xy, xz, xx, xy, xz);
-    const Lv<W> lim = splat<W>(mu_kt) * max(fn, splat<W>(_mm512_setzero_pd()));  // μ f_n / k_t
-    const M<W> slide = cmp<W, _CMP_GT_OQ>(&on, x2, lim * lim);
-    Lv<W> scale = splat<W>(_mm512_sub_pd(_mm512_setzero_pd(), kt));  // f_t = scale ξ'
-    bool any = false;
-    for (int w = 0; w < W; ++w) any |= slide.m[w] != 0;
-    if (any) {  // the cap's 1/sqrt only where some lane slides (a static packing: rarely)
-      const Lv<W> cap = splat<W>(kt) * lim * rsqrt(max(x2, splat<W>(_mm512_set1_pd(1e-300))));
-      scale = select(slide, scale, splat<W>(_mm512_setzero_pd()) - cap);
-    }
-    const Lv<W> ftx = keep(on, scale * xx), fty = keep(on, scale * xy), ftz = keep(on, scale * xz);
+    const V x2 = dot(xx, xy, xz, xx, xy, xz);
+    const V lim = mu_kt * vmax(fn, _mm512_setzero_pd());  // μ f_n / k_t
+    const __mmask8 slide = _mm512_mask_cmp_pd_mask(on, x2, lim * lim, _CMP_GT_OQ);
+    V scale = _mm512_setzero_pd() - kt;  // f_t = scale ξ'
+    if (slide)  // the cap's 1/sqrt only where some lane slides (a static packing: rarely)
+      scale = select(slide, scale, _mm512_setzero_pd() - kt * lim * rsqrt(vmax(x2, splat(1e-300))));
+    const V ftx = keep(on, scale * xx), fty = keep(on, scale * xy), ftz = keep(on, scale * xz);
     // New spring: ξ' sticking, −f_t/k_t sliding, 0 out of contact (an open contact forgets it).
     sx = keep(on, xx), sy = keep(on, xy), sz = keep(on, xz);
-    if (any) {
-      const Lv<W> nik = splat<W>(neg_inv_kt);
-      sx = select(slide, sx, nik * ftx), sy = select(slide, sy, nik * fty), sz = select(slide, sz, nik * ftz);
+    if (slide) {
+      sx = select(slide, sx, neg_inv_kt * ftx), sy = select(slide, sy, neg_inv_kt * fty);
+      sz = select(slide, sz, neg_inv_kt * ftz);
     }
+    if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
     out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
     out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
     out[6] = arm_i, out[7] = arm_j;
-    for (int w = 0; w < W; ++w) {
-      if constexpr (kWriteHistory) springs_out(spring, e[w], mask[w], sx.v[w], sy.v[w], sz.v[w]);
-      cnt.on += static_cast<std::size_t>(__builtin_popcount(on.m[w]));
-      cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide.m[w]));
-      cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension.m[w]));
-    }
+    cnt.on += static_cast<std::size_t>(__builtin_popcount(on));
+    cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide));
+    cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension));
   }
 
   /// Group g of a batch in lane form (the leftovers).
   template <bool kWriteHistory>
   void group(Lanes& L, std::size_t g, double* spring, Counts& cnt) const {
-    Lv<1> x[kInputs], out[kOutputs];
-    for (int q = 0; q < kInputs; ++q) x[q].v[0] = _mm512_load_pd(&L.in[q][8 * g]);
-    operator()<1, kWriteHistory>(x, &L.e[g], &L.mask[g], spring, out, cnt);
-    for (int q = 0; q < kOutputs; ++q) _mm512_store_pd(&L.out[q][8 * g], out[q].v[0]);
+    V x[kInputs], out[kOutputs];
+    for (int q = 0; q < kInputs; ++q) x[q] = _mm512_load_pd(&L.in[q][8 * g]);
+    operator()<kWriteHistory>(x, L.e[g], L.mask[g], spring, out, cnt);
+    for (int q = 0; q < kOutputs; ++q) _mm512_store_pd(&L.out[q][8 * g], out[q]);
   }
 };
 
@@ -360,12 +281,13 @@ struct Workspace {
 }  // namespace
 
 template <bool kWriteHistory>
-void pair_forces_avx512(System& s, double dt, StepCounters& c) {
+bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
   Particles& P = s.particles;
   const std::size_t n = P.size();
   static thread_local Workspace ws;
   if (ws.runs_serial != s.list.build_serial() || s.list.build_serial() == 0)
     ws.runs = find_translation_runs(s.list), ws.runs_serial = s.list.build_serial();
+  if (2 * ws.runs.n_run_pairs() < s.list.n_pairs()) return false;
   Sums& S = ws.sums;
   if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
@@ -412,14 +334,12 @@ void pair_forces_avx512(System& s, double dt, StepCounters& c) {
     const Vec3& sh = s.list.shift(R.code[r]);
     const double shift[3] = {sh.x, sh.y, sh.z};
     const PairState J = load_run(st, j0);
-    V x[kInputs];
-    law_inputs(I, J, shift, x);
-    Lv<1> in[kInputs], o[kOutputs];
-    for (int q = 0; q < kInputs; ++q) in[q].v[0] = x[q];
-    law.operator()<1, kWriteHistory>(in, &e, &mask, spring, o, cnt);
-    const V arm_i = o[6].v[0], arm_j = o[7].v[0];
+    V in[kInputs], o[kOutputs];
+    law_inputs(I, J, shift, in);
+    law.operator()<kWriteHistory>(in, e, mask, spring, o, cnt);
+    const V arm_i = o[6], arm_j = o[7];
     for (int d = 0; d < 3; ++d) {
-      const V f = o[d].v[0], cr = o[3 + d].v[0];
+      const V f = o[d], cr = o[3 + d];
       fi[d] = _mm512_add_pd(fi[d], f);
       ti[d] = _mm512_fnmadd_pd(arm_i, cr, ti[d]);
       double *F = S[d] + j0, *T = S[3 + d] + j0;
@@ -429,18 +349,27 @@ void pair_forces_avx512(System& s, double dt, StepCounters& c) {
   }
   flush();
 
-  // Leftovers, 64 per batch: the same law on lanes filled pair by pair (scalar loads and stores),
-  // the sums added pair by pair.
+  // Leftovers, 64 per batch: the same law on lanes filled pair by pair with scalar loads and stores.
+  // They are in list order (rows sorted by i), so the state of i is loaded once per row and its sums
+  // stay in registers while i repeats; j's are added pair by pair.
   const std::vector<std::uint32_t>& rest = ws.runs.leftovers;
+  std::uint32_t i_row = kNone, i_acc = kNone;
+  Vec3 xi{}, ui{}, vi{}, wi{}, f_acc{}, t_acc{};
+  double ai = 0;
+  auto flush_row = [&] {
+    if (i_acc == kNone) return;
+    for (int d = 0; d < 3; ++d) S[d][i_acc] += f_acc[d], S[3 + d][i_acc] += t_acc[d];
+  };
   for (std::size_t b0 = 0; b0 < rest.size(); b0 += kBatch) {
     const std::size_t mb = rest.size() - b0 < kBatch ? rest.size() - b0 : kBatch;
     const std::uint32_t* e = rest.data() + b0;
     for (std::size_t k = 0; k < mb; ++k) {
       const std::uint32_t i = pi[e[k]], j = pj[e[k]];
-      const Vec3 l = st.x[i] - st.x[j] + s.list.shift(code[e[k]]), du = st.u[i] - st.u[j], dv = st.v[i] - st.v[j];
-      const Vec3 &wi = st.w[i], &wj = st.w[j];
-      const double v[kInputs] = {l.x,  l.y,  l.z,  du.x, du.y, du.z, dv.x,    dv.y,   dv.z,
-                                 wi.x, wi.y, wi.z, wj.x, wj.y, wj.z, st.a[i], st.a[j]};
+      if (i != i_row) xi = st.x[i], ui = st.u[i], vi = st.v[i], wi = st.w[i], ai = st.a[i], i_row = i;
+      const Vec3 l = xi - st.x[j] + s.list.shift(code[e[k]]), du = ui - st.u[j], dv = vi - st.v[j];
+      const Vec3& wj = st.w[j];
+      const double v[kInputs] = {l.x,  l.y,  l.z,  du.x, du.y, du.z, dv.x, dv.y,    dv.z,
+                                 wi.x, wi.y, wi.z, wj.x, wj.y, wj.z, ai,   st.a[j]};
       for (int q = 0; q < kInputs; ++q) L.in[q][k] = v[q];
     }
     for (std::size_t k = mb; k % 8 != 0; ++k)  // padding lanes: r = 1 m, out of contact
@@ -451,21 +380,24 @@ void pair_forces_avx512(System& s, double dt, StepCounters& c) {
     for (std::size_t g = 0; g < ng; ++g) law.group<kWriteHistory>(L, g, spring, cnt);
     for (std::size_t k = 0; k < mb; ++k) {
       const std::uint32_t i = pi[e[k]], j = pj[e[k]];
-      const double arm_i = L.out[6][k], arm_j = L.out[7][k];
-      for (int d = 0; d < 3; ++d) {
-        S[d][i] += L.out[d][k], S[d][j] -= L.out[d][k];
-        S[3 + d][i] -= arm_i * L.out[3 + d][k], S[3 + d][j] -= arm_j * L.out[3 + d][k];
-      }
+      if (i != i_acc) flush_row(), f_acc = t_acc = Vec3{}, i_acc = i;
+      const Vec3 f{L.out[0][k], L.out[1][k], L.out[2][k]}, cr{L.out[3][k], L.out[4][k], L.out[5][k]};
+      f_acc += f;
+      t_acc -= L.out[6][k] * cr;
+      const double arm_j = L.out[7][k];
+      for (int d = 0; d < 3; ++d) S[d][j] -= f[d], S[3 + d][j] -= arm_j * cr[d];
     }
   }
+  flush_row();
   unpack(S, P);
   c.n_contacts += cnt.on;
   c.n_sliding += cnt.slide;
   c.n_tension += cnt.tension;
+  return true;
 }
 
-template void pair_forces_avx512<false>(System&, double, StepCounters&);
-template void pair_forces_avx512<true>(System&, double, StepCounters&);
+template bool pair_forces_avx512<false>(System&, double, StepCounters&);
+template bool pair_forces_avx512<true>(System&, double, StepCounters&);
 
 }  // namespace gw::dem
 

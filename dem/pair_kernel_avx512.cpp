@@ -302,7 +302,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
                 _mm512_set1_pd(-1.0 / p.k_t)};
   const std::uint32_t *pi = s.list.first().data(), *pj = s.list.partner().data();
   const std::uint8_t* code = s.list.shift_code().data();
-  double* spring = &s.pair_spring[0].x;
+  double* spring = s.pair_spring.empty() ? nullptr : &s.pair_spring[0].x;  // no pairs: never read
   Lanes& L = ws.lanes;
   Counts cnt;
 

@@ -21,11 +21,10 @@
 //     sums are vector read–modify–writes of per-component arrays (the i side's kept in registers
 //     for the block). No gather, no per-value store. The pairs of no run are gathered with scalar
 //     loads into lane arrays, 64 at a time;
-//  2. the law runs on 8 lanes with 1/sqrt from vrsqrt14pd refined by two Newton steps (relative
-//     error ≈ 1e-16, like a correctly rounded operation) instead of sqrt and division, and the
-//     Coulomb cap's 1/sqrt only when a lane slides;
-//  3. the lever arms enter as arm_i ω_i + arm_j ω_j = (a_i ω_i + a_j ω_j) − (δ/2)(ω_i + ω_j), with
-//     arm = a − δ/2 (contact_law.h), so the law needs 16 inputs per pair.
+//  2. the law runs on 8 lanes with 1/sqrt from vrsqrt14pd and one third-order correction (rsqrt
+//     below) instead of sqrt and division, and the Coulomb cap only when a lane slides;
+//  3. where fewer than half of the pairs lie in runs (random packings) it declines and the batched
+//     kernel runs: its pair-by-pair path is slower than that kernel.
 // Measured side by side in docs/benchmarks.md (DEM engine).
 
 namespace gw::dem {
@@ -51,8 +50,8 @@ struct State {
 /// Inputs and outputs of the law per pair (layout of Law).
 constexpr int kInputs = 17, kOutputs = 8;
 
-/// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back (the spring shuffles of contact
-/// order: element 3 k + d of the 24 sits in vector (3 k + d) / 8).
+/// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back: element 3 k + d of the 24 sits in
+/// vector (3 k + d) / 8 at (3 k + d) % 8; each output takes two two-source permutes.
 inline void deinterleave(const double* p, V& x, V& y, V& z) {
   const V s0 = _mm512_loadu_pd(p), s1 = _mm512_loadu_pd(p + 8), s2 = _mm512_loadu_pd(p + 16);
   x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(s0, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), s1),

@@ -18,6 +18,7 @@
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
+#include "common/provenance.h"
 
 namespace {
 
@@ -121,6 +122,7 @@ int main(int argc, char** argv) {
   app.add_option("--summary", o.summary, "also write the speeds table as JSON");
   app.add_flag("--no-figures", o.no_figures, "write report.json only");
   app.add_option("--gallery", o.gallery, "write DIR/index.html linking the reports in DIR's subfolders");
+  app.set_version_flag("--version", std::string("wave_report ") + gw::version_string() + " (" + gw::git_describe() + ")");
   CLI11_PARSE(app, argc, argv);
   return gw::run_reporting_errors("wave_report", [&] { return run(o); });
 }

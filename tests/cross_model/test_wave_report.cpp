@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -134,4 +135,14 @@ TEST_CASE("wave_report: a wall scene and bad input", "[cross_model][report]") {
   CHECK_FALSE(bad.good());  // nothing is written on failure
   for (const char* f : {"rw.h5", "rw.json", "rw_report.json"}) std::remove(f);
   std::remove(log.c_str());
+}
+
+TEST_CASE("every tool answers --version with its name and version, exit 0", "[cross_model][report]") {
+  const std::pair<std::string, std::string> tools[] = {
+      {kDemRun, "dem_run "}, {kStiffness, "stiffness_from_fabric "}, {kContinuum, "continuum_wave "}, {kReport, "wave_report "}};
+  for (const auto& [exe, name] : tools) {
+    const std::string log = "version.log";
+    CHECK(gw::test::run_tool(exe + " --version", log) == 0);
+    CHECK(gw::test::slurp(log).rfind(name, 0) == 0);  // the output starts with the tool's name
+  }
 }

@@ -275,6 +275,7 @@ struct Workspace {
   Lanes lanes;
   PairRuns runs;
   std::uint64_t runs_serial = 0;
+  bool worth_it = false;  // at least half of the pairs in runs
 };
 
 }  // namespace
@@ -284,9 +285,11 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
   Particles& P = s.particles;
   const std::size_t n = P.size();
   static thread_local Workspace ws;
-  if (ws.runs_serial != s.list.build_serial() || s.list.build_serial() == 0)
+  if (ws.runs_serial != s.list.build_serial() || s.list.build_serial() == 0) {
     ws.runs = find_translation_runs(s.list), ws.runs_serial = s.list.build_serial();
-  if (2 * ws.runs.n_run_pairs() < s.list.n_pairs()) return false;
+    ws.worth_it = 2 * ws.runs.n_run_pairs() >= s.list.n_pairs();
+  }
+  if (!ws.worth_it) return false;
   Sums& S = ws.sums;
   if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),

@@ -19,7 +19,7 @@ inline constexpr bool kHaveAvx512PairKernel = false;
 /// with kWriteHistory = false the springs are left untouched. Returns false, and does nothing, when
 /// fewer than half of the pairs lie in translation runs (pair_runs.h): the pairs outside runs take a
 /// pair-by-pair path that is slower than the batched kernel of contact_forces.cpp (random packings:
-/// 1.15 × its time, the seed's lattice with 94 % in runs: 0.73 ×; docs/benchmarks.md). Requires the
+/// about 1.15 × its time, the seed's lattice with 94 % in runs: 0.79 ×; docs/benchmarks.md). Requires the
 /// rotational arrays and one spring per pair. Defined only when kHaveAvx512PairKernel.
 template <bool kWriteHistory>
 bool pair_forces_avx512(System& s, double dt, StepCounters& c);

@@ -2,7 +2,7 @@
 /// \file pair_runs.h
 /// Translation runs of a neighbour list: up to 8 pairs (i0 + k, j0 + k), k = 0 … 7, with one image
 /// shift, i0 a multiple of 8. In a lattice numbered row by row most pairs fall into such runs (the
-/// seed's regular packing: 97 %, most of them full), and a run's pairs read and write 8 consecutive
+/// seed's regular packing: 94 %, in 4614 runs of which 2459 are full), and a run's pairs read and write 8 consecutive
 /// particles on both sides, so a vectorised kernel loads their state with contiguous vector loads
 /// instead of gathering it pair by pair; lanes without a pair are masked off. The pairs of no run
 /// (and of runs with fewer than kMinLanes pairs) are listed as leftovers.

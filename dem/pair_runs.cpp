@@ -5,6 +5,12 @@
 
 namespace gw::dem {
 
+std::size_t PairRuns::n_run_pairs() const {
+  std::size_t n = 0;
+  for (std::uint8_t m : mask) n += static_cast<std::size_t>(__builtin_popcount(m));
+  return n;
+}
+
 PairRuns find_translation_runs(const NeighbourList& list) {
   const auto& pi = list.first();
   const auto& pj = list.partner();

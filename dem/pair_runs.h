@@ -6,7 +6,6 @@
 /// particles on both sides, so a vectorised kernel loads their state with contiguous vector loads
 /// instead of gathering it pair by pair; lanes without a pair are masked off. The pairs of no run
 /// (and of runs with fewer than kMinLanes pairs) are listed as leftovers.
-#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,7 +24,8 @@ struct PairRuns {
   std::vector<std::uint32_t> pairs;      ///< kWidth list indices per run, kAbsent for a missing lane
   std::vector<std::uint32_t> leftovers;  ///< list indices of the pairs in no run, in list order
   std::size_t n_runs() const { return i0.size(); }
-  std::size_t n_run_pairs() const { return pairs.size() - static_cast<std::size_t>(std::count(pairs.begin(), pairs.end(), kAbsent)); }
+  /// Pairs in runs (the lanes present).
+  std::size_t n_run_pairs() const;
 };
 
 /// Groups the pairs (i, j, code) by (i rounded down to a multiple of 8, j − i, code); a group is a

@@ -38,6 +38,9 @@ public:
   const std::vector<std::uint8_t>& shift_code() const { return shift_; }      ///< image code of each pair
   /// The image shift (added to x_i − x_j) for a code.
   const Vec3& shift(std::uint8_t code) const { return shifts_[code]; }
+  /// The code of the opposite shift, shift(opposite(c)) = −shift(c) (codes are (s_x + 1) + 3 (s_y + 1)
+  /// + 9 (s_z + 1) with s ∈ {−1, 0, 1}, neighbour_list.cpp).
+  static std::uint8_t opposite(std::uint8_t code) { return static_cast<std::uint8_t>(26 - code); }
 
 private:
   double skin_;

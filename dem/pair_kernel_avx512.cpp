@@ -19,12 +19,15 @@
 //     8 consecutive particles on each side: each vector quantity is 3 contiguous 512-bit loads put
 //     into x, y, z lanes by 6 permutes, the i side once per block of runs with the same i0, and the
 //     sums are vector read–modify–writes of per-component arrays (the i side's kept in registers
-//     for the block). No gather, no per-value store. The pairs of no run are gathered with scalar
-//     loads into lane arrays, 64 at a time;
+//     for the block). No gather, no per-value store. A pair of no run that fits a free lane of a run
+//     (the row ends' periodic images on a lattice) is a patch: its j state and shift are broadcast
+//     into that lane and its j sums added apart. The few pairs left are gathered 8 at a time with
+//     vgatherdpd and their sums gather–add–scattered (conflict-free groups, pair_runs.h);
 //  2. the law runs on 8 lanes with 1/sqrt from vrsqrt14pd and one third-order correction (rsqrt
 //     below) instead of sqrt and division, and the Coulomb cap only when a lane slides;
-//  3. where fewer than half of the pairs lie in runs (random packings) it declines and the batched
-//     kernel runs: its pair-by-pair path is slower than that kernel.
+//  3. where fewer than half of the pairs lie in runs (an unsorted random packing) it declines and
+//     the batched kernel runs. A prepared random packing (spatially sorted) has 84 % of its pairs in
+//     runs, but runs of few lanes: there the two kernels measure even (docs/benchmarks.md).
 // Measured side by side in docs/benchmarks.md (DEM engine).
 
 namespace gw::dem {
@@ -94,10 +97,12 @@ struct PairState {
   V x[3], u[3], v[3], w[3], a;
 };
 
-/// The law's inputs of 8 pairs (layout of Law) from their particles' state.
-inline void law_inputs(const PairState& I, const PairState& J, const double shift[3], V in[kInputs]) {
+/// The law's inputs of 8 pairs (layout of Law) from their particles' state and image shifts (null:
+/// none, the caller adds them).
+inline void law_inputs(const PairState& I, const PairState& J, const V* shift, V in[kInputs]) {
   for (int d = 0; d < 3; ++d) {
-    in[d] = _mm512_add_pd(_mm512_sub_pd(I.x[d], J.x[d]), _mm512_set1_pd(shift[d]));
+    in[d] = _mm512_sub_pd(I.x[d], J.x[d]);
+    if (shift) in[d] = _mm512_add_pd(in[d], shift[d]);
     in[3 + d] = _mm512_sub_pd(I.u[d], J.u[d]);
     in[6 + d] = _mm512_sub_pd(I.v[d], J.v[d]);
     in[9 + d] = I.w[d], in[12 + d] = J.w[d];
@@ -113,6 +118,52 @@ inline PairState load_run(const State& st, std::uint32_t i0) {
   deinterleave(&st.v[i0].x, p.v[0], p.v[1], p.v[2]);
   deinterleave(&st.w[i0].x, p.w[0], p.w[1], p.w[2]);
   p.a = _mm512_loadu_pd(st.a + i0);
+  return p;
+}
+
+/// The patched lanes pm of a run (pair_runs.h): their j state and image shift put into the lanes,
+/// one broadcast per value; the flipped lanes are set in `flip`. Returns the number of patches used.
+inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mmask8 pm, const PairRuns::Patch* p,
+                               PairState& J, V shift[3], __mmask8& flip) {
+  std::size_t n = 0;
+  for (; pm; pm = static_cast<__mmask8>(pm & (pm - 1)), ++n) {
+    const PairRuns::Patch& q = p[n];
+    flip = static_cast<__mmask8>(flip | (q.flip << q.lane));
+    const std::uint32_t j = q.j;
+    const auto k = static_cast<__mmask8>(1u << q.lane);
+    const Vec3& sh = list.shift(q.code);
+    for (int d = 0; d < 3; ++d) {
+      J.x[d] = _mm512_mask_mov_pd(J.x[d], k, _mm512_set1_pd(st.x[j][d]));
+      J.u[d] = _mm512_mask_mov_pd(J.u[d], k, _mm512_set1_pd(st.u[j][d]));
+      J.v[d] = _mm512_mask_mov_pd(J.v[d], k, _mm512_set1_pd(st.v[j][d]));
+      J.w[d] = _mm512_mask_mov_pd(J.w[d], k, _mm512_set1_pd(st.w[j][d]));
+      shift[d] = _mm512_mask_mov_pd(shift[d], k, _mm512_set1_pd(sh[d]));
+    }
+    J.a = _mm512_mask_mov_pd(J.a, k, _mm512_set1_pd(st.a[j]));
+  }
+  return n;
+}
+
+/// The j sums of a run's patched lanes pm, added one by one to their own j; then those lanes of f
+/// and t are zeroed for the run's contiguous j update.
+inline void patch_sums(Sums& S, __mmask8 pm, const PairRuns::Patch* p, V f[3], V t[3]) {
+  alignas(64) double buf[6][8];
+  for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[d], f[d]), _mm512_store_pd(buf[3 + d], t[d]);
+  std::size_t n = 0;
+  for (__mmask8 m = pm; m; m = static_cast<__mmask8>(m & (m - 1)), ++n)
+    for (int q = 0; q < 6; ++q) S[q][p[n].j] -= buf[q][p[n].lane];
+  const auto run = static_cast<__mmask8>(~pm);
+  for (int d = 0; d < 3; ++d) f[d] = _mm512_maskz_mov_pd(run, f[d]), t[d] = _mm512_maskz_mov_pd(run, t[d]);
+}
+
+/// State of the 8 particles idx (idx3 = 3 idx) gathered lane by lane.
+inline PairState gather_state(const State& st, __m256i idx, __m256i idx3) {
+  PairState p;
+  for (int d = 0; d < 3; ++d) {
+    p.x[d] = _mm512_i32gather_pd(idx3, &st.x[0].x + d, 8), p.u[d] = _mm512_i32gather_pd(idx3, &st.u[0].x + d, 8);
+    p.v[d] = _mm512_i32gather_pd(idx3, &st.v[0].x + d, 8), p.w[d] = _mm512_i32gather_pd(idx3, &st.w[0].x + d, 8);
+  }
+  p.a = _mm512_i32gather_pd(idx, st.a, 8);
   return p;
 }
 
@@ -174,15 +225,7 @@ inline V dot(V ax, V ay, V az, V bx, V by, V bz) { return fma(ax, bx, fma(ay, by
 inline V cross_x(V ay, V az, V by, V bz) { return _mm512_fmsub_pd(ay, bz, az * by); }  // (a × b)_x
 inline V keep(__mmask8 k, V a) { return _mm512_maskz_mov_pd(k, a); }                    // k ? a : 0
 inline V select(__mmask8 k, V a, V b) { return _mm512_mask_mov_pd(a, k, b); }           // k ? b : a
-
-/// A batch in lane form, written and read by whole vectors: in[q][k] is input q of pair k (layout
-/// of Law), out[q][k] its results; e[g] and mask[g] name group g's pairs.
-constexpr std::size_t kBatch = 64;
-struct alignas(64) Lanes {
-  double in[kInputs][kBatch], out[kOutputs][kBatch];
-  const std::uint32_t* e[kBatch / 8];
-  __mmask8 mask[kBatch / 8];
-};
+inline V negate(__mmask8 k, V a) { return _mm512_mask_sub_pd(a, k, _mm512_setzero_pd(), a); }  // k ? −a : a
 
 /// Running counts (integers).
 struct Counts {
@@ -198,12 +241,14 @@ struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
   /// The 8 pairs at list indices e[k], k in `mask` (other lanes count as out of contact): inputs x,
-  /// outputs out (layout above); springs read and, with kWriteHistory, written.
+  /// outputs out (layout above); springs read and, with kWriteHistory, written, negated in the lanes
+  /// `flip` (pairs seen from their j, pair_runs.h).
   template <bool kWriteHistory>
   [[gnu::always_inline]] inline void operator()(const V x[kInputs], const std::uint32_t* e, __mmask8 mask,
-                                                double* spring, V out[kOutputs], Counts& cnt) const {
+                                                __mmask8 flip, double* spring, V out[kOutputs], Counts& cnt) const {
     V sx, sy, sz;
     springs_in(spring, e, mask, sx, sy, sz);
+    if (flip) sx = negate(flip, sx), sy = negate(flip, sy), sz = negate(flip, sz);
     const V lx = x[0], ly = x[1], lz = x[2], ai = x[15], aj = x[16], asum = ai + aj;
     const V r2 = dot(lx, ly, lz, lx, ly, lz);
     const __mmask8 on = _mm512_mask_cmp_pd_mask(mask, r2, asum * asum, _CMP_LT_OQ);
@@ -249,6 +294,7 @@ struct Law {
       sx = select(slide, sx, neg_inv_kt * ftx), sy = select(slide, sy, neg_inv_kt * fty);
       sz = select(slide, sz, neg_inv_kt * ftz);
     }
+    if (flip) sx = negate(flip, sx), sy = negate(flip, sy), sz = negate(flip, sz);
     if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
     out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
     out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
@@ -257,22 +303,12 @@ struct Law {
     cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide));
     cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension));
   }
-
-  /// Group g of a batch in lane form (the leftovers).
-  template <bool kWriteHistory>
-  void group(Lanes& L, std::size_t g, double* spring, Counts& cnt) const {
-    V x[kInputs], out[kOutputs];
-    for (int q = 0; q < kInputs; ++q) x[q] = _mm512_load_pd(&L.in[q][8 * g]);
-    operator()<kWriteHistory>(x, L.e[g], L.mask[g], spring, out, cnt);
-    for (int q = 0; q < kOutputs; ++q) _mm512_store_pd(&L.out[q][8 * g], out[q]);
-  }
 };
 
 /// Reused between steps (no allocation once the sizes are reached); the runs are found again only
 /// when the list was rebuilt.
 struct Workspace {
   Sums sums;
-  Lanes lanes;
   PairRuns runs;
   std::uint64_t runs_serial = 0;
   bool worth_it = false;  // at least half of the pairs in runs
@@ -302,10 +338,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
                 _mm512_set1_pd(dt),
                 _mm512_set1_pd(p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL),
                 _mm512_set1_pd(-1.0 / p.k_t)};
-  const std::uint32_t *pi = s.list.first().data(), *pj = s.list.partner().data();
-  const std::uint8_t* code = s.list.shift_code().data();
   double* spring = s.pair_spring.empty() ? nullptr : &s.pair_spring[0].x;  // no pairs: never read
-  Lanes& L = ws.lanes;
   Counts cnt;
 
   // Runs: inputs from contiguous loads, the i side loaded once while i0 repeats (runs come in blocks
@@ -324,6 +357,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
     }
   };
   const PairRuns& R = ws.runs;
+  std::size_t next_patch = 0;
   for (std::size_t r = 0; r < R.n_runs(); ++r) {
     const std::uint32_t i0 = R.i0[r], j0 = R.j0[r];
     const std::uint32_t* e = R.pairs.data() + 8 * r;
@@ -334,63 +368,61 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
       for (int d = 0; d < 3; ++d) fi[d] = ti[d] = _mm512_setzero_pd();
     }
     const Vec3& sh = s.list.shift(R.code[r]);
-    const double shift[3] = {sh.x, sh.y, sh.z};
-    const PairState J = load_run(st, j0);
+    V shift[3] = {_mm512_set1_pd(sh.x), _mm512_set1_pd(sh.y), _mm512_set1_pd(sh.z)};
+    PairState J = load_run(st, j0);
+    const __mmask8 pm = R.patch_mask[r];
+    const PairRuns::Patch* patch = R.patches.data() + next_patch;
+    __mmask8 flip = 0;
+    if (pm) next_patch += patch_lanes(st, s.list, pm, patch, J, shift, flip);
     V in[kInputs], o[kOutputs];
     law_inputs(I, J, shift, in);
-    law.operator()<kWriteHistory>(in, e, mask, spring, o, cnt);
+    law.operator()<kWriteHistory>(in, e, mask, flip, spring, o, cnt);
     const V arm_i = o[6], arm_j = o[7];
+    V fj[3], tj[3];  // what the j side receives
     for (int d = 0; d < 3; ++d) {
-      const V f = o[d], cr = o[3 + d];
-      fi[d] = _mm512_add_pd(fi[d], f);
-      ti[d] = _mm512_fnmadd_pd(arm_i, cr, ti[d]);
+      fi[d] = _mm512_add_pd(fi[d], o[d]);
+      ti[d] = _mm512_fnmadd_pd(arm_i, o[3 + d], ti[d]);
+      fj[d] = o[d], tj[d] = arm_j * o[3 + d];
+    }
+    if (pm) patch_sums(S, pm, patch, fj, tj);  // patched lanes' j sums, those lanes then zeroed
+    for (int d = 0; d < 3; ++d) {
       double *F = S[d] + j0, *T = S[3 + d] + j0;
-      _mm512_storeu_pd(F, _mm512_sub_pd(_mm512_loadu_pd(F), f));
-      _mm512_storeu_pd(T, _mm512_fnmadd_pd(arm_j, cr, _mm512_loadu_pd(T)));
+      _mm512_storeu_pd(F, _mm512_sub_pd(_mm512_loadu_pd(F), fj[d]));
+      _mm512_storeu_pd(T, _mm512_sub_pd(_mm512_loadu_pd(T), tj[d]));
     }
   }
   flush();
 
-  // Leftovers, 64 per batch: the same law on lanes filled pair by pair with scalar loads and stores.
-  // They are in list order (rows sorted by i), so the state of i is loaded once per row and its sums
-  // stay in registers while i repeats; j's are added pair by pair.
-  const std::vector<std::uint32_t>& rest = ws.runs.leftovers;
-  std::uint32_t i_row = kNone, i_acc = kNone;
-  Vec3 xi{}, ui{}, vi{}, wi{}, f_acc{}, t_acc{};
-  double ai = 0;
-  auto flush_row = [&] {
-    if (i_acc == kNone) return;
-    for (int d = 0; d < 3; ++d) S[d][i_acc] += f_acc[d], S[3 + d][i_acc] += t_acc[d];
-  };
-  for (std::size_t b0 = 0; b0 < rest.size(); b0 += kBatch) {
-    const std::size_t mb = rest.size() - b0 < kBatch ? rest.size() - b0 : kBatch;
-    const std::uint32_t* e = rest.data() + b0;
-    for (std::size_t k = 0; k < mb; ++k) {
-      const std::uint32_t i = pi[e[k]], j = pj[e[k]];
-      if (i != i_row) xi = st.x[i], ui = st.u[i], vi = st.v[i], wi = st.w[i], ai = st.a[i], i_row = i;
-      const Vec3 l = xi - st.x[j] + s.list.shift(code[e[k]]), du = ui - st.u[j], dv = vi - st.v[j];
-      const Vec3& wj = st.w[j];
-      const double v[kInputs] = {l.x,  l.y,  l.z,  du.x, du.y, du.z, dv.x, dv.y,    dv.z,
-                                 wi.x, wi.y, wi.z, wj.x, wj.y, wj.z, ai,   st.a[j]};
-      for (int q = 0; q < kInputs; ++q) L.in[q][k] = v[q];
+  // Leftover groups (pair_runs.h: no particle twice on one side): state gathered lane by lane, the
+  // sums gathered, added to and scattered back, the i side before the j side so that a particle on
+  // both sides of a group gets both contributions.
+  const double* shifts = &s.list.shift(0).x;  // the 27 image shifts, contiguous
+  for (std::size_t g = 0; g < R.n_groups(); ++g) {
+    const __mmask8 mask = R.gmask[g];
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(R.gi.data() + 8 * g));
+    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(R.gj.data() + 8 * g));
+    const __m256i vc = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(R.gcode.data() + 8 * g));
+    const __m256i vi3 = _mm256_add_epi32(vi, _mm256_add_epi32(vi, vi)), vj3 = _mm256_add_epi32(vj, _mm256_add_epi32(vj, vj));
+    const __m256i vc3 = _mm256_add_epi32(vc, _mm256_add_epi32(vc, vc));
+    const PairState Gi = gather_state(st, vi, vi3), Gj = gather_state(st, vj, vj3);
+    V in[kInputs], o[kOutputs];
+    law_inputs(Gi, Gj, nullptr, in);
+    for (int d = 0; d < 3; ++d) in[d] = _mm512_add_pd(in[d], _mm512_i32gather_pd(vc3, shifts + d, 8));
+    // Missing lanes: l = (1 m, 0, 0), out of contact and finite.
+    in[0] = _mm512_mask_mov_pd(_mm512_set1_pd(1.0), mask, in[0]);
+    in[1] = _mm512_maskz_mov_pd(mask, in[1]), in[2] = _mm512_maskz_mov_pd(mask, in[2]);
+    law.operator()<kWriteHistory>(in, R.gpairs.data() + 8 * g, mask, 0, spring, o, cnt);
+    for (int d = 0; d < 3; ++d) {
+      double *F = S[d], *T = S[3 + d];
+      _mm512_mask_i32scatter_pd(F, mask, vi, _mm512_add_pd(_mm512_i32gather_pd(vi, F, 8), o[d]), 8);
+      _mm512_mask_i32scatter_pd(T, mask, vi, _mm512_fnmadd_pd(o[6], o[3 + d], _mm512_i32gather_pd(vi, T, 8)), 8);
     }
-    for (std::size_t k = mb; k % 8 != 0; ++k)  // padding lanes: r = 1 m, out of contact
-      for (int q = 0; q < kInputs; ++q) L.in[q][k] = q == 0 ? 1.0 : 0.0;
-    const std::size_t ng = (mb + 7) / 8;
-    for (std::size_t g = 0; g < ng; ++g)
-      L.e[g] = e + 8 * g, L.mask[g] = static_cast<__mmask8>(mb - 8 * g >= 8 ? 0xff : (1u << (mb - 8 * g)) - 1u);
-    for (std::size_t g = 0; g < ng; ++g) law.group<kWriteHistory>(L, g, spring, cnt);
-    for (std::size_t k = 0; k < mb; ++k) {
-      const std::uint32_t i = pi[e[k]], j = pj[e[k]];
-      if (i != i_acc) flush_row(), f_acc = t_acc = Vec3{}, i_acc = i;
-      const Vec3 f{L.out[0][k], L.out[1][k], L.out[2][k]}, cr{L.out[3][k], L.out[4][k], L.out[5][k]};
-      f_acc += f;
-      t_acc -= L.out[6][k] * cr;
-      const double arm_j = L.out[7][k];
-      for (int d = 0; d < 3; ++d) S[d][j] -= f[d], S[3 + d][j] -= arm_j * cr[d];
+    for (int d = 0; d < 3; ++d) {
+      double *F = S[d], *T = S[3 + d];
+      _mm512_mask_i32scatter_pd(F, mask, vj, _mm512_sub_pd(_mm512_i32gather_pd(vj, F, 8), o[d]), 8);
+      _mm512_mask_i32scatter_pd(T, mask, vj, _mm512_fnmadd_pd(o[7], o[3 + d], _mm512_i32gather_pd(vj, T, 8)), 8);
     }
   }
-  flush_row();
   unpack(S, P);
   c.n_contacts += cnt.on;
   c.n_sliding += cnt.slide;

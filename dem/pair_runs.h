@@ -5,7 +5,10 @@
 /// seed's regular packing: 94 %, in 4614 runs of which 2459 are full), and a run's pairs read and write 8 consecutive
 /// particles on both sides, so a vectorised kernel loads their state with contiguous vector loads
 /// instead of gathering it pair by pair; lanes without a pair are masked off. The pairs of no run
-/// (and of runs with fewer than kMinLanes pairs) are listed as leftovers.
+/// (and of runs with fewer than kMinLanes pairs) are the leftovers, put into groups of up to 8 with no
+/// particle twice on one side, so that a kernel can gather their state and scatter-add their sums
+/// lane-parallel without two lanes writing the same sum. Before that, a leftover whose lane is free in
+/// a run of its i block fills it as a patch.
 #include <cstdint>
 #include <vector>
 
@@ -22,14 +25,37 @@ struct PairRuns {
   std::vector<std::uint32_t> i0, j0;     ///< first particle of each side, per run
   std::vector<std::uint8_t> code, mask;  ///< image code, lanes present (bit k: pair i0 + k)
   std::vector<std::uint32_t> pairs;      ///< kWidth list indices per run, kAbsent for a missing lane
-  std::vector<std::uint32_t> leftovers;  ///< list indices of the pairs in no run, in list order
+  /// A patch: a pair of no run put into a free lane of a run (lane = i − i0); its j and image code
+  /// are its own, so a kernel loads that lane's j state and shift apart. A flipped patch is the pair
+  /// (j, i) of the list seen from j: in the lane j − i0, partner i, the opposite code, and the spring
+  /// of the list's orientation negated (the law is symmetric under i ↔ j with l, ξ → −l, −ξ). On the
+  /// seed's lattice the patches are the periodic images at the row ends: the pair of a row's first
+  /// sphere with its last, seen from the last, fills the lane the last leaves free in the +x run.
+  struct Patch {
+    std::uint32_t j;
+    std::uint8_t lane, code, flip;
+  };
+  std::vector<std::uint8_t> patch_mask;  ///< per run: the lanes that are patches (also set in mask)
+  std::vector<Patch> patches;            ///< run by run, lane by lane
   std::size_t n_runs() const { return i0.size(); }
-  /// Pairs in runs (the lanes present).
+  /// Pairs in runs (the lanes present, patches included).
   std::size_t n_run_pairs() const;
+
+  /// Leftover groups: kWidth lanes per group of particle i, particle j, image code and list index; a
+  /// missing lane has i = j = 0, code 0 and list index kAbsent. Within a group the i are distinct and
+  /// so are the j (an i may equal a j of another lane).
+  std::vector<std::int32_t> gi, gj, gcode;
+  std::vector<std::uint32_t> gpairs;
+  std::vector<std::uint8_t> gmask;  ///< lanes present
+  std::size_t n_groups() const { return gmask.size(); }
+  /// Pairs in leftover groups.
+  std::size_t n_leftovers() const;
 };
 
 /// Groups the pairs (i, j, code) by (i rounded down to a multiple of 8, j − i, code); a group is a
 /// run if it has at least kMinLanes pairs and both sides' 8 particles exist. Runs are ordered by i0.
+/// Leftovers fill free lanes of runs as patches where they can; the rest are grouped in the order (j − i, code, i): consecutive pairs of one (j − i, code)
+/// never share a particle on a side, and for a lattice's periodic images they come at one stride.
 PairRuns find_translation_runs(const NeighbourList& list);
 
 }  // namespace gw::dem

@@ -161,6 +161,12 @@ TEST_CASE("minimum image across every face, edge and corner", "[unit][dem][neigh
         // Repulsive along the short vector: particle 0 is pushed along −dir, particle 1 along +dir.
         CHECK(norm(f0 + (s.params.k_n * delta) * dir) <= 1e-9 * s.params.k_n * delta);
         CHECK(norm(f1 - (s.params.k_n * delta) * dir) <= 1e-9 * s.params.k_n * delta);
+        // The pair's image code and its opposite (the pair seen from particle 1) negate the shift
+        // exactly (both are ± box lengths).
+        REQUIRE(s.list.n_pairs() == 1);
+        const std::uint8_t c = s.list.shift_code()[0];
+        CHECK(norm(s.list.shift(c)) >= 0.9 * L);  // an image: at least the shortest box length
+        CHECK(norm(s.list.shift(NeighbourList::opposite(c)) + s.list.shift(c)) == 0.0);
       }
   CHECK(n_dirs == 26);
 }

@@ -118,14 +118,15 @@ void randomise_state(System& s, std::mt19937_64& rng) {
   }
 }
 
-/// The seed's regular packing, 8 × 9 × 10 spheres (rows of 8 and of 9 so that the lattice's pairs
-/// both fill whole runs of 8 and leave partial ones), fully periodic, with radii varied by ±5 % (so
+/// The seed's regular packing, 10 × 9 × 8 spheres (rows of 10 as in the seed's, so that runs of 8
+/// straddle rows and the row ends' periodic images take the patched lanes, flipped ones included),
+/// fully periodic, with radii varied by ±5 % (so
 /// a_i ≠ a_j and some contacts open) and springs and velocities as in randomise_state.
 System make_lattice(double gamma_t) {
   System s;
   s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow};
   RegularPackingSpec spec;
-  spec.n_x = 8, spec.n_y = 9, spec.n_layers = 10, spec.pressure = 62e3, spec.periodic_z = true;
+  spec.n_x = 10, spec.n_y = 9, spec.n_layers = 8, spec.pressure = 62e3, spec.periodic_z = true;
   build_regular_packing(spec, s.params.k_n, s);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> f(0.95, 1.05);
@@ -140,10 +141,16 @@ void check_kernel(double gamma_t, bool lattice) {
   Engine engine(s, 1e-7);  // builds the list, allocates springs and rotations
   if (lattice) {
     // Most pairs of a lattice lie in translation runs, the path of the vectorised kernel that loads
-    // 8 consecutive particles at once (pair_runs.h); the rest take its pair-by-pair path.
+    // 8 consecutive particles at once (pair_runs.h); the row ends' images are patched lanes, seen
+    // from i or flipped; the rest are gathered in leftover groups. Each path is exercised here.
     const PairRuns runs = find_translation_runs(s.list);
-    CHECK(runs.leftovers.size() * 10 < s.list.n_pairs());
+    CHECK(runs.n_leftovers() * 10 < s.list.n_pairs());
     CHECK(runs.n_runs() > 100);
+    const auto n_flipped = static_cast<std::size_t>(
+        std::count_if(runs.patches.begin(), runs.patches.end(), [](const auto& p) { return p.flip != 0; }));
+    CHECK(n_flipped > 20);
+    CHECK(runs.patches.size() > n_flipped + 20);
+    CHECK(runs.n_groups() > 0);
   } else {
     REQUIRE(s.list.n_pairs() == 300);
   }

@@ -1,11 +1,12 @@
 // Unit test of the translation runs of a neighbour list (dem/pair_runs.h), which the vectorised pair
 // kernel relies on to load 8 consecutive particles per side: every pair of the list is either in
 // exactly one run lane or a leftover, and lane k of a run is the pair (i0 + k, j0 + k) with the run's
-// image code. A wrong lane would make the kernel compute the force of a different pair, so the
+// image code, or for a patched lane (i0 + k, j, code) of its patch. A wrong lane would make the kernel compute the force of a different pair, so the
 // structure is checked exactly (integers, no tolerance).
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "dem/pair_runs.h"
@@ -19,6 +20,7 @@ namespace {
 
 void check_runs(const NeighbourList& list, const PairRuns& R) {
   std::vector<int> seen(list.n_pairs(), 0);
+  std::size_t next_patch = 0;
   for (std::size_t r = 0; r < R.n_runs(); ++r) {
     REQUIRE(R.i0[r] % PairRuns::kWidth == 0);
     int lanes = 0;
@@ -28,13 +30,45 @@ void check_runs(const NeighbourList& list, const PairRuns& R) {
       CHECK(present == (e != PairRuns::kAbsent));
       if (!present) continue;
       ++lanes, ++seen[e];
-      CHECK(list.first()[e] == R.i0[r] + k);
-      CHECK(list.partner()[e] == R.j0[r] + k);
-      CHECK(list.shift_code()[e] == R.code[r]);
+      std::uint32_t i = list.first()[e], j = list.partner()[e];
+      std::uint8_t code = list.shift_code()[e];
+      if ((R.patch_mask[r] >> k) & 1) {  // a patch: its own j and code, the patches in run and lane order
+        REQUIRE(next_patch < R.patches.size());
+        const PairRuns::Patch& p = R.patches[next_patch++];
+        CHECK(p.lane == k);
+        if (p.flip) std::swap(i, j), code = NeighbourList::opposite(code);  // seen from j
+        CHECK(j == p.j);
+        CHECK(code == p.code);
+      } else {
+        CHECK(j == R.j0[r] + k);
+        CHECK(code == R.code[r]);
+      }
+      CHECK(i == R.i0[r] + k);
     }
     CHECK(lanes >= PairRuns::kMinLanes);
   }
-  for (std::uint32_t e : R.leftovers) ++seen[e];
+  CHECK(next_patch == R.patches.size());
+  // Leftover groups: lane k names its pair's particles and code, and no particle is twice on a side
+  // (two lanes scatter-adding into one sum would lose one of them).
+  for (std::size_t g = 0; g < R.n_groups(); ++g) {
+    REQUIRE(R.gmask[g] != 0);
+    for (int k = 0; k < PairRuns::kWidth; ++k) {
+      const std::size_t at = PairRuns::kWidth * g + k;
+      const std::uint32_t e = R.gpairs[at];
+      const bool present = (R.gmask[g] >> k) & 1;
+      CHECK(present == (e != PairRuns::kAbsent));
+      if (!present) continue;
+      ++seen[e];
+      CHECK(list.first()[e] == static_cast<std::uint32_t>(R.gi[at]));
+      CHECK(list.partner()[e] == static_cast<std::uint32_t>(R.gj[at]));
+      CHECK(list.shift_code()[e] == R.gcode[at]);
+      for (int m = 0; m < k; ++m) {
+        if (!((R.gmask[g] >> m) & 1)) continue;
+        CHECK(R.gi[PairRuns::kWidth * g + m] != R.gi[at]);
+        CHECK(R.gj[PairRuns::kWidth * g + m] != R.gj[at]);
+      }
+    }
+  }
   for (int n : seen) REQUIRE(n == 1);  // every pair exactly once
 }
 
@@ -54,7 +88,11 @@ TEST_CASE("translation runs cover the seed's lattice and account for every pair 
   // runs (94 %), which is what makes the kernel pay off here.
   CHECK(list.n_pairs() == 36000);
   CHECK(R.n_run_pairs() > 0.9 * list.n_pairs());
-  CHECK(R.n_run_pairs() + R.leftovers.size() == list.n_pairs());
+  CHECK(R.n_run_pairs() + R.n_leftovers() == list.n_pairs());
+  // The row ends' images fill the lanes their rows leave free in the runs: nearly all pairs are
+  // in runs then, and the few left over fill their groups.
+  CHECK(R.patches.size() > 1500);
+  CHECK(R.n_leftovers() < 0.01 * list.n_pairs());
 }
 
 TEST_CASE("translation runs of a random packing are consistent too", "[unit][dem]") {

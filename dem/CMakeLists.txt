@@ -7,6 +7,7 @@ add_library(gw_dem STATIC
   contact_forces.cpp
   pair_kernel_avx512.cpp
   pair_runs.cpp
+  pair_springs.cpp
   regular_packing.cpp
   diagnostics.cpp
   stability.cpp

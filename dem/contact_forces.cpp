@@ -247,7 +247,7 @@ void pair_kernel(System& s, double dt, StepCounters& c) {
   const PairInputs in{s.list.first().data(), s.list.partner().data(), s.list.shift_code().data(), shift,
                       P.position.data(), u.data(), P.velocity.data(), P.omega.data(), q.data(), P.radius.data()};
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "springs are read as flat (x, y, z) triples");
-  double* spring = kFriction && !s.pair_spring.empty() ? &s.pair_spring[0].x : nullptr;
+  double* spring = kFriction && !s.pair_spring.empty() ? &s.pair_spring.edit()[0].x : nullptr;
   const std::size_t n_pairs = s.list.n_pairs();
   static thread_local Batch b;  // reused, no allocation
   Counts cnt;
@@ -265,20 +265,22 @@ void pair_kernel(System& s, double dt, StepCounters& c) {
 }
 
 template <bool kFriction, bool kWriteHistory>
-void pair_forces(System& s, double dt, StepCounters& c) {
-  if constexpr (kFriction && kHaveAvx512PairKernel)  // sets forces and torques itself, if it pays
-    if (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs() && pair_forces_avx512<kWriteHistory>(s, dt, c))
-      return;
+bool pair_forces(System& s, double dt, StepCounters& c, double half_kick) {
+  if constexpr (kFriction && kHaveAvx512PairKernel)  // sets forces and torques itself (and kicks), if it pays
+    if (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs() &&
+        pair_forces_avx512<kWriteHistory>(s, dt, c, half_kick))
+      return half_kick > 0;
   // The batched kernel adds into the particles.
   for (auto& f : s.particles.force) f = Vec3{};
   if constexpr (kFriction)
     for (auto& t : s.particles.torque) t = Vec3{};
   if constexpr (kFriction) {
-    if (s.params.gamma_t != 0.0) return pair_kernel<true, true, kWriteHistory>(s, dt, c);
-    return pair_kernel<true, false, kWriteHistory>(s, dt, c);
+    if (s.params.gamma_t != 0.0) pair_kernel<true, true, kWriteHistory>(s, dt, c);
+    else pair_kernel<true, false, kWriteHistory>(s, dt, c);
   } else {
     pair_kernel<false, false, kWriteHistory>(s, dt, c);
   }
+  return false;  // the batched kernel leaves the kick to the caller
 }
 
 template <bool kFriction, bool kWriteHistory>
@@ -325,10 +327,10 @@ void wall_forces(System& s, double dt, StepCounters& c) {
   }
 }
 
-template void pair_forces<false, false>(System&, double, StepCounters&);
-template void pair_forces<false, true>(System&, double, StepCounters&);
-template void pair_forces<true, false>(System&, double, StepCounters&);
-template void pair_forces<true, true>(System&, double, StepCounters&);
+template bool pair_forces<false, false>(System&, double, StepCounters&, double);
+template bool pair_forces<false, true>(System&, double, StepCounters&, double);
+template bool pair_forces<true, false>(System&, double, StepCounters&, double);
+template bool pair_forces<true, true>(System&, double, StepCounters&, double);
 template void wall_forces<false, false>(System&, double, StepCounters&);
 template void wall_forces<false, true>(System&, double, StepCounters&);
 template void wall_forces<true, false>(System&, double, StepCounters&);

@@ -8,9 +8,11 @@
 namespace gw::dem {
 
 /// Sets the particles' forces (and torques when kFriction) to the sums of their pair forces; counts
-/// into `c`.
+/// into `c`. With half_kick > 0 it may also apply the closing half kick v += half_kick F/m, ω +=
+/// half_kick T/I while the sums are at hand (only when no other force is added afterwards, i.e. no
+/// walls); returns whether it did, otherwise the caller kicks.
 template <bool kFriction, bool kWriteHistory>
-void pair_forces(System& s, double dt, StepCounters& c);
+bool pair_forces(System& s, double dt, StepCounters& c, double half_kick = 0);
 
 /// Adds particle–wall forces (and torques) and sets each wall's axial force.
 template <bool kFriction, bool kWriteHistory>

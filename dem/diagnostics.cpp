@@ -15,6 +15,7 @@ void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
   const Particles& P = s.particles;
   const bool fr = s.frictional() && P.has_rotation();
   const auto& start = s.list.row_start();
+  const std::vector<Vec3>& springs = s.pair_spring.list();
   for (std::uint32_t i = 0; i < P.size(); ++i)
     for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::uint32_t j = s.list.partner()[e];
@@ -29,7 +30,7 @@ void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
       if (fr) {
         const double ai = P.radius[i] - 0.5 * delta, aj = P.radius[j] - 0.5 * delta;
         const Vec3 vc = dv - cross(ai * P.omega[i] + aj * P.omega[j], n);
-        tr = tangential_force(s.params, n, vc - dot(vc, n) * n, fn, s.pair_spring[e], 0.0);
+        tr = tangential_force(s.params, n, vc - dot(vc, n) * n, fn, springs[e], 0.0);
       }
       on_pair(i, j, e, l, n, delta, fn, tr);
     }
@@ -72,10 +73,11 @@ Energies compute_energies(const System& s) {
   if (P.has_rotation())
     for (std::size_t i = 0; i < P.size(); ++i) e.rotational += 0.5 * norm2(P.omega[i]) / P.inv_inertia[i];
   const double kn = s.params.k_n, kt = s.params.k_t;
+  const std::vector<Vec3>& springs = s.pair_spring.list();
   auto pair = [&](auto, auto, std::uint32_t e_idx, const Vec3&, const Vec3&, double delta, double,
                   const TangentialResult&) {
     e.elastic_normal += 0.5 * kn * delta * delta;
-    if (!s.pair_spring.empty()) e.elastic_tangential += 0.5 * kt * norm2(s.pair_spring[e_idx]);
+    if (!springs.empty()) e.elastic_tangential += 0.5 * kt * norm2(springs[e_idx]);
   };
   auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3&, double delta, double, const TangentialResult&) {
     e.elastic_normal += 0.5 * kn * delta * delta;

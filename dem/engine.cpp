@@ -1,18 +1,23 @@
 #include "dem/engine.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "dem/contact_forces.h"
 
 namespace gw::dem {
 namespace {
 
+/// Forces (and torques) of the step; with half_kick > 0 and no walls the pair kernel may apply the
+/// closing half kick too (returns whether it did).
 template <bool kFriction, bool kWalls, bool kWriteHistory>
-void compute_forces(System& s, double dt) {
+bool compute_forces(System& s, double dt, double half_kick = 0) {
   StepCounters c;
-  pair_forces<kFriction, kWriteHistory>(s, dt, c);  // sets the forces (and torques), the walls add
+  // Sets the forces (and torques); the walls add theirs, so with walls the kick waits.
+  const bool kicked = pair_forces<kFriction, kWriteHistory>(s, dt, c, kWalls ? 0.0 : half_kick);
   if constexpr (kWalls) wall_forces<kFriction, kWriteHistory>(s, dt, c);
   s.counters = c;
+  return kicked;
 }
 
 /// Particles within reach (a_i + skin) of each wall, rebuilt with the neighbour list.
@@ -30,7 +35,7 @@ void build_wall_candidates(System& s) {
 
 void rebuild_with(System& s, bool frictional) {
   for (auto& x : s.particles.position) x = s.box.wrap(x);
-  s.list.build(s.particles.position, s.particles.radius, s.box, frictional ? &s.pair_spring : nullptr);
+  s.list.build(s.particles.position, s.particles.radius, s.box, frictional ? &s.pair_spring.edit() : nullptr);
   build_wall_candidates(s);
 }
 
@@ -81,36 +86,44 @@ void kick(Particles& P, double half_dt) {
 }
 
 /// The first half of a step in one pass over the particles: half kick, the predicted velocities for the
-/// dashpots and the drift, x += dt v(t + dt/2) (and the same for the rotations).
+/// dashpots and the drift, x += dt v(t + dt/2) (and the half kick of the rotations). Returns whether the
+/// list is due for a rebuild (some particle beyond `limit2` from its position at the last build,
+/// NeighbourList::rebuild_limit2), tested in the same pass so that the positions are read once.
 /// Dashpots are evaluated with the predicted end-of-step velocity v(t+dt) ≈ v(t+dt/2) + (dt/2) F(t)/m
 /// instead of the mid-step one, which would lag by dt/2 and shorten the contact by a relative η0 dt/2
 /// (first order in dt); with the prediction the error is second order (velocity Verlet with a predicted
 /// velocity for dissipative forces, Groot & Warren 1997, J. Chem. Phys. 107:4423, λ = 1/2).
 template <bool kFriction>
-void kick_predict_drift(Particles& P, double dt) {
+bool kick_predict_drift(Particles& P, double dt, const NeighbourList& list, double limit2) {
   const std::size_t n = P.size();
   const double h = 0.5 * dt;
+  const bool due = list.reference().size() != n || limit2 < 0;
   Vec3* __restrict x = P.position.data();
   Vec3* __restrict v = P.velocity.data();
   const Vec3* __restrict f = P.force.data();
   const double* __restrict inv_m = P.inv_mass.data();
-  if (P.velocity_pred.size() == n) {
-    Vec3* __restrict u = P.velocity_pred.data();
+  Vec3* __restrict u = P.velocity_pred.size() == n ? P.velocity_pred.data() : nullptr;
+  // Four loops (predicted velocity or not, test or not) so that each vectorises; the test is a count
+  // without an early exit.
+  std::size_t n_moved = 0;
+  auto drift = [&](auto predict, auto test) {
+    const Vec3* __restrict ref = list.reference().data();
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 a = (h * inv_m[i]) * f[i];
       v[i] += a;
-      u[i] = v[i] + a;
+      if constexpr (decltype(predict)::value) u[i] = v[i] + a;
       x[i] += dt * v[i];
+      if constexpr (decltype(test)::value) n_moved += static_cast<std::size_t>(norm2(x[i] - ref[i]) > limit2);
     }
-  } else {
-    for (std::size_t i = 0; i < n; ++i) {
-      v[i] += (h * inv_m[i]) * f[i];
-      x[i] += dt * v[i];
-    }
-  }
+  };
+  using Yes = std::true_type;
+  using No = std::false_type;
+  if (u && !due) drift(Yes{}, Yes{});
+  else if (u) drift(Yes{}, No{});
+  else if (!due) drift(No{}, Yes{});
+  else drift(No{}, No{});
   if constexpr (kFriction) {
     Vec3* __restrict w = P.omega.data();
-    Vec3* __restrict rot = P.rotation.data();
     const Vec3* __restrict t = P.torque.data();
     const double* __restrict inv_i = P.inv_inertia.data();
     Vec3* __restrict q = P.omega_pred.size() == n ? P.omega_pred.data() : nullptr;
@@ -118,27 +131,28 @@ void kick_predict_drift(Particles& P, double dt) {
       const Vec3 a = (h * inv_i[i]) * t[i];
       w[i] += a;
       if (q) q[i] = w[i] + a;
-      rot[i] += dt * w[i];
     }
   }
+  return due || n_moved > 0;
 }
 
 template <bool kFriction, bool kWalls>
 void step_impl(System& s, double dt) {
   Particles& P = s.particles;
   const double h = 0.5 * dt;
-  kick_predict_drift<kFriction>(P, dt);
+  // The walls first: their kick and motion do not depend on the particles' drift, and their travel
+  // enters the rebuild test made during the drift.
   if constexpr (kWalls) kick_stress_walls(s, h);
   double wall_travel = 0;
   if constexpr (kWalls) {
     move_walls(s, dt);
     for (const Wall& w : s.walls) wall_travel = std::max(wall_travel, w.travel_since_build);
   }
-  if (s.list.needs_rebuild(P.position, wall_travel)) rebuild_with(s, kFriction);
-  compute_forces<kFriction, kWalls, true>(s, dt);
+  if (kick_predict_drift<kFriction>(P, dt, s.list, s.list.rebuild_limit2(wall_travel))) rebuild_with(s, kFriction);
+  const bool kicked = compute_forces<kFriction, kWalls, true>(s, dt, h);
   if constexpr (kWalls)
     for (const Wall& w : s.walls) s.wall_work += -0.5 * w.force * (w.position - w.position_before);
-  kick<kFriction>(P, h);
+  if (!kicked) kick<kFriction>(P, h);
   if constexpr (kWalls) kick_stress_walls(s, h);
   s.time += dt;
   ++s.step;
@@ -155,10 +169,10 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   // The predicted angular velocity only matters for a tangential dashpot (the normal relative velocity
   // does not depend on ω), so a scene with γ_t = 0 (the seed's) neither stores nor gathers it.
   s.particles.omega_pred.assign(fr && s.params.gamma_t > 0 ? s.particles.size() : 0, Vec3{});
-  s.pair_spring.clear();
+  s.pair_spring.edit().clear();
   s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
   rebuild_with(s, fr);
-  if (fr) s.pair_spring.assign(s.list.n_pairs(), Vec3{});
+  if (fr) s.pair_spring.edit().assign(s.list.n_pairs(), Vec3{});
   // The one dispatch point: scene physics -> one of the supported kernels.
   if (fr && wl) step_fn_ = step_impl<true, true>, kernel_name_ = "frictional+walls";
   else if (fr) step_fn_ = step_impl<true, false>, kernel_name_ = "frictional+periodic";

@@ -117,11 +117,15 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
   build_serial_ = ++serial;
 }
 
+double NeighbourList::rebuild_limit2(double extra) const {
+  const double limit = 0.5 * skin_ - extra;
+  return limit > 0 ? limit * limit : -1.0;
+}
+
 bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double extra) const {
   if (reference_.size() != x.size()) return true;
-  const double limit = 0.5 * skin_ - extra;
-  if (limit <= 0) return true;
-  const double limit2 = limit * limit;
+  const double limit2 = rebuild_limit2(extra);
+  if (limit2 < 0) return true;
   // A count without an early exit: the loop vectorises, and it runs to the end whenever no rebuild is
   // due, which is almost every step.
   const Vec3* __restrict xp = x.data();

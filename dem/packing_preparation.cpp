@@ -55,6 +55,7 @@ Measure measure(const System& s) {
   const bool fr = s.frictional() && P.has_rotation();
   Measure m;
   const auto& start = s.list.row_start();
+  const std::vector<Vec3>& springs = s.pair_spring.list();
   for (std::uint32_t i = 0; i < P.size(); ++i)
     for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::uint32_t j = s.list.partner()[e];
@@ -66,7 +67,7 @@ Measure measure(const System& s) {
       Vec3 f = fn * n;
       if (fr) {
         const Vec3 vc = dv - cross((P.radius[i] - 0.5 * delta) * P.omega[i] + (P.radius[j] - 0.5 * delta) * P.omega[j], n);
-        f += tangential_force(s.params, n, vc - dot(vc, n) * n, fn, s.pair_spring[e], 0.0).force;
+        f += tangential_force(s.params, n, vc - dot(vc, n) * n, fn, springs[e], 0.0).force;
       }
       add_outer(m.stress, f, l, inv_v);  // σ = (1/V) Σ f ⊗ l (Luding 2004, Eq. 8, static part)
       for (int a = 0; a < 3; ++a)

@@ -8,6 +8,7 @@
 #include <immintrin.h>
 
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "dem/pair_runs.h"
@@ -19,10 +20,12 @@
 //     8 consecutive particles on each side: each vector quantity is 3 contiguous 512-bit loads put
 //     into x, y, z lanes by 6 permutes, the i side once per block of runs with the same i0, and the
 //     sums are vector read–modify–writes of per-component arrays (the i side's kept in registers
-//     for the block). No gather, no per-value store. A pair of no run that fits a free lane of a run
-//     (the row ends' periodic images on a lattice) is a patch: its j state and shift are broadcast
-//     into that lane and its j sums added apart. The few pairs left are gathered 8 at a time with
-//     vgatherdpd and their sums gather–add–scattered (conflict-free groups, pair_runs.h);
+//     for the block). The springs of the runs are held in run order between steps (pair_springs.h):
+//     3 vector loads and stores per run instead of 8 scattered ones and two transposes. A pair of
+//     no run that fits a free lane of a run (the row ends' periodic images on a lattice) is a
+//     patch: its j state and shift are broadcast into that lane and its j sums added apart. The few
+//     pairs left are gathered 8 at a time with vgatherdpd, their springs in list order, and their
+//     sums gather–add–scattered (conflict-free groups, pair_runs.h);
 //  2. the law runs on 8 lanes with 1/sqrt from vrsqrt14pd and one third-order correction (rsqrt
 //     below) instead of sqrt and division, and the Coulomb cap only when a lane slides;
 //  3. where fewer than half of the pairs lie in runs (an unsorted random packing) it declines and
@@ -65,30 +68,49 @@ inline void deinterleave(const double* p, V& x, V& y, V& z) {
                              _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15), s2);
 }
 
-inline void interleave(double* p, V x, V y, V z) {
+inline void interleave(V out[3], V x, V y, V z) {
   const V t0 = _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), y);
   const V t1 = _mm512_permutex2var_pd(x, _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), y);
   const V t2 = _mm512_permutex2var_pd(x, _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), y);
-  _mm512_storeu_pd(p, _mm512_permutex2var_pd(t0, _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7), z));
-  _mm512_storeu_pd(p + 8, _mm512_permutex2var_pd(t1, _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7), z));
-  _mm512_storeu_pd(p + 16, _mm512_permutex2var_pd(t2, _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15), z));
+  out[0] = _mm512_permutex2var_pd(t0, _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7), z);
+  out[1] = _mm512_permutex2var_pd(t1, _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7), z);
+  out[2] = _mm512_permutex2var_pd(t2, _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15), z);
 }
 
 /// Writes the sums into the particles' force and torque and zeroes them for the next call (the
-/// lines are in cache now; a memset at the start would touch them cold).
-void unpack(Sums& S, Particles& P) {
+/// lines are in cache now; a memset at the start would touch them cold). With half_kick > 0 it also
+/// kicks, v += half_kick F/m and ω += half_kick T/I, from the values in registers.
+void unpack(Sums& S, Particles& P, double half_kick) {
   const std::size_t n = P.size();
   Vec3* dst[2] = {P.force.data(), P.torque.data()};
-  const V zero = _mm512_setzero_pd();
+  Vec3* vel[2] = {P.velocity.data(), P.omega.data()};
+  const double* inv[2] = {P.inv_mass.data(), P.inv_inertia.data()};
+  const V zero = _mm512_setzero_pd(), h = _mm512_set1_pd(half_kick);
+  // 1/m of 8 particles spread over the 24 components of their 8 Vec3.
+  const __m512i spread[3] = {_mm512_setr_epi64(0, 0, 0, 1, 1, 1, 2, 2), _mm512_setr_epi64(2, 3, 3, 3, 4, 4, 4, 5),
+                             _mm512_setr_epi64(5, 5, 6, 6, 6, 7, 7, 7)};
   for (int g = 0; g < 2; ++g) {
     double *sx = S[3 * g], *sy = S[3 * g + 1], *sz = S[3 * g + 2];
-    Vec3* v = dst[g];
+    Vec3 *v = dst[g], *w = vel[g];
+    const double* im = inv[g];
     std::size_t i = 0;
     for (; i + 8 <= n; i += 8) {
-      interleave(&v[i].x, _mm512_loadu_pd(sx + i), _mm512_loadu_pd(sy + i), _mm512_loadu_pd(sz + i));
+      V f[3];
+      interleave(f, _mm512_loadu_pd(sx + i), _mm512_loadu_pd(sy + i), _mm512_loadu_pd(sz + i));
+      double* out = &v[i].x;
+      for (int q = 0; q < 3; ++q) _mm512_storeu_pd(out + 8 * q, f[q]);
+      if (half_kick > 0) {
+        const V hm = h * _mm512_loadu_pd(im + i);
+        double* u = &w[i].x;
+        for (int q = 0; q < 3; ++q)
+          _mm512_storeu_pd(u + 8 * q, _mm512_fmadd_pd(_mm512_permutexvar_pd(spread[q], hm), f[q], _mm512_loadu_pd(u + 8 * q)));
+      }
       _mm512_storeu_pd(sx + i, zero), _mm512_storeu_pd(sy + i, zero), _mm512_storeu_pd(sz + i, zero);
     }
-    for (; i < n; ++i) v[i] = Vec3{sx[i], sy[i], sz[i]}, sx[i] = sy[i] = sz[i] = 0.0;
+    for (; i < n; ++i) {
+      v[i] = Vec3{sx[i], sy[i], sz[i]}, sx[i] = sy[i] = sz[i] = 0.0;
+      if (half_kick > 0) w[i] += (half_kick * im[i]) * v[i];
+    }
   }
 }
 
@@ -122,13 +144,12 @@ inline PairState load_run(const State& st, std::uint32_t i0) {
 }
 
 /// The patched lanes pm of a run (pair_runs.h): their j state and image shift put into the lanes,
-/// one broadcast per value; the flipped lanes are set in `flip`. Returns the number of patches used.
+/// one broadcast per value. Returns the number of patches used.
 inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mmask8 pm, const PairRuns::Patch* p,
-                               PairState& J, V shift[3], __mmask8& flip) {
+                               PairState& J, V shift[3]) {
   std::size_t n = 0;
   for (; pm; pm = static_cast<__mmask8>(pm & (pm - 1)), ++n) {
     const PairRuns::Patch& q = p[n];
-    flip = static_cast<__mmask8>(flip | (q.flip << q.lane));
     const std::uint32_t j = q.j;
     const auto k = static_cast<__mmask8>(1u << q.lane);
     const Vec3& sh = list.shift(q.code);
@@ -225,7 +246,6 @@ inline V dot(V ax, V ay, V az, V bx, V by, V bz) { return fma(ax, bx, fma(ay, by
 inline V cross_x(V ay, V az, V by, V bz) { return _mm512_fmsub_pd(ay, bz, az * by); }  // (a × b)_x
 inline V keep(__mmask8 k, V a) { return _mm512_maskz_mov_pd(k, a); }                    // k ? a : 0
 inline V select(__mmask8 k, V a, V b) { return _mm512_mask_mov_pd(a, k, b); }           // k ? b : a
-inline V negate(__mmask8 k, V a) { return _mm512_mask_sub_pd(a, k, _mm512_setzero_pd(), a); }  // k ? −a : a
 
 /// Running counts (integers).
 struct Counts {
@@ -240,15 +260,10 @@ struct Counts {
 struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
-  /// The 8 pairs at list indices e[k], k in `mask` (other lanes count as out of contact): inputs x,
-  /// outputs out (layout above); springs read and, with kWriteHistory, written, negated in the lanes
-  /// `flip` (pairs seen from their j, pair_runs.h).
-  template <bool kWriteHistory>
-  [[gnu::always_inline]] inline void operator()(const V x[kInputs], const std::uint32_t* e, __mmask8 mask,
-                                                __mmask8 flip, double* spring, V out[kOutputs], Counts& cnt) const {
-    V sx, sy, sz;
-    springs_in(spring, e, mask, sx, sy, sz);
-    if (flip) sx = negate(flip, sx), sy = negate(flip, sy), sz = negate(flip, sz);
+  /// The 8 pairs of the lanes in `mask` (other lanes count as out of contact): inputs x, outputs out
+  /// (layout above); the springs (sx, sy, sz) in, the new ones out.
+  [[gnu::always_inline]] inline void operator()(const V x[kInputs], __mmask8 mask, V& sx, V& sy, V& sz,
+                                                V out[kOutputs], Counts& cnt) const {
     const V lx = x[0], ly = x[1], lz = x[2], ai = x[15], aj = x[16], asum = ai + aj;
     const V r2 = dot(lx, ly, lz, lx, ly, lz);
     const __mmask8 on = _mm512_mask_cmp_pd_mask(mask, r2, asum * asum, _CMP_LT_OQ);
@@ -294,8 +309,6 @@ struct Law {
       sx = select(slide, sx, neg_inv_kt * ftx), sy = select(slide, sy, neg_inv_kt * fty);
       sz = select(slide, sz, neg_inv_kt * ftz);
     }
-    if (flip) sx = negate(flip, sx), sy = negate(flip, sy), sz = negate(flip, sz);
-    if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
     out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
     out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
     out[6] = arm_i, out[7] = arm_j;
@@ -309,22 +322,25 @@ struct Law {
 /// when the list was rebuilt.
 struct Workspace {
   Sums sums;
-  PairRuns runs;
-  std::uint64_t runs_serial = 0;
-  bool worth_it = false;  // at least half of the pairs in runs
+  std::uint64_t decided_serial = 0;  // the list build worth_it was decided for
+  bool worth_it = false;             // at least half of the pairs in runs
 };
 
 }  // namespace
 
 template <bool kWriteHistory>
-bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
+bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick) {
   Particles& P = s.particles;
   const std::size_t n = P.size();
   static thread_local Workspace ws;
-  if (ws.runs_serial != s.list.build_serial() || s.list.build_serial() == 0) {
-    ws.runs = find_translation_runs(s.list), ws.runs_serial = s.list.build_serial();
-    ws.worth_it = 2 * ws.runs.n_run_pairs() >= s.list.n_pairs();
-  }
+  // The runs of this list build, kept with the springs (which the kernel holds in run order).
+  PairSprings& springs = s.pair_spring;
+  const std::uint64_t serial = s.list.build_serial();
+  if (springs.runs_serial() != serial || serial == 0)
+    springs.set_runs(std::make_shared<const PairRuns>(find_translation_runs(s.list)), serial);
+  const PairRuns& R = springs.runs();
+  if (ws.decided_serial != serial || serial == 0)
+    ws.worth_it = 2 * R.n_run_pairs() >= s.list.n_pairs(), ws.decided_serial = serial;
   if (!ws.worth_it) return false;
   Sums& S = ws.sums;
   if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
@@ -338,7 +354,8 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
                 _mm512_set1_pd(dt),
                 _mm512_set1_pd(p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL),
                 _mm512_set1_pd(-1.0 / p.k_t)};
-  double* spring = s.pair_spring.empty() ? nullptr : &s.pair_spring[0].x;  // no pairs: never read
+  double* const run_xi = springs.run_order(kWriteHistory);
+  double* spring = springs.empty() ? nullptr : &springs.outside_runs()->x;  // the groups' (no pairs: never read)
   Counts cnt;
 
   // Runs: inputs from contiguous loads, the i side loaded once while i0 repeats (runs come in blocks
@@ -356,11 +373,9 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
       _mm512_storeu_pd(T, _mm512_add_pd(_mm512_loadu_pd(T), ti[d]));
     }
   };
-  const PairRuns& R = ws.runs;
   std::size_t next_patch = 0;
   for (std::size_t r = 0; r < R.n_runs(); ++r) {
     const std::uint32_t i0 = R.i0[r], j0 = R.j0[r];
-    const std::uint32_t* e = R.pairs.data() + 8 * r;
     const __mmask8 mask = R.mask[r];
     if (i0 != i_blk) {
       flush();
@@ -372,11 +387,13 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
     PairState J = load_run(st, j0);
     const __mmask8 pm = R.patch_mask[r];
     const PairRuns::Patch* patch = R.patches.data() + next_patch;
-    __mmask8 flip = 0;
-    if (pm) next_patch += patch_lanes(st, s.list, pm, patch, J, shift, flip);
+    if (pm) next_patch += patch_lanes(st, s.list, pm, patch, J, shift);
     V in[kInputs], o[kOutputs];
     law_inputs(I, J, shift, in);
-    law.operator()<kWriteHistory>(in, e, mask, flip, spring, o, cnt);
+    double* xi = run_xi + 24 * r;  // the run's springs, lane order (pair_springs.h)
+    V sx = _mm512_loadu_pd(xi), sy = _mm512_loadu_pd(xi + 8), sz = _mm512_loadu_pd(xi + 16);
+    law(in, mask, sx, sy, sz, o, cnt);
+    if constexpr (kWriteHistory) _mm512_storeu_pd(xi, sx), _mm512_storeu_pd(xi + 8, sy), _mm512_storeu_pd(xi + 16, sz);
     const V arm_i = o[6], arm_j = o[7];
     V fj[3], tj[3];  // what the j side receives
     for (int d = 0; d < 3; ++d) {
@@ -411,7 +428,11 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
     // Missing lanes: l = (1 m, 0, 0), out of contact and finite.
     in[0] = _mm512_mask_mov_pd(_mm512_set1_pd(1.0), mask, in[0]);
     in[1] = _mm512_maskz_mov_pd(mask, in[1]), in[2] = _mm512_maskz_mov_pd(mask, in[2]);
-    law.operator()<kWriteHistory>(in, R.gpairs.data() + 8 * g, mask, 0, spring, o, cnt);
+    const std::uint32_t* e = R.gpairs.data() + 8 * g;
+    V sx, sy, sz;
+    springs_in(spring, e, mask, sx, sy, sz);
+    law(in, mask, sx, sy, sz, o, cnt);
+    if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
     for (int d = 0; d < 3; ++d) {
       double *F = S[d], *T = S[3 + d];
       _mm512_mask_i32scatter_pd(F, mask, vi, _mm512_add_pd(_mm512_i32gather_pd(vi, F, 8), o[d]), 8);
@@ -423,15 +444,15 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c) {
       _mm512_mask_i32scatter_pd(T, mask, vj, _mm512_fnmadd_pd(o[7], o[3 + d], _mm512_i32gather_pd(vj, T, 8)), 8);
     }
   }
-  unpack(S, P);
+  unpack(S, P, half_kick);
   c.n_contacts += cnt.on;
   c.n_sliding += cnt.slide;
   c.n_tension += cnt.tension;
   return true;
 }
 
-template bool pair_forces_avx512<false>(System&, double, StepCounters&);
-template bool pair_forces_avx512<true>(System&, double, StepCounters&);
+template bool pair_forces_avx512<false>(System&, double, StepCounters&, double);
+template bool pair_forces_avx512<true>(System&, double, StepCounters&, double);
 
 }  // namespace gw::dem
 

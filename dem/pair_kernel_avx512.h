@@ -17,11 +17,13 @@ inline constexpr bool kHaveAvx512PairKernel = false;
 
 /// Sets the particles' forces and torques to their pair sums (μ > 0, γ_t = 0) and counts into `c`;
 /// with kWriteHistory = false the springs are left untouched. Returns false, and does nothing, when
-/// fewer than half of the pairs lie in translation runs (pair_runs.h): the pairs outside runs take a
-/// pair-by-pair path that is slower than the batched kernel of contact_forces.cpp (random packings:
-/// about 1.15 × its time, the seed's lattice with 94 % in runs: 0.79 ×; docs/benchmarks.md). Requires the
-/// rotational arrays and one spring per pair. Defined only when kHaveAvx512PairKernel.
+/// fewer than half of the pairs lie in translation runs (pair_runs.h), where the batched kernel of
+/// contact_forces.cpp is as fast or faster (docs/benchmarks.md). The springs of the runs stay in
+/// run order in s.pair_spring between calls (pair_springs.h). Requires the rotational arrays and one
+/// spring per pair. Defined only when kHaveAvx512PairKernel.
+/// With half_kick > 0 the pass that writes the sums into the particles also applies the half kick
+/// v += half_kick F/m, ω += half_kick T/I (contact_forces.h).
 template <bool kWriteHistory>
-bool pair_forces_avx512(System& s, double dt, StepCounters& c);
+bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick = 0);
 
 }  // namespace gw::dem

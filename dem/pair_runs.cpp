@@ -77,6 +77,7 @@ void patch_runs(const NeighbourList& list, std::vector<std::uint32_t>& rest, Pai
     }
     out.mask[r] = static_cast<std::uint8_t>(out.mask[r] | (1u << lane));
     out.patch_mask[r] = static_cast<std::uint8_t>(out.patch_mask[r] | (1u << lane));
+    out.flip_mask[r] = static_cast<std::uint8_t>(out.flip_mask[r] | (p.flip << lane));
     out.pairs[kW * r + lane] = e;
     found.emplace_back(r, lane, p);
   }
@@ -121,7 +122,7 @@ PairRuns find_translation_runs(const NeighbourList& list) {
         mask = static_cast<std::uint8_t>(mask | (1u << lane));
         out.pairs[base + lane] = std::get<4>(key[k]);
       }
-      out.mask.push_back(mask), out.patch_mask.push_back(0);
+      out.mask.push_back(mask), out.patch_mask.push_back(0), out.flip_mask.push_back(0);
     } else {
       for (std::size_t k = a; k < b; ++k) rest.push_back(std::get<4>(key[k]));
     }

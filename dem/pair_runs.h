@@ -36,6 +36,7 @@ struct PairRuns {
     std::uint8_t lane, code, flip;
   };
   std::vector<std::uint8_t> patch_mask;  ///< per run: the lanes that are patches (also set in mask)
+  std::vector<std::uint8_t> flip_mask;   ///< per run: the lanes that are flipped patches
   std::vector<Patch> patches;            ///< run by run, lane by lane
   std::size_t n_runs() const { return i0.size(); }
   /// Pairs in runs (the lanes present, patches included).

@@ -16,7 +16,6 @@ void Particles::add(const Vec3& x, double a, double rho) {
   if (!omega.empty()) {
     omega.push_back({});
     torque.push_back({});
-    rotation.push_back({});
   }
 }
 
@@ -33,7 +32,7 @@ void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
 }  // namespace
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
-  for (auto* v : {&position, &velocity, &force, &omega, &torque, &rotation, &velocity_pred, &omega_pred})
+  for (auto* v : {&position, &velocity, &force, &omega, &torque, &velocity_pred, &omega_pred})
     apply(*v, order);
   for (auto* v : {&radius, &mass, &inv_mass, &inv_inertia}) apply(*v, order);
 }
@@ -42,7 +41,6 @@ void Particles::enable_rotation(bool on) {
   const std::size_t n = on ? size() : 0;
   omega.assign(n, {});
   torque.assign(n, {});
-  rotation.assign(n, {});
 }
 
 }  // namespace gw::dem

@@ -15,7 +15,6 @@ struct Particles {
   std::vector<Vec3> force;             ///< total force [N]
   std::vector<Vec3> omega;             ///< angular velocity [rad/s] (rotating scenes only)
   std::vector<Vec3> torque;            ///< [N m] (rotating scenes only)
-  std::vector<Vec3> rotation;          ///< accumulated rotation vector ∫ω dt [rad] (rotating scenes only)
   std::vector<Vec3> velocity_pred;     ///< predicted end-of-step velocity for the dashpots (damped scenes only)
   std::vector<Vec3> omega_pred;        ///< predicted end-of-step angular velocity (scenes with γ_t > 0 only)
   std::vector<double> radius;          ///< a [m]

@@ -8,6 +8,7 @@
 #include "dem/box.h"
 #include "dem/contact_params.h"
 #include "dem/neighbour_list.h"
+#include "dem/pair_springs.h"
 #include "dem/particles.h"
 #include "dem/wall.h"
 
@@ -31,7 +32,7 @@ struct System {
   double time = 0;                ///< [s]
   std::int64_t step = 0;
   NeighbourList list{0.0};
-  std::vector<Vec3> pair_spring;                 ///< ξ per neighbour-list pair (frictional scenes only)
+  PairSprings pair_spring;                       ///< ξ per neighbour-list pair (frictional scenes only)
   std::vector<std::vector<Vec3>> wall_spring;    ///< ξ per wall per particle (frictional scenes only)
   std::vector<std::vector<std::uint32_t>> wall_candidates;  ///< particles within reach of each wall
   double wall_work = 0;           ///< cumulative work done on the particles by the walls [J]

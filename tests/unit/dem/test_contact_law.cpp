@@ -182,7 +182,7 @@ TEST_CASE("rigid rotation of a contacting pair rotates the forces and keeps thei
     const Vec3 n0 = (1.0 / norm(l0)) * l0;
     const Vec3 xi0{4e-7, 1e-7, -4e-7 * 0.6 / 0.8};  // ⟂ n0
     REQUIRE(std::abs(dot(xi0, n0)) < 1e-20);
-    s.pair_spring[0] = rot(R, xi0);
+    s.pair_spring.edit()[0] = rot(R, xi0);
     evaluate_forces_readonly(s, 0.0);
     return s;
   };

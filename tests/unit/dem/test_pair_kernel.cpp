@@ -60,7 +60,7 @@ void reference_pair(const System& s, std::size_t e, double dt, Expected& ex) {
   };
   const Vec3 vt = tangential(P.velocity[i] - P.velocity[j], P.omega[i], P.omega[j]);
   const Vec3 vt_d = tangential(P.velocity_pred[i] - P.velocity_pred[j], P.omega_pred[i], P.omega_pred[j]);
-  const Vec3 xi0 = s.pair_spring[e], proj = xi0 - dot(xi0, n) * n;
+  const Vec3 xi0 = s.pair_spring.list()[e], proj = xi0 - dot(xi0, n) * n;
   Vec3 xi = (norm(proj) > 0 ? norm(xi0) / norm(proj) : 0.0) * proj + dt * vt;
   Vec3 ft = -p.k_t * xi - p.gamma_t * vt_d;
   const double f_max = p.mu * std::max(fn, 0.0);  // no friction under an attractive normal force
@@ -114,7 +114,7 @@ void randomise_state(System& s, std::mt19937_64& rng) {
     t = (1.0 / norm(t)) * t;
     // |ξ| up to 3e-5 m (k_t |ξ| up to 0.6 N, as large as μ f_n at the largest overlap 2e-5 m, so that
     // about two thirds of the contacts slide), tilted out of the tangent plane by up to 42°.
-    s.pair_spring[e] = (3e-5 * std::abs(u(rng))) * (t + (0.9 * u(rng)) * n);
+    s.pair_spring.edit()[e] = (3e-5 * std::abs(u(rng))) * (t + (0.9 * u(rng)) * n);
   }
 }
 
@@ -177,7 +177,7 @@ void check_kernel(double gamma_t, bool lattice) {
   };
   CHECK(worst(s.particles.force, ex.force) < 1e-12);
   CHECK(worst(s.particles.torque, ex.torque) < 1e-12);
-  CHECK(worst(s.pair_spring, ex.spring) < 1e-12);
+  CHECK(worst(s.pair_spring.list(), ex.spring) < 1e-12);
 }
 
 }  // namespace

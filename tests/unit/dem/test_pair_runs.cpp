@@ -5,11 +5,15 @@
 // structure is checked exactly (integers, no tolerance).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <memory>
 #include <random>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "dem/pair_runs.h"
+#include "dem/pair_springs.h"
 #include "dem/regular_packing.h"
 #include "dem/system.h"
 
@@ -107,4 +111,60 @@ TEST_CASE("translation runs of a random packing are consistent too", "[unit][dem
   list.build(s.particles.position, s.particles.radius, s.box);
   REQUIRE(list.n_pairs() > 1000);
   check_runs(list, find_translation_runs(list));
+}
+
+TEST_CASE("springs held in run order are written back before anyone reads or changes them",
+          "[unit][dem]") {
+  // The pair kernel keeps the run lanes' springs in its own order between steps (pair_springs.h);
+  // every list-order reader must see them, with the sign of a flipped patch undone. Exact values
+  // (no arithmetic but negation), so any lane mix-up shows.
+  System s;
+  RegularPackingSpec spec;  // rows of 10: runs straddle rows, patches and flipped patches occur
+  spec.n_x = 10, spec.n_y = 9, spec.n_layers = 8, spec.pressure = 62e3, spec.periodic_z = true;
+  build_regular_packing(spec, 1e5, s);
+  NeighbourList list(0.2e-3);
+  list.build(s.particles.position, s.particles.radius, s.box);
+  auto runs = std::make_shared<const PairRuns>(find_translation_runs(list));
+  REQUIRE(std::count(runs->flip_mask.begin(), runs->flip_mask.end(), 0) < static_cast<long>(runs->n_runs()));
+  PairSprings sp;
+  auto xi_of = [](std::size_t e) { return Vec3{1e-9 * double(e), 2e-9 * double(e), -3e-9 * double(e)}; };
+  sp.edit().resize(list.n_pairs());
+  for (std::size_t e = 0; e < list.n_pairs(); ++e) sp.edit()[e] = xi_of(e);
+  sp.set_runs(runs, list.build_serial());
+  double* p = sp.run_order(true);
+  for (std::size_t r = 0; r < runs->n_runs(); ++r)
+    for (int k = 0; k < PairRuns::kWidth; ++k) {
+      double* lane = p + 24 * r + k;
+      if (!((runs->mask[r] >> k) & 1)) {
+        CHECK(lane[0] == 0.0);
+        continue;
+      }
+      const double sign = (runs->flip_mask[r] >> k) & 1 ? -1.0 : 1.0;
+      const Vec3 xi = xi_of(runs->pairs[PairRuns::kWidth * r + k]);
+      CHECK(lane[0] == sign * xi.x);
+      CHECK(lane[8] == sign * xi.y);
+      CHECK(lane[16] == sign * xi.z);
+      lane[0] += 1.0, lane[8] += 2.0, lane[16] += 3.0;  // a kernel's new springs, in lane orientation
+    }
+  // New runs while the copy is newer than the list would lose it.
+  CHECK_THROWS_AS(sp.set_runs(runs, list.build_serial()), std::logic_error);
+  const std::vector<Vec3>& out = sp.list();  // written back
+  std::vector<int> in_run(list.n_pairs(), 0);
+  for (std::size_t r = 0; r < runs->n_runs(); ++r)
+    for (int k = 0; k < PairRuns::kWidth; ++k)
+      if ((runs->mask[r] >> k) & 1) {
+        const std::uint32_t e = runs->pairs[PairRuns::kWidth * r + k];
+        const double sign = (runs->flip_mask[r] >> k) & 1 ? -1.0 : 1.0;
+        in_run[e] = 1;
+        CHECK(out[e].x == sign * (sign * xi_of(e).x + 1.0));
+        CHECK(out[e].y == sign * (sign * xi_of(e).y + 2.0));
+        CHECK(out[e].z == sign * (sign * xi_of(e).z + 3.0));
+      }
+  for (std::size_t e = 0; e < list.n_pairs(); ++e)
+    if (!in_run[e]) CHECK(out[e].x == xi_of(e).x);  // pairs in no run: untouched
+  // An edit drops the copy: the next run-order view is made from the edited list.
+  REQUIRE((runs->mask[0] & 1) != 0);
+  sp.edit()[runs->pairs[0]] = Vec3{7.0, 8.0, 9.0};
+  CHECK(sp.run_order(false)[0] == ((runs->flip_mask[0] & 1) ? -7.0 : 7.0));
+  sp.set_runs(runs, list.build_serial());  // nothing newer: allowed
 }

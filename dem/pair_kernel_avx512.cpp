@@ -30,7 +30,8 @@
 //     below) instead of sqrt and division, and the Coulomb cap only when a lane slides;
 //  3. where fewer than half of the pairs lie in runs (an unsorted random packing) it declines and
 //     the batched kernel runs. A prepared random packing (spatially sorted) has 84 % of its pairs in
-//     runs, but runs of few lanes: there the two kernels measure even (docs/benchmarks.md).
+//     runs and patches, in runs of few lanes: there it is 0.94 × the batched kernel's time
+//     (docs/benchmarks.md).
 // Measured side by side in docs/benchmarks.md (DEM engine).
 
 namespace gw::dem {

@@ -1,14 +1,15 @@
 #pragma once
 /// \file pair_runs.h
 /// Translation runs of a neighbour list: up to 8 pairs (i0 + k, j0 + k), k = 0 … 7, with one image
-/// shift, i0 a multiple of 8. In a lattice numbered row by row most pairs fall into such runs (the
-/// seed's regular packing: 94 %, in 4614 runs of which 2459 are full), and a run's pairs read and write 8 consecutive
-/// particles on both sides, so a vectorised kernel loads their state with contiguous vector loads
-/// instead of gathering it pair by pair; lanes without a pair are masked off. The pairs of no run
-/// (and of runs with fewer than kMinLanes pairs) are the leftovers, put into groups of up to 8 with no
-/// particle twice on one side, so that a kernel can gather their state and scatter-add their sums
-/// lane-parallel without two lanes writing the same sum. Before that, a leftover whose lane is free in
-/// a run of its i block fills it as a patch.
+/// shift, i0 a multiple of 8. In a lattice numbered row by row most pairs fall into such runs, and a
+/// run's pairs read and write 8 consecutive particles on both sides, so a vectorised kernel loads
+/// their state with contiguous vector loads instead of gathering it pair by pair; lanes without a
+/// pair are masked off. A pair of no run (or of a run with fewer than kMinLanes pairs) whose lane is
+/// free in a run of its i block, or of its j block seen from j, fills that lane as a patch (its own
+/// j and shift). The rest are leftovers, put into groups of up to 8 with no particle twice on one
+/// side, so that a kernel can gather their state and scatter-add their sums lane-parallel. The seed's
+/// regular packing (10 × 10 × 60): 4614 runs, 94 % of the 36 000 pairs before the patches, 99.8 %
+/// with the 2116 patches; 79 pairs in 12 groups.
 #include <cstdint>
 #include <vector>
 

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "dem/contact_forces.h"
+#include "dem/diagnostics.h"
 #include "dem/engine.h"
 #include "dem/pair_runs.h"
 #include "dem/regular_packing.h"
@@ -196,4 +197,49 @@ TEST_CASE("pair kernel equals the contact law pair by pair on a polydisperse lat
           "[unit][dem][contact]") {
   check_kernel(0.0, true);   // the seed's model (γ_t = 0): the vectorised kernel where the CPU has AVX-512
   check_kernel(1e-2, true);  // with a tangential dashpot: the batched kernel
+}
+
+TEST_CASE("springs held in run order across steps and list rebuilds give the same run as springs handed back every step",
+          "[unit][dem][contact]") {
+  // Where the CPU has AVX-512 the kernel keeps the run lanes' springs in its own order between steps
+  // (pair_springs.h) and writes them back only when someone reads them, or before a list rebuild
+  // remaps them. Run B hands them back after every step (edit(): written back and dropped, so the
+  // kernel makes its copy from the list again); run A keeps them and reads energies now and then. The
+  // arithmetic is the same, so the two runs agree bit for bit; a copy lost, stale or written to the
+  // wrong pair at a rebuild would not. Random velocities of 3 m/s (overlaps up to ≈ 3 % of a radius)
+  // make contacts open and close, pairs enter and leave the list and many slide; a common drift of
+  // (1, 0.6, 0.4) m/s carries the lattice across the periodic faces: 12 list builds in 3000 steps.
+  // (Without AVX-512 both runs take the batched kernel and agree trivially.)
+  auto make = [] {
+    System s = make_lattice(0.0);
+    std::mt19937_64 rng(21);
+    std::normal_distribution<double> g(0.0, 3.0);
+    for (auto& v : s.particles.velocity) v = {1.0 + g(rng), 0.6 + g(rng), 0.4 + g(rng)};
+    return s;
+  };
+  System a = make(), b = make();
+  Engine ea(a, 1e-7), eb(b, 1e-7);
+  std::size_t max_sliding = 0;
+  double e_tangential = 0;
+  for (int k = 1; k <= 3000; ++k) {
+    ea.step();
+    eb.step();
+    b.pair_spring.edit();
+    max_sliding = std::max(max_sliding, a.counters.n_sliding);
+    if (k % 250 == 0) e_tangential = std::max(e_tangential, compute_energies(a).elastic_tangential);
+  }
+  CHECK(a.list.n_builds() >= 3);
+  CHECK(max_sliding > 10);
+  CHECK(e_tangential > 0);
+  REQUIRE(a.pair_spring.size() == b.pair_spring.size());
+  auto identical = [](const Vec3& p, const Vec3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; };
+  bool same = true;
+  for (std::size_t i = 0; i < a.particles.size(); ++i)
+    same = same && identical(a.particles.position[i], b.particles.position[i]) &&
+           identical(a.particles.omega[i], b.particles.omega[i]);
+  CHECK(same);
+  const std::vector<Vec3>&xa = a.pair_spring.list(), &xb = b.pair_spring.list();
+  bool same_springs = true;
+  for (std::size_t e = 0; e < xa.size(); ++e) same_springs = same_springs && identical(xa[e], xb[e]);
+  CHECK(same_springs);
 }

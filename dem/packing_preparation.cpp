@@ -389,7 +389,11 @@ void update_ratios(const Measure& m, const Measure& prev, const Vec3& predicted,
   if (std::abs(want_m) > 3 * floor) rho[0] = std::clamp(got_m / want_m, kMinBulkRatio, 1.0);
   const double num = got_d[0] * want_d[0] + got_d[1] * want_d[1] + got_d[2] * want_d[2];
   const double den = want_d[0] * want_d[0] + want_d[1] * want_d[1] + want_d[2] * want_d[2];
-  if (!mean_only && std::sqrt(den) > floor) rho[1] = std::clamp(num / den, 0.1, 1.0);
+  // A deviatoric response against the prediction (num < 0) is a rearrangement, not a soft elastic
+  // response: clamping its ratio to the floor would raise the gain 1/ρ_dev to its largest, and the next
+  // corrections ran the box shape away (anisotropic targets, 300 spheres: 2 of 5 seeds collapsed the
+  // box along z or ran out of steps). Fall back to the affine estimate instead.
+  if (!mean_only && std::sqrt(den) > floor) rho[1] = num > 0 ? std::clamp(num / den, 0.1, 1.0) : 1.0;
 }
 
 /// Walls "bottom" (fixed) and "top" at the ends of the box along z.

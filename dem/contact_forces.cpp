@@ -266,10 +266,10 @@ void pair_kernel(System& s, double dt, StepCounters& c) {
 
 template <bool kFriction, bool kWriteHistory>
 bool pair_forces(System& s, double dt, StepCounters& c, double half_kick) {
-  if constexpr (kFriction && kHaveAvx512PairKernel)  // sets forces and torques itself (and kicks), if it pays
-    if (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs() &&
-        pair_forces_avx512<kWriteHistory>(s, dt, c, half_kick))
-      return half_kick > 0;
+  if constexpr (kHaveAvx512PairKernel) {  // sets forces (and torques) itself, and kicks, if it pays
+    const bool fits = !kFriction || (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs());
+    if (fits && pair_forces_avx512<kFriction, kWriteHistory>(s, dt, c, half_kick)) return half_kick > 0;
+  }
   // The batched kernel adds into the particles.
   for (auto& f : s.particles.force) f = Vec3{};
   if constexpr (kFriction)

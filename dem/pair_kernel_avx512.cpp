@@ -32,6 +32,7 @@
 //     the batched kernel runs. A prepared random packing (spatially sorted) has 84 % of its pairs in
 //     runs and patches, in runs of few lanes: there it is 0.94 × the batched kernel's time
 //     (docs/benchmarks.md).
+// Without friction the same runs carry the normal force alone: x, u and a per side, three sums.
 // Measured side by side in docs/benchmarks.md (DEM engine).
 
 namespace gw::dem {
@@ -80,7 +81,9 @@ inline void interleave(V out[3], V x, V y, V z) {
 
 /// Writes the sums into the particles' force and torque and zeroes them for the next call (the
 /// lines are in cache now; a memset at the start would touch them cold). With half_kick > 0 it also
-/// kicks, v += half_kick F/m and ω += half_kick T/I, from the values in registers.
+/// kicks, v += half_kick F/m and ω += half_kick T/I, from the values in registers. Without
+/// friction only the forces.
+template <bool kFriction>
 void unpack(Sums& S, Particles& P, double half_kick) {
   const std::size_t n = P.size();
   Vec3* dst[2] = {P.force.data(), P.torque.data()};
@@ -90,7 +93,7 @@ void unpack(Sums& S, Particles& P, double half_kick) {
   // 1/m of 8 particles spread over the 24 components of their 8 Vec3.
   const __m512i spread[3] = {_mm512_setr_epi64(0, 0, 0, 1, 1, 1, 2, 2), _mm512_setr_epi64(2, 3, 3, 3, 4, 4, 4, 5),
                              _mm512_setr_epi64(5, 5, 6, 6, 6, 7, 7, 7)};
-  for (int g = 0; g < 2; ++g) {
+  for (int g = 0; g < (kFriction ? 2 : 1); ++g) {
     double *sx = S[3 * g], *sy = S[3 * g + 1], *sz = S[3 * g + 2];
     Vec3 *v = dst[g], *w = vel[g];
     const double* im = inv[g];
@@ -122,30 +125,39 @@ struct PairState {
 
 /// The law's inputs of 8 pairs (layout of Law) from their particles' state and image shifts (null:
 /// none, the caller adds them).
+/// Without friction only l, u_i − u_j and the radii.
+template <bool kFriction>
 inline void law_inputs(const PairState& I, const PairState& J, const V* shift, V in[kInputs]) {
   for (int d = 0; d < 3; ++d) {
     in[d] = _mm512_sub_pd(I.x[d], J.x[d]);
     if (shift) in[d] = _mm512_add_pd(in[d], shift[d]);
     in[3 + d] = _mm512_sub_pd(I.u[d], J.u[d]);
-    in[6 + d] = _mm512_sub_pd(I.v[d], J.v[d]);
-    in[9 + d] = I.w[d], in[12 + d] = J.w[d];
+    if constexpr (kFriction) {
+      in[6 + d] = _mm512_sub_pd(I.v[d], J.v[d]);
+      in[9 + d] = I.w[d], in[12 + d] = J.w[d];
+    }
   }
   in[15] = I.a, in[16] = J.a;
 }
 
-/// State of the 8 consecutive particles i0 … i0+7 (24 contiguous doubles per vector quantity).
+/// State of the 8 consecutive particles i0 … i0+7 (24 contiguous doubles per vector quantity);
+/// without friction x, u and a only.
+template <bool kFriction>
 inline PairState load_run(const State& st, std::uint32_t i0) {
   PairState p;
   deinterleave(&st.x[i0].x, p.x[0], p.x[1], p.x[2]);
   deinterleave(&st.u[i0].x, p.u[0], p.u[1], p.u[2]);
-  deinterleave(&st.v[i0].x, p.v[0], p.v[1], p.v[2]);
-  deinterleave(&st.w[i0].x, p.w[0], p.w[1], p.w[2]);
+  if constexpr (kFriction) {
+    deinterleave(&st.v[i0].x, p.v[0], p.v[1], p.v[2]);
+    deinterleave(&st.w[i0].x, p.w[0], p.w[1], p.w[2]);
+  }
   p.a = _mm512_loadu_pd(st.a + i0);
   return p;
 }
 
 /// The patched lanes pm of a run (pair_runs.h): their j state and image shift put into the lanes,
 /// one broadcast per value. Returns the number of patches used.
+template <bool kFriction>
 inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mmask8 pm, const PairRuns::Patch* p,
                                PairState& J, V shift[3]) {
   std::size_t n = 0;
@@ -157,8 +169,10 @@ inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mma
     for (int d = 0; d < 3; ++d) {
       J.x[d] = _mm512_mask_mov_pd(J.x[d], k, _mm512_set1_pd(st.x[j][d]));
       J.u[d] = _mm512_mask_mov_pd(J.u[d], k, _mm512_set1_pd(st.u[j][d]));
-      J.v[d] = _mm512_mask_mov_pd(J.v[d], k, _mm512_set1_pd(st.v[j][d]));
-      J.w[d] = _mm512_mask_mov_pd(J.w[d], k, _mm512_set1_pd(st.w[j][d]));
+      if constexpr (kFriction) {
+        J.v[d] = _mm512_mask_mov_pd(J.v[d], k, _mm512_set1_pd(st.v[j][d]));
+        J.w[d] = _mm512_mask_mov_pd(J.w[d], k, _mm512_set1_pd(st.w[j][d]));
+      }
       shift[d] = _mm512_mask_mov_pd(shift[d], k, _mm512_set1_pd(sh[d]));
     }
     J.a = _mm512_mask_mov_pd(J.a, k, _mm512_set1_pd(st.a[j]));
@@ -167,23 +181,31 @@ inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mma
 }
 
 /// The j sums of a run's patched lanes pm, added one by one to their own j; then those lanes of f
-/// and t are zeroed for the run's contiguous j update.
+/// and t are zeroed for the run's contiguous j update (without friction f only).
+template <bool kFriction>
 inline void patch_sums(Sums& S, __mmask8 pm, const PairRuns::Patch* p, V f[3], V t[3]) {
+  constexpr int kQ = kFriction ? 6 : 3;
   alignas(64) double buf[6][8];
-  for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[d], f[d]), _mm512_store_pd(buf[3 + d], t[d]);
+  for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[d], f[d]);
+  if constexpr (kFriction)
+    for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[3 + d], t[d]);
   std::size_t n = 0;
   for (__mmask8 m = pm; m; m = static_cast<__mmask8>(m & (m - 1)), ++n)
-    for (int q = 0; q < 6; ++q) S[q][p[n].j] -= buf[q][p[n].lane];
+    for (int q = 0; q < kQ; ++q) S[q][p[n].j] -= buf[q][p[n].lane];
   const auto run = static_cast<__mmask8>(~pm);
-  for (int d = 0; d < 3; ++d) f[d] = _mm512_maskz_mov_pd(run, f[d]), t[d] = _mm512_maskz_mov_pd(run, t[d]);
+  for (int d = 0; d < 3; ++d) f[d] = _mm512_maskz_mov_pd(run, f[d]);
+  if constexpr (kFriction)
+    for (int d = 0; d < 3; ++d) t[d] = _mm512_maskz_mov_pd(run, t[d]);
 }
 
-/// State of the 8 particles idx (idx3 = 3 idx) gathered lane by lane.
+/// State of the 8 particles idx (idx3 = 3 idx) gathered lane by lane (without friction x, u, a).
+template <bool kFriction>
 inline PairState gather_state(const State& st, __m256i idx, __m256i idx3) {
   PairState p;
   for (int d = 0; d < 3; ++d) {
     p.x[d] = _mm512_i32gather_pd(idx3, &st.x[0].x + d, 8), p.u[d] = _mm512_i32gather_pd(idx3, &st.u[0].x + d, 8);
-    p.v[d] = _mm512_i32gather_pd(idx3, &st.v[0].x + d, 8), p.w[d] = _mm512_i32gather_pd(idx3, &st.w[0].x + d, 8);
+    if constexpr (kFriction)
+      p.v[d] = _mm512_i32gather_pd(idx3, &st.v[0].x + d, 8), p.w[d] = _mm512_i32gather_pd(idx3, &st.w[0].x + d, 8);
   }
   p.a = _mm512_i32gather_pd(idx, st.a, 8);
   return p;
@@ -263,18 +285,41 @@ struct Law {
 
   /// The 8 pairs of the lanes in `mask` (other lanes count as out of contact): inputs x, outputs out
   /// (layout above); the springs (sx, sy, sz) in, the new ones out.
-  [[gnu::always_inline]] inline void operator()(const V x[kInputs], __mmask8 mask, V& sx, V& sy, V& sz,
-                                                V out[kOutputs], Counts& cnt) const {
-    const V lx = x[0], ly = x[1], lz = x[2], ai = x[15], aj = x[16], asum = ai + aj;
-    const V r2 = dot(lx, ly, lz, lx, ly, lz);
-    const __mmask8 on = _mm512_mask_cmp_pd_mask(mask, r2, asum * asum, _CMP_LT_OQ);
-    const V inv_r = rsqrt(r2), r = r2 * inv_r;
-    const V nx = lx * inv_r, ny = ly * inv_r, nz = lz * inv_r;
-    const V delta = asum - r, hd = splat(0.5) * delta;
+  /// The normal part: contact mask (within `mask`), r², 1/r, n, δ and f_n (0 out of contact).
+  struct Normal {
+    __mmask8 on, tension;
+    V r2, inv_r, nx, ny, nz, delta, fn;
+  };
+  [[gnu::always_inline]] inline Normal normal(const V x[kInputs], __mmask8 mask) const {
+    Normal N;
+    const V lx = x[0], ly = x[1], lz = x[2], asum = x[15] + x[16];
+    N.r2 = dot(lx, ly, lz, lx, ly, lz);
+    N.on = _mm512_mask_cmp_pd_mask(mask, N.r2, asum * asum, _CMP_LT_OQ);
+    N.inv_r = rsqrt(N.r2);
+    N.nx = lx * N.inv_r, N.ny = ly * N.inv_r, N.nz = lz * N.inv_r;
+    N.delta = asum - N.r2 * N.inv_r;
     // f_n = k δ + γ_n δ̇ with δ̇ = −(u_i − u_j)·n (seed §2.1; contact_law.h normal_force).
     const V ul = dot(x[3], x[4], x[5], lx, ly, lz);
-    const V fn = keep(on, vmax(fnma(gn * inv_r, ul, kn * delta), floor_n));
-    const __mmask8 tension = _mm512_mask_cmp_pd_mask(on, fn, _mm512_setzero_pd(), _CMP_LT_OQ);
+    N.fn = keep(N.on, vmax(fnma(gn * N.inv_r, ul, kn * N.delta), floor_n));
+    N.tension = _mm512_mask_cmp_pd_mask(N.on, N.fn, _mm512_setzero_pd(), _CMP_LT_OQ);
+    return N;
+  }
+
+  /// Without friction: out[0..2] the force on i.
+  [[gnu::always_inline]] inline void frictionless(const V x[kInputs], __mmask8 mask, V out[3], Counts& cnt) const {
+    const Normal N = normal(x, mask);
+    out[0] = N.fn * N.nx, out[1] = N.fn * N.ny, out[2] = N.fn * N.nz;
+    cnt.on += static_cast<std::size_t>(__builtin_popcount(N.on));
+    cnt.tension += static_cast<std::size_t>(__builtin_popcount(N.tension));
+  }
+
+  [[gnu::always_inline]] inline void operator()(const V x[kInputs], __mmask8 mask, V& sx, V& sy, V& sz,
+                                                V out[kOutputs], Counts& cnt) const {
+    const Normal N = normal(x, mask);
+    const V lx = x[0], ly = x[1], lz = x[2], ai = x[15], aj = x[16];
+    const V r2 = N.r2, inv_r = N.inv_r, nx = N.nx, ny = N.ny, nz = N.nz, fn = N.fn;
+    const __mmask8 on = N.on, tension = N.tension;
+    const V hd = splat(0.5) * N.delta;
     // The spring projected on the tangent plane and rescaled to its old length (contact_law.h,
     // spring_rescale): in terms of l, independent of 1/r so that the two 1/sqrt run side by side,
     // with q = |ξ|² r² and D = q − (ξ·l)² = r² |proj|² the factor is sqrt(q/D) = q / sqrt(q D). The
@@ -323,40 +368,47 @@ struct Law {
 /// when the list was rebuilt.
 struct Workspace {
   Sums sums;
+  std::shared_ptr<const PairRuns> runs;  // without friction (with it, PairSprings keeps them)
+  std::uint64_t runs_serial = 0;
   std::uint64_t decided_serial = 0;  // the list build worth_it was decided for
   bool worth_it = false;             // at least half of the pairs in runs
 };
 
 }  // namespace
 
-template <bool kWriteHistory>
+template <bool kFriction, bool kWriteHistory>
 bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick) {
   Particles& P = s.particles;
   const std::size_t n = P.size();
   static thread_local Workspace ws;
-  // The runs of this list build, kept with the springs (which the kernel holds in run order).
+  // The runs of this list build: with friction kept with the springs (which the kernel holds in run
+  // order), without it here.
   PairSprings& springs = s.pair_spring;
   const std::uint64_t serial = s.list.build_serial();
-  if (springs.runs_serial() != serial || serial == 0)
-    springs.set_runs(std::make_shared<const PairRuns>(find_translation_runs(s.list)), serial);
-  const PairRuns& R = springs.runs();
-  if (ws.decided_serial != serial || serial == 0)
+  const bool fresh = serial == 0 || (kFriction ? springs.runs_serial() : ws.runs_serial) != serial;
+  if (fresh) {
+    auto runs = std::make_shared<const PairRuns>(find_translation_runs(s.list));
+    if constexpr (kFriction) springs.set_runs(std::move(runs), serial);
+    else ws.runs = std::move(runs), ws.runs_serial = serial;
+  }
+  const PairRuns& R = kFriction ? springs.runs() : *ws.runs;
+  if (fresh || ws.decided_serial != serial)
     ws.worth_it = 2 * R.n_run_pairs() >= s.list.n_pairs(), ws.decided_serial = serial;
   if (!ws.worth_it) return false;
   Sums& S = ws.sums;
   if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
-                 P.velocity.data(), P.omega.data(), P.radius.data()};
+                 P.velocity.data(), kFriction ? P.omega.data() : nullptr, P.radius.data()};
   const ContactParams& p = s.params;
   const Law law{_mm512_set1_pd(p.k_n),
                 _mm512_set1_pd(p.gamma_n),
                 _mm512_set1_pd(p.k_t),
-                _mm512_set1_pd(p.mu / p.k_t),
+                _mm512_set1_pd(kFriction ? p.mu / p.k_t : 0.0),
                 _mm512_set1_pd(dt),
                 _mm512_set1_pd(p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL),
-                _mm512_set1_pd(-1.0 / p.k_t)};
-  double* const run_xi = springs.run_order(kWriteHistory);
-  double* spring = springs.empty() ? nullptr : &springs.outside_runs()->x;  // the groups' (no pairs: never read)
+                _mm512_set1_pd(kFriction ? -1.0 / p.k_t : 0.0)};
+  double* const run_xi = kFriction ? springs.run_order(kWriteHistory) : nullptr;
+  double* spring = kFriction && !springs.empty() ? &springs.outside_runs()->x : nullptr;  // the groups'
   Counts cnt;
 
   // Runs: inputs from contiguous loads, the i side loaded once while i0 repeats (runs come in blocks
@@ -369,9 +421,12 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
   auto flush = [&] {
     if (i_blk == kNone) return;
     for (int d = 0; d < 3; ++d) {
-      double *F = S[d] + i_blk, *T = S[3 + d] + i_blk;
+      double* F = S[d] + i_blk;
       _mm512_storeu_pd(F, _mm512_add_pd(_mm512_loadu_pd(F), fi[d]));
-      _mm512_storeu_pd(T, _mm512_add_pd(_mm512_loadu_pd(T), ti[d]));
+      if constexpr (kFriction) {
+        double* T = S[3 + d] + i_blk;
+        _mm512_storeu_pd(T, _mm512_add_pd(_mm512_loadu_pd(T), ti[d]));
+      }
     }
   };
   std::size_t next_patch = 0;
@@ -380,33 +435,41 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
     const __mmask8 mask = R.mask[r];
     if (i0 != i_blk) {
       flush();
-      I = load_run(st, i0), i_blk = i0;
+      I = load_run<kFriction>(st, i0), i_blk = i0;
       for (int d = 0; d < 3; ++d) fi[d] = ti[d] = _mm512_setzero_pd();
     }
     const Vec3& sh = s.list.shift(R.code[r]);
     V shift[3] = {_mm512_set1_pd(sh.x), _mm512_set1_pd(sh.y), _mm512_set1_pd(sh.z)};
-    PairState J = load_run(st, j0);
+    PairState J = load_run<kFriction>(st, j0);
     const __mmask8 pm = R.patch_mask[r];
     const PairRuns::Patch* patch = R.patches.data() + next_patch;
-    if (pm) next_patch += patch_lanes(st, s.list, pm, patch, J, shift);
+    if (pm) next_patch += patch_lanes<kFriction>(st, s.list, pm, patch, J, shift);
     V in[kInputs], o[kOutputs];
-    law_inputs(I, J, shift, in);
-    double* xi = run_xi + 24 * r;  // the run's springs, lane order (pair_springs.h)
-    V sx = _mm512_loadu_pd(xi), sy = _mm512_loadu_pd(xi + 8), sz = _mm512_loadu_pd(xi + 16);
-    law(in, mask, sx, sy, sz, o, cnt);
-    if constexpr (kWriteHistory) _mm512_storeu_pd(xi, sx), _mm512_storeu_pd(xi + 8, sy), _mm512_storeu_pd(xi + 16, sz);
-    const V arm_i = o[6], arm_j = o[7];
+    law_inputs<kFriction>(I, J, shift, in);
     V fj[3], tj[3];  // what the j side receives
-    for (int d = 0; d < 3; ++d) {
-      fi[d] = _mm512_add_pd(fi[d], o[d]);
-      ti[d] = _mm512_fnmadd_pd(arm_i, o[3 + d], ti[d]);
-      fj[d] = o[d], tj[d] = arm_j * o[3 + d];
+    if constexpr (kFriction) {
+      double* xi = run_xi + 24 * r;  // the run's springs, lane order (pair_springs.h)
+      V sx = _mm512_loadu_pd(xi), sy = _mm512_loadu_pd(xi + 8), sz = _mm512_loadu_pd(xi + 16);
+      law(in, mask, sx, sy, sz, o, cnt);
+      if constexpr (kWriteHistory) _mm512_storeu_pd(xi, sx), _mm512_storeu_pd(xi + 8, sy), _mm512_storeu_pd(xi + 16, sz);
+      const V arm_i = o[6], arm_j = o[7];
+      for (int d = 0; d < 3; ++d) {
+        fi[d] = _mm512_add_pd(fi[d], o[d]);
+        ti[d] = _mm512_fnmadd_pd(arm_i, o[3 + d], ti[d]);
+        fj[d] = o[d], tj[d] = arm_j * o[3 + d];
+      }
+    } else {
+      law.frictionless(in, mask, o, cnt);
+      for (int d = 0; d < 3; ++d) fi[d] = _mm512_add_pd(fi[d], o[d]), fj[d] = o[d];
     }
-    if (pm) patch_sums(S, pm, patch, fj, tj);  // patched lanes' j sums, those lanes then zeroed
+    if (pm) patch_sums<kFriction>(S, pm, patch, fj, tj);  // patched lanes' j sums, those lanes then zeroed
     for (int d = 0; d < 3; ++d) {
-      double *F = S[d] + j0, *T = S[3 + d] + j0;
+      double* F = S[d] + j0;
       _mm512_storeu_pd(F, _mm512_sub_pd(_mm512_loadu_pd(F), fj[d]));
-      _mm512_storeu_pd(T, _mm512_sub_pd(_mm512_loadu_pd(T), tj[d]));
+      if constexpr (kFriction) {
+        double* T = S[3 + d] + j0;
+        _mm512_storeu_pd(T, _mm512_sub_pd(_mm512_loadu_pd(T), tj[d]));
+      }
     }
   }
   flush();
@@ -422,38 +485,50 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
     const __m256i vc = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(R.gcode.data() + 8 * g));
     const __m256i vi3 = _mm256_add_epi32(vi, _mm256_add_epi32(vi, vi)), vj3 = _mm256_add_epi32(vj, _mm256_add_epi32(vj, vj));
     const __m256i vc3 = _mm256_add_epi32(vc, _mm256_add_epi32(vc, vc));
-    const PairState Gi = gather_state(st, vi, vi3), Gj = gather_state(st, vj, vj3);
+    const PairState Gi = gather_state<kFriction>(st, vi, vi3), Gj = gather_state<kFriction>(st, vj, vj3);
     V in[kInputs], o[kOutputs];
-    law_inputs(Gi, Gj, nullptr, in);
+    law_inputs<kFriction>(Gi, Gj, nullptr, in);
     for (int d = 0; d < 3; ++d) in[d] = _mm512_add_pd(in[d], _mm512_i32gather_pd(vc3, shifts + d, 8));
     // Missing lanes: l = (1 m, 0, 0), out of contact and finite.
     in[0] = _mm512_mask_mov_pd(_mm512_set1_pd(1.0), mask, in[0]);
     in[1] = _mm512_maskz_mov_pd(mask, in[1]), in[2] = _mm512_maskz_mov_pd(mask, in[2]);
-    const std::uint32_t* e = R.gpairs.data() + 8 * g;
-    V sx, sy, sz;
-    springs_in(spring, e, mask, sx, sy, sz);
-    law(in, mask, sx, sy, sz, o, cnt);
-    if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
-    for (int d = 0; d < 3; ++d) {
-      double *F = S[d], *T = S[3 + d];
-      _mm512_mask_i32scatter_pd(F, mask, vi, _mm512_add_pd(_mm512_i32gather_pd(vi, F, 8), o[d]), 8);
-      _mm512_mask_i32scatter_pd(T, mask, vi, _mm512_fnmadd_pd(o[6], o[3 + d], _mm512_i32gather_pd(vi, T, 8)), 8);
+    if constexpr (kFriction) {
+      const std::uint32_t* e = R.gpairs.data() + 8 * g;
+      V sx, sy, sz;
+      springs_in(spring, e, mask, sx, sy, sz);
+      law(in, mask, sx, sy, sz, o, cnt);
+      if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
+    } else {
+      law.frictionless(in, mask, o, cnt);
     }
     for (int d = 0; d < 3; ++d) {
-      double *F = S[d], *T = S[3 + d];
+      double* F = S[d];
+      _mm512_mask_i32scatter_pd(F, mask, vi, _mm512_add_pd(_mm512_i32gather_pd(vi, F, 8), o[d]), 8);
+      if constexpr (kFriction) {
+        double* T = S[3 + d];
+        _mm512_mask_i32scatter_pd(T, mask, vi, _mm512_fnmadd_pd(o[6], o[3 + d], _mm512_i32gather_pd(vi, T, 8)), 8);
+      }
+    }
+    for (int d = 0; d < 3; ++d) {
+      double* F = S[d];
       _mm512_mask_i32scatter_pd(F, mask, vj, _mm512_sub_pd(_mm512_i32gather_pd(vj, F, 8), o[d]), 8);
-      _mm512_mask_i32scatter_pd(T, mask, vj, _mm512_fnmadd_pd(o[7], o[3 + d], _mm512_i32gather_pd(vj, T, 8)), 8);
+      if constexpr (kFriction) {
+        double* T = S[3 + d];
+        _mm512_mask_i32scatter_pd(T, mask, vj, _mm512_fnmadd_pd(o[7], o[3 + d], _mm512_i32gather_pd(vj, T, 8)), 8);
+      }
     }
   }
-  unpack(S, P, half_kick);
+  unpack<kFriction>(S, P, half_kick);
   c.n_contacts += cnt.on;
   c.n_sliding += cnt.slide;
   c.n_tension += cnt.tension;
   return true;
 }
 
-template bool pair_forces_avx512<false>(System&, double, StepCounters&, double);
-template bool pair_forces_avx512<true>(System&, double, StepCounters&, double);
+template bool pair_forces_avx512<false, false>(System&, double, StepCounters&, double);
+template bool pair_forces_avx512<false, true>(System&, double, StepCounters&, double);
+template bool pair_forces_avx512<true, false>(System&, double, StepCounters&, double);
+template bool pair_forces_avx512<true, true>(System&, double, StepCounters&, double);
 
 }  // namespace gw::dem
 

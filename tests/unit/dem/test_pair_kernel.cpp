@@ -26,6 +26,7 @@
 #include "dem/contact_forces.h"
 #include "dem/diagnostics.h"
 #include "dem/engine.h"
+#include "dem/pair_kernel_avx512.h"
 #include "dem/pair_runs.h"
 #include "dem/regular_packing.h"
 #include "dem/system.h"
@@ -119,6 +120,22 @@ void randomise_state(System& s, std::mt19937_64& rng) {
   }
 }
 
+/// Largest |v − v0 − h F/m| (and the same for ω with T/I) relative to the largest |h F/m|: the half
+/// kick a kernel applied (h = 0: none).
+double kick_error(const System& s, const std::vector<Vec3>& v0, const std::vector<Vec3>& w0, double h) {
+  const Particles& P = s.particles;
+  double err = 0, scale = 1e-300;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Vec3 dv = (h * P.inv_mass[i]) * P.force[i];
+    err = std::max(err, norm(P.velocity[i] - v0[i] - dv)), scale = std::max(scale, norm(dv));
+    if (!w0.empty()) {
+      const Vec3 dw = (h * P.inv_inertia[i]) * P.torque[i];
+      err = std::max(err, norm(P.omega[i] - w0[i] - dw) * norm(dv) / std::max(norm(dw), 1e-300));
+    }
+  }
+  return h == 0 ? err : err / scale;
+}
+
 /// The seed's regular packing, 10 × 9 × 8 spheres (rows of 10 as in the seed's, so that runs of 8
 /// straddle rows and the row ends' periodic images take the patched lanes, flipped ones included),
 /// fully periodic, with radii varied by ±5 % (so
@@ -163,7 +180,14 @@ void check_kernel(double gamma_t, bool lattice) {
   for (auto& f : s.particles.force) f = Vec3{};
   for (auto& t : s.particles.torque) t = Vec3{};
   StepCounters c;
-  pair_forces<true, true>(s, dt, c);
+  // With a half kick: the vectorised kernel applies it while it writes the sums (and says so), the
+  // batched one leaves it to the caller.
+  const double h = 1e-4;
+  const std::vector<Vec3> v0 = s.particles.velocity, w0 = s.particles.omega;
+  const bool kicked = pair_forces<true, true>(s, dt, c, h);
+  if (kHaveAvx512PairKernel && lattice && gamma_t == 0) CHECK(kicked);
+  if (!kicked) CHECK(kick_error(s, v0, w0, 0.0) == 0.0);
+  else CHECK(kick_error(s, v0, w0, h) < 1e-12);
   CHECK(c.n_contacts == ex.n_contacts);
   CHECK(c.n_sliding == ex.n_sliding);
   CHECK(ex.n_sliding > 30);                    // the Coulomb branch is exercised
@@ -197,6 +221,53 @@ TEST_CASE("pair kernel equals the contact law pair by pair on a polydisperse lat
           "[unit][dem][contact]") {
   check_kernel(0.0, true);   // the seed's model (γ_t = 0): the vectorised kernel where the CPU has AVX-512
   check_kernel(1e-2, true);  // with a tangential dashpot: the batched kernel
+}
+
+/// Without friction: forces only, f = (k δ − γ_n (u_i − u_j)·n) n (contact_law.h normal_force), on the
+/// lattice (the vectorised kernel's runs, patches and groups where the CPU has AVX-512) and on the
+/// separate pairs; bound and reasoning as for the frictional kernel above.
+void check_frictionless(bool lattice) {
+  std::mt19937_64 rng(lattice ? 31 : 32);
+  System s = lattice ? make_lattice(0.0) : make_pairs(0.0, rng);
+  s.params.mu = 0.0;
+  Engine engine(s, 1e-7);
+  Particles& P = s.particles;
+  REQUIRE_FALSE(P.has_rotation());
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  P.velocity_pred.resize(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.velocity[i] = {0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)};
+    P.velocity_pred[i] = {0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)};
+  }
+  std::vector<Vec3> f(P.size());
+  std::size_t n_on = 0;
+  for (std::size_t e = 0; e < s.list.n_pairs(); ++e) {
+    const std::uint32_t i = s.list.first()[e], j = s.list.partner()[e];
+    const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+    const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
+    if (delta <= 0) continue;
+    ++n_on;
+    const Vec3 n = (1.0 / r) * l;
+    const Vec3 fe = (s.params.k_n * delta - s.params.gamma_n * dot(P.velocity_pred[i] - P.velocity_pred[j], n)) * n;
+    f[i] += fe, f[j] -= fe;
+  }
+  CHECK(n_on > 100);
+  CHECK(n_on + 30 < s.list.n_pairs());
+  const double h = 1e-4;
+  const std::vector<Vec3> v0 = P.velocity;
+  StepCounters c;
+  const bool kicked = pair_forces<false, true>(s, 1e-7, c, h);
+  if (kHaveAvx512PairKernel && lattice) CHECK(kicked);
+  CHECK(kick_error(s, v0, {}, kicked ? h : 0.0) < (kicked ? 1e-12 : 1e-300));
+  CHECK(c.n_contacts == n_on);
+  double err = 0, scale = 0;
+  for (std::size_t k = 0; k < f.size(); ++k) err = std::max(err, norm(P.force[k] - f[k])), scale = std::max(scale, norm(f[k]));
+  CHECK(err < 1e-12 * scale);
+}
+
+TEST_CASE("frictionless pair kernel equals the normal force law pair by pair", "[unit][dem][contact]") {
+  check_frictionless(true);
+  check_frictionless(false);
 }
 
 TEST_CASE("springs held in run order across steps and list rebuilds give the same run as springs handed back every step",

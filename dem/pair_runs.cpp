@@ -61,7 +61,7 @@ void patch_runs(const NeighbourList& list, std::vector<std::uint32_t>& rest, Pai
   const auto& pj = list.partner();
   const auto& code = list.shift_code();
   constexpr std::uint32_t kW = PairRuns::kWidth;
-  std::vector<std::tuple<std::size_t, std::uint32_t, PairRuns::Patch>> found;  // (run, lane, patch)
+  std::vector<std::pair<std::size_t, PairRuns::Patch>> found;  // (run, patch)
   std::vector<std::uint32_t> kept;
   for (std::uint32_t e : rest) {
     std::uint32_t lane = pi[e] % kW;
@@ -79,12 +79,20 @@ void patch_runs(const NeighbourList& list, std::vector<std::uint32_t>& rest, Pai
     out.patch_mask[r] = static_cast<std::uint8_t>(out.patch_mask[r] | (1u << lane));
     out.flip_mask[r] = static_cast<std::uint8_t>(out.flip_mask[r] | (p.flip << lane));
     out.pairs[kW * r + lane] = e;
-    found.emplace_back(r, lane, p);
+    found.emplace_back(r, p);
   }
-  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    return std::tie(std::get<0>(a), std::get<1>(a)) < std::tie(std::get<0>(b), std::get<1>(b));
-  });
-  for (const auto& f : found) out.patches.push_back(std::get<2>(f));
+  // In run and lane order: placed by a counting sort on the run, then each run's few by lane.
+  std::vector<std::size_t> start(out.n_runs() + 1, 0);
+  for (const auto& f : found) ++start[f.first + 1];
+  for (std::size_t r = 0; r < out.n_runs(); ++r) start[r + 1] += start[r];
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  out.patches.assign(found.size(), PairRuns::Patch{});
+  for (const auto& f : found) out.patches[next[f.first]++] = f.second;
+  const auto by_lane = [](const PairRuns::Patch& x, const PairRuns::Patch& y) { return x.lane < y.lane; };
+  for (std::size_t r = 0; r < out.n_runs(); ++r)
+    if (start[r + 1] - start[r] > 1)
+      std::sort(out.patches.begin() + static_cast<std::ptrdiff_t>(start[r]),
+                out.patches.begin() + static_cast<std::ptrdiff_t>(start[r + 1]), by_lane);
   rest = std::move(kept);
 }
 
@@ -97,36 +105,42 @@ PairRuns find_translation_runs(const NeighbourList& list) {
   const auto& pi = list.first();
   const auto& pj = list.partner();
   const auto& code = list.shift_code();
-  const std::size_t n_rows = list.row_start().empty() ? 0 : list.row_start().size() - 1;
+  const auto& row = list.row_start();
+  const std::size_t n_rows = row.empty() ? 0 : row.size() - 1;
   constexpr std::uint32_t kW = PairRuns::kWidth;
-  // (i0, j − i, code, lane, pair) sorted: the pairs of a run are adjacent.
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint8_t, std::uint32_t, std::uint32_t>> key(pj.size());
-  for (std::uint32_t e = 0; e < pj.size(); ++e)
-    key[e] = {pi[e] / kW * kW, pj[e] - pi[e], code[e], pi[e] % kW, e};
-  std::sort(key.begin(), key.end());
   PairRuns out;
   std::vector<std::uint32_t> rest;
-  for (std::size_t a = 0; a < key.size();) {
-    const std::uint32_t i0 = std::get<0>(key[a]), delta = std::get<1>(key[a]);
-    const std::uint8_t c = std::get<2>(key[a]);
-    std::size_t b = a + 1;
-    while (b < key.size() && std::get<0>(key[b]) == i0 && std::get<1>(key[b]) == delta && std::get<2>(key[b]) == c) ++b;
-    const bool fits = i0 + kW <= n_rows && i0 + delta + kW <= n_rows;
-    if (fits && b - a >= static_cast<std::size_t>(PairRuns::kMinLanes)) {
-      out.i0.push_back(i0), out.j0.push_back(i0 + delta), out.code.push_back(c);
-      std::uint8_t mask = 0;
-      const std::size_t base = out.pairs.size();
-      out.pairs.resize(base + kW, PairRuns::kAbsent);
-      for (std::size_t k = a; k < b; ++k) {
-        const std::uint32_t lane = std::get<3>(key[k]);
-        mask = static_cast<std::uint8_t>(mask | (1u << lane));
-        out.pairs[base + lane] = std::get<4>(key[k]);
+  // Block by block (the rows i0 … i0 + 7 of the CSR list; a lattice has ≈ 50 pairs there), the pairs
+  // sorted by (j − i, code, lane): the pairs of a run are adjacent. Sorting within a block, not the
+  // whole list, keeps this linear in the pairs (a list that is rebuilt often pays it each time).
+  std::vector<std::tuple<std::uint32_t, std::uint8_t, std::uint32_t, std::uint32_t>> key;  // (j − i, code, lane, pair)
+  for (std::uint32_t i0 = 0; i0 < n_rows; i0 += kW) {
+    key.clear();
+    for (std::uint32_t i = i0; i < std::min<std::size_t>(i0 + kW, n_rows); ++i)
+      for (std::uint32_t e = row[i]; e < row[i + 1]; ++e) key.emplace_back(pj[e] - pi[e], code[e], i - i0, e);
+    std::sort(key.begin(), key.end());
+    for (std::size_t a = 0; a < key.size();) {
+      const std::uint32_t delta = std::get<0>(key[a]);
+      const std::uint8_t c = std::get<1>(key[a]);
+      std::size_t b = a + 1;
+      while (b < key.size() && std::get<0>(key[b]) == delta && std::get<1>(key[b]) == c) ++b;
+      const bool fits = i0 + kW <= n_rows && i0 + delta + kW <= n_rows;  // delta wraps for j < i
+      if (fits && b - a >= static_cast<std::size_t>(PairRuns::kMinLanes)) {
+        out.i0.push_back(i0), out.j0.push_back(i0 + delta), out.code.push_back(c);
+        std::uint8_t mask = 0;
+        const std::size_t base = out.pairs.size();
+        out.pairs.resize(base + kW, PairRuns::kAbsent);
+        for (std::size_t k = a; k < b; ++k) {
+          const std::uint32_t lane = std::get<2>(key[k]);
+          mask = static_cast<std::uint8_t>(mask | (1u << lane));
+          out.pairs[base + lane] = std::get<3>(key[k]);
+        }
+        out.mask.push_back(mask), out.patch_mask.push_back(0), out.flip_mask.push_back(0);
+      } else {
+        for (std::size_t k = a; k < b; ++k) rest.push_back(std::get<3>(key[k]));
       }
-      out.mask.push_back(mask), out.patch_mask.push_back(0), out.flip_mask.push_back(0);
-    } else {
-      for (std::size_t k = a; k < b; ++k) rest.push_back(std::get<4>(key[k]));
+      a = b;
     }
-    a = b;
   }
   patch_runs(list, rest, out);
   group_leftovers(list, std::move(rest), out);

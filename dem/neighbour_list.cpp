@@ -122,19 +122,6 @@ double NeighbourList::rebuild_limit2(double extra) const {
   return limit > 0 ? limit * limit : -1.0;
 }
 
-bool NeighbourList::needs_rebuild(const std::vector<Vec3>& x, double extra) const {
-  if (reference_.size() != x.size()) return true;
-  const double limit2 = rebuild_limit2(extra);
-  if (limit2 < 0) return true;
-  // A count without an early exit: the loop vectorises, and it runs to the end whenever no rebuild is
-  // due, which is almost every step.
-  const Vec3* __restrict xp = x.data();
-  const Vec3* __restrict ref = reference_.data();
-  std::size_t n_moved = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) n_moved += static_cast<std::size_t>(norm2(xp[i] - ref[i]) > limit2);
-  return n_moved > 0;
-}
-
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const std::vector<Vec3>& x,
                                                                        const std::vector<double>& a,
                                                                        const Box& box, double cutoff_extra) {

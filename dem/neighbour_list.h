@@ -23,11 +23,10 @@ public:
   void build(const std::vector<Vec3>& x, const std::vector<double>& a, const Box& box,
              std::vector<Vec3>* history = nullptr);
 
-  /// True when some particle moved more than skin/2 since the last build (plus `extra` [m], e.g. a wall's travel).
-  bool needs_rebuild(const std::vector<Vec3>& x, double extra = 0) const;
-  /// For a caller that tests the displacements itself while it moves the particles (the integrator):
-  /// the positions at the last build (empty before the first) and the squared displacement beyond
-  /// which a rebuild is due, (skin/2 − extra)², or a negative number when one is due anyway.
+  /// A rebuild is due when some particle moved more than skin/2 − extra since the last build (`extra`
+  /// [m], e.g. a wall's travel). The integrator tests that while it moves the particles: the positions
+  /// at the last build (empty before the first) and the squared displacement beyond which a rebuild is
+  /// due, (skin/2 − extra)², or a negative number when one is due anyway.
   const std::vector<Vec3>& reference() const { return reference_; }
   double rebuild_limit2(double extra = 0) const;
 

@@ -124,8 +124,7 @@ struct PairState {
 };
 
 /// The law's inputs of 8 pairs (layout of Law) from their particles' state and image shifts (null:
-/// none, the caller adds them).
-/// Without friction only l, u_i − u_j and the radii.
+/// none, the caller adds them); without friction only l, u_i − u_j and the radii.
 template <bool kFriction>
 inline void law_inputs(const PairState& I, const PairState& J, const V* shift, V in[kInputs]) {
   for (int d = 0; d < 3; ++d) {
@@ -283,8 +282,6 @@ struct Counts {
 struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
-  /// The 8 pairs of the lanes in `mask` (other lanes count as out of contact): inputs x, outputs out
-  /// (layout above); the springs (sx, sy, sz) in, the new ones out.
   /// The normal part: contact mask (within `mask`), r², 1/r, n, δ and f_n (0 out of contact).
   struct Normal {
     __mmask8 on, tension;
@@ -313,6 +310,8 @@ struct Law {
     cnt.tension += static_cast<std::size_t>(__builtin_popcount(N.tension));
   }
 
+  /// The 8 pairs of the lanes in `mask` (other lanes count as out of contact): inputs x, outputs out
+  /// (layout above); the springs (sx, sy, sz) in, the new ones out.
   [[gnu::always_inline]] inline void operator()(const V x[kInputs], __mmask8 mask, V& sx, V& sy, V& sz,
                                                 V out[kOutputs], Counts& cnt) const {
     const Normal N = normal(x, mask);
@@ -501,22 +500,19 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
     } else {
       law.frictionless(in, mask, o, cnt);
     }
-    for (int d = 0; d < 3; ++d) {
-      double* F = S[d];
-      _mm512_mask_i32scatter_pd(F, mask, vi, _mm512_add_pd(_mm512_i32gather_pd(vi, F, 8), o[d]), 8);
-      if constexpr (kFriction) {
-        double* T = S[3 + d];
-        _mm512_mask_i32scatter_pd(T, mask, vi, _mm512_fnmadd_pd(o[6], o[3 + d], _mm512_i32gather_pd(vi, T, 8)), 8);
+    // Side idx receives sign f and −arm (n × f_t); sign ±1 is exact, so sign f + sum is sum ± f.
+    auto scatter_add = [&](__m256i idx, double sign, V arm) {
+      for (int d = 0; d < 3; ++d) {
+        double* F = S[d];
+        _mm512_mask_i32scatter_pd(F, mask, idx, _mm512_fmadd_pd(splat(sign), o[d], _mm512_i32gather_pd(idx, F, 8)), 8);
+        if constexpr (kFriction) {
+          double* T = S[3 + d];
+          _mm512_mask_i32scatter_pd(T, mask, idx, _mm512_fnmadd_pd(arm, o[3 + d], _mm512_i32gather_pd(idx, T, 8)), 8);
+        }
       }
-    }
-    for (int d = 0; d < 3; ++d) {
-      double* F = S[d];
-      _mm512_mask_i32scatter_pd(F, mask, vj, _mm512_sub_pd(_mm512_i32gather_pd(vj, F, 8), o[d]), 8);
-      if constexpr (kFriction) {
-        double* T = S[3 + d];
-        _mm512_mask_i32scatter_pd(T, mask, vj, _mm512_fnmadd_pd(o[7], o[3 + d], _mm512_i32gather_pd(vj, T, 8)), 8);
-      }
-    }
+    };
+    scatter_add(vi, 1.0, o[6]);
+    scatter_add(vj, -1.0, o[7]);
   }
   unpack<kFriction>(S, P, half_kick);
   c.n_contacts += cnt.on;

@@ -120,6 +120,13 @@ void randomise_state(System& s, std::mt19937_64& rng) {
   }
 }
 
+/// Largest |a_k − b_k| relative to the largest |b_k|.
+double worst(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double err = 0, scale = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) err = std::max(err, norm(a[k] - b[k])), scale = std::max(scale, norm(b[k]));
+  return err / scale;
+}
+
 /// Largest |v − v0 − h F/m| (and the same for ω with T/I) relative to the largest |h F/m|: the half
 /// kick a kernel applied (h = 0: none).
 double kick_error(const System& s, const std::vector<Vec3>& v0, const std::vector<Vec3>& w0, double h) {
@@ -195,11 +202,6 @@ void check_kernel(double gamma_t, bool lattice) {
   CHECK(ex.n_contacts + 30 < s.list.n_pairs());  // and open pairs
   // Every spring and force is checked, not only the counts: a run lane that read the wrong particle
   // or wrote the wrong spring is off by far more than the bound.
-  auto worst = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-    double err = 0, scale = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) err = std::max(err, norm(a[k] - b[k])), scale = std::max(scale, norm(b[k]));
-    return err / scale;
-  };
   CHECK(worst(s.particles.force, ex.force) < 1e-12);
   CHECK(worst(s.particles.torque, ex.torque) < 1e-12);
   CHECK(worst(s.pair_spring.list(), ex.spring) < 1e-12);
@@ -260,9 +262,7 @@ void check_frictionless(bool lattice) {
   if (kHaveAvx512PairKernel && lattice) CHECK(kicked);
   CHECK(kick_error(s, v0, {}, kicked ? h : 0.0) < (kicked ? 1e-12 : 1e-300));
   CHECK(c.n_contacts == n_on);
-  double err = 0, scale = 0;
-  for (std::size_t k = 0; k < f.size(); ++k) err = std::max(err, norm(P.force[k] - f[k])), scale = std::max(scale, norm(f[k]));
-  CHECK(err < 1e-12 * scale);
+  CHECK(worst(P.force, f) < 1e-12);
 }
 
 TEST_CASE("frictionless pair kernel equals the normal force law pair by pair", "[unit][dem][contact]") {

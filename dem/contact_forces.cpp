@@ -32,6 +32,7 @@ struct Batch {
   alignas(64) double sx[kBatch], sy[kBatch], sz[kBatch];     // trial spring
   alignas(64) double tx[kBatch], ty[kBatch], tz[kBatch];     // trial tangential force
   alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch];     // tangential velocity the dashpot sees
+  alignas(64) double delta[kBatch];                          // overlap, 0 out of contact (sampled passes)
 };
 
 /// Running counts of the law loop (integers: a floating-point sum would be an ordered reduction, which
@@ -135,10 +136,11 @@ double lane_tangential(const ContactParams& p, double dt, std::size_t k, const d
 /// vectoriser that the batch and the springs do not overlap. Returns the number of sliding lanes, whose
 /// Coulomb limit batch_coulomb then applies (the loop is bound by divisions and square roots, and the
 /// limit's |f_t| is needed only where it slides).
-template <bool kFriction, bool kDashpotT, bool kWriteHistory>
+template <bool kFriction, bool kDashpotT, bool kWriteHistory, int kSample>
 std::size_t batch_law(const ContactParams& p, double dt, std::size_t m, double* __restrict spring,
-                      Batch& __restrict b, Counts& cnt) {
+                      Batch& __restrict b, Counts& cnt, ContactSample* smp) {
   std::size_t n_contacts = 0, n_sliding = 0, n_tension = 0;
+  double e_normal = 0;  // Σ ½ k_n δ² (sampled passes only: the ordered sum does not vectorise)
   for (std::size_t k = 0; k < m; ++k) {
     const double l[3] = {b.lx[k], b.ly[k], b.lz[k]};
     const double r2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
@@ -169,7 +171,14 @@ std::size_t batch_law(const ContactParams& p, double dt, std::size_t m, double* 
       n_sliding += static_cast<std::size_t>(
           lane_tangential<kDashpotT, kWriteHistory>(p, dt, k, n, fn, on, delta, sp, sn, rescale, spring, b, fc));
     b.fx[k] = fc[0], b.fy[k] = fc[1], b.fz[k] = fc[2];
+    if constexpr (kSample >= kSampleEnergy) {
+      const double d_on = on * delta;
+      e_normal += 0.5 * p.k_n * d_on * d_on;
+      b.delta[k] = d_on;
+      if constexpr (!kFriction) b.nx[k] = n[0], b.ny[k] = n[1], b.nz[k] = n[2];
+    }
   }
+  if constexpr (kSample >= kSampleEnergy) smp->elastic_normal += e_normal;
   cnt.contacts += n_contacts;
   cnt.sliding += n_sliding;
   cnt.tension += n_tension;
@@ -199,9 +208,9 @@ void batch_coulomb(const ContactParams& p, std::size_t m, double* spring, Batch&
 /// Adds the batch's forces and torques into both particles of each pair (Newton's third law). Pairs
 /// come row by row (sorted by i), so the sums for i stay in registers while i repeats and are written
 /// once per row; j differs from pair to pair.
-template <bool kFriction>
+template <bool kFriction, int kSample>
 void batch_scatter(const Batch& b, const std::uint32_t* pi, const std::uint32_t* pj, std::size_t m, Vec3* f,
-                   Vec3* t) {
+                   Vec3* t, ContactSample* smp) {
   std::uint32_t i_run = pi[0];
   Vec3 f_run{}, t_run{};
   for (std::size_t k = 0; k < m; ++k) {
@@ -223,6 +232,13 @@ void batch_scatter(const Batch& b, const std::uint32_t* pi, const std::uint32_t*
       t_run += (-b.arm_i[k]) * nxf;  // (−arm_i n) × f_t
       t[j] += (-b.arm_j[k]) * nxf;   // (arm_j n) × (−f_t)
     }
+    if constexpr (kSample >= kSampleStress) {
+      // f ⊗ (x_i − x^c) = arm_i f ⊗ n for i; for j the force −f and the arm −arm_j n give arm_j f ⊗ n.
+      const double fv[3] = {b.fx[k], b.fy[k], b.fz[k]}, nv[3] = {b.nx[k], b.ny[k], b.nz[k]};
+      const double hd = 0.5 * b.delta[k];
+      add_sym_outer(smp->stress, i, fv, nv, b.ai[k] - hd);
+      add_sym_outer(smp->stress, j, fv, nv, b.aj[k] - hd);
+    }
   }
   f[i_run] += f_run;
   if constexpr (kFriction) t[i_run] += t_run;
@@ -235,8 +251,8 @@ void batch_scatter(const Batch& b, const std::uint32_t* pi, const std::uint32_t*
 // particles (Newton's third law), which cannot vectorise because pairs share particles. kDashpotT: the
 // scene has a tangential dashpot (γ_t > 0) and with it the predicted angular velocities; without it
 // both are skipped (γ_t v_t = 0, so the result is the same).
-template <bool kFriction, bool kDashpotT, bool kWriteHistory>
-void pair_kernel(System& s, double dt, StepCounters& c) {
+template <bool kFriction, bool kDashpotT, bool kWriteHistory, int kSample>
+void pair_kernel(System& s, double dt, StepCounters& c, ContactSample* smp) {
   Particles& P = s.particles;
   const ContactParams p = s.params;
   Vec3 shift[27];  // image shifts by code
@@ -255,36 +271,40 @@ void pair_kernel(System& s, double dt, StepCounters& c) {
     const std::size_t m = std::min(kBatch, n_pairs - e0);
     batch_gather<kFriction, kDashpotT>(in, e0, m, b);
     double* batch_spring = spring ? spring + 3 * e0 : nullptr;
-    if (batch_law<kFriction, kDashpotT, kWriteHistory>(p, dt, m, batch_spring, b, cnt) > 0)
+    if (batch_law<kFriction, kDashpotT, kWriteHistory, kSample>(p, dt, m, batch_spring, b, cnt, smp) > 0)
       if constexpr (kFriction) batch_coulomb<kDashpotT, kWriteHistory>(p, m, batch_spring, b);
-    batch_scatter<kFriction>(b, in.pi + e0, in.pj + e0, m, P.force.data(), kFriction ? P.torque.data() : nullptr);
+    if constexpr (kFriction && kSample >= kSampleEnergy)  // the springs as the pass leaves them
+      if (batch_spring)
+        for (std::size_t k = 0; k < 3 * m; ++k) smp->elastic_tangential += 0.5 * p.k_t * batch_spring[k] * batch_spring[k];
+    batch_scatter<kFriction, kSample>(b, in.pi + e0, in.pj + e0, m, P.force.data(),
+                                      kFriction ? P.torque.data() : nullptr, smp);
   }
   c.n_contacts += cnt.contacts;
   c.n_sliding += cnt.sliding;
   c.n_tension += cnt.tension;
 }
 
-template <bool kFriction, bool kWriteHistory>
-bool pair_forces(System& s, double dt, StepCounters& c, double half_kick) {
+template <bool kFriction, bool kWriteHistory, int kSample>
+bool pair_forces(System& s, double dt, StepCounters& c, double half_kick, ContactSample* smp) {
   if constexpr (kHaveAvx512PairKernel) {  // sets forces (and torques) itself, and kicks, if it pays
     const bool fits = !kFriction || (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs());
-    if (fits && pair_forces_avx512<kFriction, kWriteHistory>(s, dt, c, half_kick)) return half_kick > 0;
+    if (fits && pair_forces_avx512<kFriction, kWriteHistory, kSample>(s, dt, c, half_kick, smp)) return half_kick > 0;
   }
   // The batched kernel adds into the particles.
   for (auto& f : s.particles.force) f = Vec3{};
   if constexpr (kFriction)
     for (auto& t : s.particles.torque) t = Vec3{};
   if constexpr (kFriction) {
-    if (s.params.gamma_t != 0.0) pair_kernel<true, true, kWriteHistory>(s, dt, c);
-    else pair_kernel<true, false, kWriteHistory>(s, dt, c);
+    if (s.params.gamma_t != 0.0) pair_kernel<true, true, kWriteHistory, kSample>(s, dt, c, smp);
+    else pair_kernel<true, false, kWriteHistory, kSample>(s, dt, c, smp);
   } else {
-    pair_kernel<false, false, kWriteHistory>(s, dt, c);
+    pair_kernel<false, false, kWriteHistory, kSample>(s, dt, c, smp);
   }
   return false;  // the batched kernel leaves the kick to the caller
 }
 
-template <bool kFriction, bool kWriteHistory>
-void wall_forces(System& s, double dt, StepCounters& c) {
+template <bool kFriction, bool kWriteHistory, int kSample>
+void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
   Particles& P = s.particles;
   const ContactParams p = s.params;
   const bool pred = P.velocity_pred.size() == P.size();
@@ -304,6 +324,7 @@ void wall_forces(System& s, double dt, StepCounters& c) {
       dv[ax] -= wall.velocity;
       du[ax] -= wall.velocity_pred;
       const double fn = normal_force(p, delta, -dot(du, nrm));
+      if constexpr (kSample >= kSampleEnergy) smp->elastic_normal += 0.5 * p.k_n * delta * delta;
       ++c.n_wall_contacts;
       if (fn < 0) ++c.n_tension;
       Vec3 fc = fn * nrm;
@@ -316,24 +337,31 @@ void wall_forces(System& s, double dt, StepCounters& c) {
         double sp[3] = {s.wall_spring[wi][i].x, s.wall_spring[wi][i].y, s.wall_spring[wi][i].z}, ft[3];
         c.n_sliding += tangential_law(p, nn, vv, uu, fn, dt, sp, ft) > 0.5;
         if constexpr (kWriteHistory) s.wall_spring[wi][i] = {sp[0], sp[1], sp[2]};
+        if constexpr (kSample >= kSampleEnergy) smp->elastic_tangential += 0.5 * p.k_t * norm2(s.wall_spring[wi][i]);
         const Vec3 f_t{ft[0], ft[1], ft[2]};
         fc += f_t;
         P.torque[i] -= arm * cross(nrm, f_t);
       }
       P.force[i] += fc;
       f_wall -= fc[ax];
+      if constexpr (kSample >= kSampleStress) {  // x_i − x^c = (a_i − δ/2) n, as for a pair
+        const double fv[3] = {fc.x, fc.y, fc.z}, nv[3] = {nrm.x, nrm.y, nrm.z};
+        add_sym_outer(smp->stress, i, fv, nv, P.radius[i] - 0.5 * delta);
+      }
     }
     wall.force = f_wall;
   }
 }
 
-template bool pair_forces<false, false>(System&, double, StepCounters&, double);
-template bool pair_forces<false, true>(System&, double, StepCounters&, double);
-template bool pair_forces<true, false>(System&, double, StepCounters&, double);
-template bool pair_forces<true, true>(System&, double, StepCounters&, double);
-template void wall_forces<false, false>(System&, double, StepCounters&);
-template void wall_forces<false, true>(System&, double, StepCounters&);
-template void wall_forces<true, false>(System&, double, StepCounters&);
-template void wall_forces<true, true>(System&, double, StepCounters&);
+#define GW_INSTANTIATE(F, W, S)                                                          \
+  template bool pair_forces<F, W, S>(System&, double, StepCounters&, double, ContactSample*); \
+  template void wall_forces<F, W, S>(System&, double, StepCounters&, ContactSample*);
+#define GW_INSTANTIATE_ALL(S) \
+  GW_INSTANTIATE(false, false, S) GW_INSTANTIATE(false, true, S) GW_INSTANTIATE(true, false, S) GW_INSTANTIATE(true, true, S)
+GW_INSTANTIATE_ALL(kSampleNone)
+GW_INSTANTIATE_ALL(kSampleEnergy)
+GW_INSTANTIATE_ALL(kSampleStress)
+#undef GW_INSTANTIATE_ALL
+#undef GW_INSTANTIATE
 
 }  // namespace gw::dem

@@ -88,11 +88,62 @@ Energies compute_energies(const System& s) {
 }
 
 int Slabs::find(double c) const {
-  if (edges.empty() || c < edges.front() || c >= edges.back()) return -1;
+  // Written so that NaN (a state that blew up) is outside too.
+  if (edges.empty() || !(c >= edges.front() && c < edges.back())) return -1;
   return static_cast<int>(std::upper_bound(edges.begin(), edges.end(), c) - edges.begin()) - 1;
 }
 
+Energies energies_from_sample(const System& s, const ContactSample& sample) {
+  Energies e;
+  const Particles& P = s.particles;
+  for (std::size_t i = 0; i < P.size(); ++i) e.kinetic += 0.5 * P.mass[i] * norm2(P.velocity[i]);
+  if (P.has_rotation())
+    for (std::size_t i = 0; i < P.size(); ++i) e.rotational += 0.5 * norm2(P.omega[i]) / P.inv_inertia[i];
+  e.elastic_normal = sample.elastic_normal;
+  e.elastic_tangential = sample.elastic_tangential;
+  return e;
+}
+
+ContactSample contact_sums(const System& s) {
+  ContactSample out;
+  out.level = kSampleStress;
+  out.reset(s.particles.size());
+  const Particles& P = s.particles;
+  const double kn = s.params.k_n, kt = s.params.k_t;
+  const std::vector<Vec3>& springs = s.pair_spring.list();
+  auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t e, const Vec3&, const Vec3& n, double delta,
+                  double fn, const TangentialResult& tr) {
+    const Vec3 f = fn * n + tr.force;  // force on i
+    const double fv[3] = {f.x, f.y, f.z}, nv[3] = {n.x, n.y, n.z};
+    add_sym_outer(out.stress, i, fv, nv, P.radius[i] - 0.5 * delta);
+    add_sym_outer(out.stress, j, fv, nv, P.radius[j] - 0.5 * delta);
+    out.elastic_normal += 0.5 * kn * delta * delta;
+    if (!springs.empty()) out.elastic_tangential += 0.5 * kt * norm2(springs[e]);
+  };
+  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
+    const Vec3 f = fn * n + tr.force;
+    const double fv[3] = {f.x, f.y, f.z}, nv[3] = {n.x, n.y, n.z};
+    add_sym_outer(out.stress, i, fv, nv, P.radius[i] - 0.5 * delta);
+    out.elastic_normal += 0.5 * kn * delta * delta;
+    if (!s.wall_spring.empty()) out.elastic_tangential += 0.5 * kt * norm2(s.wall_spring[w][i]);
+  };
+  for_each_contact(s, pair, wall);
+  return out;
+}
+
 SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0) {
+  return slab_averages(s, slabs, position0, contact_sums(s));
+}
+
+int Slabs::find(double c, int hint) const {
+  if (hint >= 0 && static_cast<std::size_t>(hint) + 1 < edges.size() && c >= edges[static_cast<std::size_t>(hint)] &&
+      c < edges[static_cast<std::size_t>(hint) + 1])
+    return hint;
+  return find(c);
+}
+
+SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0,
+                           const ContactSample& sample, std::vector<int>* slab_hint) {
   const Particles& P = s.particles;
   const std::size_t n_s = slabs.size();
   SlabAverages out;
@@ -100,10 +151,17 @@ SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vecto
   out.displacement.assign(n_s, {});
   out.velocity.assign(n_s, {});
   out.angular_velocity.assign(n_s, {});
-  std::vector<int> slab_of(P.size());
+  std::vector<int> own;
+  std::vector<int>& slab_of = slab_hint ? *slab_hint : own;
+  if (slab_of.size() != P.size()) slab_of.assign(P.size(), -1);
   std::vector<double> count(n_s, 0.0);
+  const int ax = slabs.axis;
+  const bool periodic = s.box.periodic[static_cast<std::size_t>(ax)];
+  const double lo = s.box.lo[ax], len = s.box.length(ax);
   for (std::size_t i = 0; i < P.size(); ++i) {
-    slab_of[i] = slabs.find(s.box.wrap(P.position[i])[slabs.axis]);
+    double c = P.position[i][ax];  // wrapped along the slab axis only (Box::wrap)
+    if (periodic) c -= len * std::floor((c - lo) / len);
+    slab_of[i] = slabs.find(c, slab_of[i]);
     if (slab_of[i] < 0) continue;
     const auto k = static_cast<std::size_t>(slab_of[i]);
     count[k] += 1;
@@ -119,21 +177,27 @@ SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vecto
     }
   std::vector<double> inv_vol(n_s);
   for (std::size_t k = 0; k < n_s; ++k) inv_vol[k] = 1.0 / (slabs.thickness(k) * slabs.cross_section);
+  const bool has_contacts = sample.stress[0].size() == P.size();
+  // Sums over a stretch of particles in one slab (a layer of a regular packing is contiguous) are kept in
+  // registers and added to the slab when the slab changes: adding into out.stress[k] particle by particle
+  // would wait on the previous store of the same six values.
+  std::array<double, 6> run{0, 0, 0, 0, 0, 0};
+  int k_run = -1;
+  auto flush = [&] {
+    if (k_run < 0) return;
+    const auto k = static_cast<std::size_t>(k_run);
+    for (std::size_t q = 0; q < 6; ++q) out.stress[k][q] += inv_vol[k] * run[q];
+    run = {0, 0, 0, 0, 0, 0};
+  };
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (slab_of[i] < 0) continue;
-    const Vec3 vp = P.velocity[i] - out.velocity[slab_of[i]];
-    add_outer(out.stress[slab_of[i]], P.mass[i] * vp, vp, inv_vol[slab_of[i]]);
+    if (slab_of[i] != k_run) flush(), k_run = slab_of[i];
+    const Vec3 vp = P.velocity[i] - out.velocity[static_cast<std::size_t>(k_run)];
+    add_outer(run, P.mass[i] * vp, vp, 1.0);
+    if (has_contacts)
+      for (std::size_t q = 0; q < 6; ++q) run[q] += sample.stress[q][i];
   }
-  auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t, const Vec3&, const Vec3& n, double delta,
-                  double fn, const TangentialResult& tr) {
-    const Vec3 f = fn * n + tr.force;  // force on i
-    if (slab_of[i] >= 0) add_outer(out.stress[slab_of[i]], f, (P.radius[i] - 0.5 * delta) * n, inv_vol[slab_of[i]]);
-    if (slab_of[j] >= 0) add_outer(out.stress[slab_of[j]], f, (P.radius[j] - 0.5 * delta) * n, inv_vol[slab_of[j]]);
-  };
-  auto wall = [&](std::uint32_t i, std::uint32_t, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
-    if (slab_of[i] >= 0) add_outer(out.stress[slab_of[i]], fn * n + tr.force, (P.radius[i] - 0.5 * delta) * n, inv_vol[slab_of[i]]);
-  };
-  for_each_contact(s, pair, wall);
+  flush();
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/contact_sample.h"
 #include "dem/system.h"
 
 namespace gw::dem {
@@ -19,6 +20,8 @@ struct Energies {
   double total() const { return kinetic + rotational + elastic_normal + elastic_tangential; }
 };
 Energies compute_energies(const System& s);
+/// The energies from a force pass's sample (elastic parts) and the particles (kinetic parts).
+Energies energies_from_sample(const System& s, const ContactSample& sample);
 
 /// Slabs normal to `axis` for averaging: slab k covers [edges[k], edges[k+1]).
 struct Slabs {
@@ -28,8 +31,10 @@ struct Slabs {
   std::size_t size() const { return edges.empty() ? 0 : edges.size() - 1; }
   double centre(std::size_t k) const { return 0.5 * (edges[k] + edges[k + 1]); }
   double thickness(std::size_t k) const { return edges[k + 1] - edges[k]; }
-  /// Slab of a coordinate, or -1 outside.
+  /// Slab of a coordinate, or -1 outside (NaN included).
   int find(double coordinate) const;
+  /// The same, trying slab `hint` first (a particle's slab of the previous sample).
+  int find(double coordinate, int hint) const;
 };
 
 /// Slab averages at one instant.
@@ -45,8 +50,17 @@ struct SlabAverages {
 /// Σ_c f^c ⊗ (x_p − x^c) ], with compression positive, the contact point x^c mid-overlap, v' the velocity
 /// fluctuation about the slab mean, and w_p = 1 for the slab holding the particle's centre (each particle's
 /// share is given wholly to one slab, exact for layered packings whose slabs are the layers).
-/// `position0` gives the reference for displacements. Contact forces are evaluated from the stored springs.
+/// `position0` gives the reference for displacements. Contact forces are evaluated from the stored springs
+/// and the current velocities (contact_sums).
 SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0);
+/// The same with the contact part from a force pass's per-particle sums (`sample` at kSampleStress;
+/// with empty stress arrays only the kinetic part): one pass over the particles. `slab_hint`, if given,
+/// holds each particle's slab of the previous call (or is empty) and receives this call's.
+SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0,
+                           const ContactSample& sample, std::vector<int>* slab_hint = nullptr);
+/// The read-only contact sums of the current state (kSampleStress), as a force pass would give them with
+/// the current velocities in the dashpots and the stored springs.
+ContactSample contact_sums(const System& s);
 
 /// One particle–particle contact of the fabric (see docs/hdf5_schema.md, /fabric).
 struct FabricContact {

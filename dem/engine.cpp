@@ -10,12 +10,13 @@ namespace {
 
 /// Forces (and torques) of the step; with half_kick > 0 and no walls the pair kernel may apply the
 /// closing half kick too (returns whether it did).
-template <bool kFriction, bool kWalls, bool kWriteHistory>
-bool compute_forces(System& s, double dt, double half_kick = 0) {
+template <bool kFriction, bool kWalls, bool kWriteHistory, int kSample = kSampleNone>
+bool compute_forces(System& s, double dt, double half_kick = 0, ContactSample* smp = nullptr) {
   StepCounters c;
+  if constexpr (kSample > kSampleNone) smp->reset(s.particles.size());
   // Sets the forces (and torques); the walls add theirs, so with walls the kick waits.
-  const bool kicked = pair_forces<kFriction, kWriteHistory>(s, dt, c, kWalls ? 0.0 : half_kick);
-  if constexpr (kWalls) wall_forces<kFriction, kWriteHistory>(s, dt, c);
+  const bool kicked = pair_forces<kFriction, kWriteHistory, kSample>(s, dt, c, kWalls ? 0.0 : half_kick, smp);
+  if constexpr (kWalls) wall_forces<kFriction, kWriteHistory, kSample>(s, dt, c, smp);
   s.counters = c;
   return kicked;
 }
@@ -136,8 +137,8 @@ bool kick_predict_drift(Particles& P, double dt, const NeighbourList& list, doub
   return due || n_moved > 0;
 }
 
-template <bool kFriction, bool kWalls>
-void step_impl(System& s, double dt) {
+template <bool kFriction, bool kWalls, int kSample>
+void step_impl(System& s, double dt, ContactSample* smp) {
   Particles& P = s.particles;
   const double h = 0.5 * dt;
   // The walls first: their kick and motion do not depend on the particles' drift, and their travel
@@ -149,13 +150,31 @@ void step_impl(System& s, double dt) {
     for (const Wall& w : s.walls) wall_travel = std::max(wall_travel, w.travel_since_build);
   }
   if (kick_predict_drift<kFriction>(P, dt, s.list, s.list.rebuild_limit2(wall_travel))) rebuild_with(s, kFriction);
-  const bool kicked = compute_forces<kFriction, kWalls, true>(s, dt, h);
+  const bool kicked = compute_forces<kFriction, kWalls, true, kSample>(s, dt, h, smp);
   if constexpr (kWalls)
     for (const Wall& w : s.walls) s.wall_work += -0.5 * w.force * (w.position - w.position_before);
   if (!kicked) kick<kFriction>(P, h);
   if constexpr (kWalls) kick_stress_walls(s, h);
   s.time += dt;
   ++s.step;
+}
+
+template <bool kFriction, bool kWalls>
+void set_kernels(void (*fn[3])(System&, double, ContactSample*)) {
+  fn[kSampleNone] = step_impl<kFriction, kWalls, kSampleNone>;
+  fn[kSampleEnergy] = step_impl<kFriction, kWalls, kSampleEnergy>;
+  fn[kSampleStress] = step_impl<kFriction, kWalls, kSampleStress>;
+}
+
+/// The read-only evaluation at one sampling level.
+template <int kSample>
+void readonly_forces(System& s, double dt, ContactSample* smp) {
+  const bool fr = s.frictional() && s.particles.has_rotation();
+  const bool wl = s.has_walls();
+  if (fr && wl) compute_forces<true, true, false, kSample>(s, dt, 0, smp);
+  else if (fr) compute_forces<true, false, false, kSample>(s, dt, 0, smp);
+  else if (wl) compute_forces<false, true, false, kSample>(s, dt, 0, smp);
+  else compute_forces<false, false, false, kSample>(s, dt, 0, smp);
 }
 
 }  // namespace
@@ -173,28 +192,26 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
   rebuild_with(s, fr);
   if (fr) s.pair_spring.edit().assign(s.list.n_pairs(), Vec3{});
-  // The one dispatch point: scene physics -> one of the supported kernels.
-  if (fr && wl) step_fn_ = step_impl<true, true>, kernel_name_ = "frictional+walls";
-  else if (fr) step_fn_ = step_impl<true, false>, kernel_name_ = "frictional+periodic";
-  else if (wl) step_fn_ = step_impl<false, true>, kernel_name_ = "frictionless+walls";
-  else step_fn_ = step_impl<false, false>, kernel_name_ = "frictionless+periodic";
+  // The one dispatch point: scene physics -> one of the supported kernels (each in its three sampling
+  // levels, contact_sample.h).
+  if (fr && wl) set_kernels<true, true>(step_fn_), kernel_name_ = "frictional+walls";
+  else if (fr) set_kernels<true, false>(step_fn_), kernel_name_ = "frictional+periodic";
+  else if (wl) set_kernels<false, true>(step_fn_), kernel_name_ = "frictionless+walls";
+  else set_kernels<false, false>(step_fn_), kernel_name_ = "frictionless+periodic";
   evaluate_forces_readonly(s, 0.0);  // F(0) from ξ(0): no spring increment at t = 0
 }
 
 void rebuild_lists(System& s) { rebuild_with(s, s.frictional() && s.particles.has_rotation()); }
 
-StepCounters evaluate_forces_readonly(System& s, double dt) {
+StepCounters evaluate_forces_readonly(System& s, double dt, ContactSample* sample) {
   // Outside a step the dashpots see the current velocities.
   Particles& P = s.particles;
   if (P.velocity_pred.size() == P.size()) P.velocity_pred = P.velocity;
   if (P.omega_pred.size() == P.size()) P.omega_pred = P.omega;
   for (Wall& w : s.walls) w.velocity_pred = w.velocity;
-  const bool fr = s.frictional() && s.particles.has_rotation();
-  const bool wl = s.has_walls();
-  if (fr && wl) compute_forces<true, true, false>(s, dt);
-  else if (fr) compute_forces<true, false, false>(s, dt);
-  else if (wl) compute_forces<false, true, false>(s, dt);
-  else compute_forces<false, false, false>(s, dt);
+  if (!sample) readonly_forces<kSampleNone>(s, dt, nullptr);
+  else if (sample->level >= kSampleStress) readonly_forces<kSampleStress>(s, dt, sample);
+  else readonly_forces<kSampleEnergy>(s, dt, sample);
   return s.counters;
 }
 

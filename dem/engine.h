@@ -6,6 +6,7 @@
 /// no rotations, a scene without walls has no wall loop.
 #include <string>
 
+#include "dem/contact_sample.h"
 #include "dem/system.h"
 
 namespace gw::dem {
@@ -18,10 +19,13 @@ public:
   Engine(System& system, double dt);
 
   /// One time step of length dt.
-  void step() { step_fn_(*system_, dt_); }
+  void step() { step_fn_[kSampleNone](*system_, dt_, nullptr); }
+  /// One time step whose force pass also fills `sample` at its level (contact_sample.h): the energies
+  /// and contact stresses of the state at the end of the step, from the forces that completed it.
+  void step(ContactSample& sample) { step_fn_[sample.level](*system_, dt_, &sample); }
   /// `n` steps.
   void run(std::int64_t n) {
-    for (std::int64_t k = 0; k < n; ++k) step_fn_(*system_, dt_);
+    for (std::int64_t k = 0; k < n; ++k) step_fn_[kSampleNone](*system_, dt_, nullptr);
   }
   double dt() const { return dt_; }
   System& system() { return *system_; }
@@ -29,10 +33,10 @@ public:
   const std::string& kernel_name() const { return kernel_name_; }
 
 private:
-  using StepFn = void (*)(System&, double);
+  using StepFn = void (*)(System&, double, ContactSample*);
   System* system_;
   double dt_;
-  StepFn step_fn_;
+  StepFn step_fn_[3];  ///< by sampling level
   std::string kernel_name_;
 };
 
@@ -43,7 +47,8 @@ void rebuild_lists(System& system);
 
 /// Recomputes forces and torques for the current positions and velocities without advancing time
 /// and without changing any contact history (used by probes and tests). With dt = 0 the tangential
-/// force is −k_t ξ − γ_t v_t from the stored springs. Returns the counters.
-StepCounters evaluate_forces_readonly(System& system, double dt);
+/// force is −k_t ξ − γ_t v_t from the stored springs. Returns the counters. With `sample`, fills it at
+/// its level as a step's force pass does (the springs as stored).
+StepCounters evaluate_forces_readonly(System& system, double dt, ContactSample* sample = nullptr);
 
 }  // namespace gw::dem

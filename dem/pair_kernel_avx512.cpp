@@ -42,6 +42,7 @@ using V = __m512d;
 using Y = __m256d;
 
 /// The force and torque sums of the pairs, one array per component (f_x, f_y, f_z, t_x, t_y, t_z),
+/// then the six stress sums of a sampled pass (contact_sample.h, Voigt order, zero between passes),
 /// each padded by 8 so that a vector at i ≤ n − 8 never leaves its array.
 struct Sums {
   std::vector<double> buf;
@@ -56,7 +57,9 @@ struct State {
 };
 
 /// Inputs and outputs of the law per pair (layout of Law).
-constexpr int kInputs = 17, kOutputs = 8;
+constexpr int kInputs = 17, kOutputs = 12;
+/// The first of the stress sums in Sums.
+constexpr int kStressSums = 6;
 
 /// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back: element 3 k + d of the 24 sits in
 /// vector (3 k + d) / 8 at (3 k + d) % 8; each output takes two two-source permutes.
@@ -83,8 +86,8 @@ inline void interleave(V out[3], V x, V y, V z) {
 /// lines are in cache now; a memset at the start would touch them cold). With half_kick > 0 it also
 /// kicks, v += half_kick F/m and ω += half_kick T/I, from the values in registers. Without
 /// friction only the forces.
-template <bool kFriction>
-void unpack(Sums& S, Particles& P, double half_kick) {
+template <bool kFriction, int kSample>
+void unpack(Sums& S, Particles& P, double half_kick, ContactSample* smp) {
   const std::size_t n = P.size();
   Vec3* dst[2] = {P.force.data(), P.torque.data()};
   Vec3* vel[2] = {P.velocity.data(), P.omega.data()};
@@ -116,6 +119,21 @@ void unpack(Sums& S, Particles& P, double half_kick) {
       if (half_kick > 0) w[i] += (half_kick * im[i]) * v[i];
     }
   }
+  if constexpr (kSample >= kSampleStress)
+    for (int q = 0; q < 6; ++q) {
+      double* src = S[kStressSums + q];
+      double* dst_q = smp->stress[static_cast<std::size_t>(q)].data();
+      for (std::size_t k = 0; k < n; ++k) dst_q[k] += src[k], src[k] = 0.0;
+    }
+}
+
+/// The symmetric part of f ⊗ n in Voigt order (xx, yy, zz, yz, xz, xy) of 8 lanes: o[0..2] f, o[8..10] n.
+inline void sym_outer(const __m512d o[], __m512d out[6]) {
+  const __m512d h = _mm512_set1_pd(0.5);
+  out[0] = o[0] * o[8], out[1] = o[1] * o[9], out[2] = o[2] * o[10];
+  out[3] = h * _mm512_fmadd_pd(o[1], o[10], o[2] * o[9]);
+  out[4] = h * _mm512_fmadd_pd(o[0], o[10], o[2] * o[8]);
+  out[5] = h * _mm512_fmadd_pd(o[0], o[9], o[1] * o[8]);
 }
 
 /// The state of 8 particles in lanes.
@@ -181,20 +199,29 @@ inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mma
 
 /// The j sums of a run's patched lanes pm, added one by one to their own j; then those lanes of f
 /// and t are zeroed for the run's contiguous j update (without friction f only).
-template <bool kFriction>
-inline void patch_sums(Sums& S, __mmask8 pm, const PairRuns::Patch* p, V f[3], V t[3]) {
+/// With kSample ≥ kSampleStress the same for the six stress sums `sj`, which are added (the j side's
+/// stress is arm_j f ⊗ n, with the sign of the i side).
+template <bool kFriction, int kSample>
+inline void patch_sums(Sums& S, __mmask8 pm, const PairRuns::Patch* p, V f[3], V t[3], V sj[6]) {
   constexpr int kQ = kFriction ? 6 : 3;
-  alignas(64) double buf[6][8];
+  alignas(64) double buf[6][8], sbuf[6][8];
   for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[d], f[d]);
   if constexpr (kFriction)
     for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[3 + d], t[d]);
+  if constexpr (kSample >= kSampleStress)
+    for (int q = 0; q < 6; ++q) _mm512_store_pd(sbuf[q], sj[q]);
   std::size_t n = 0;
-  for (__mmask8 m = pm; m; m = static_cast<__mmask8>(m & (m - 1)), ++n)
+  for (__mmask8 m = pm; m; m = static_cast<__mmask8>(m & (m - 1)), ++n) {
     for (int q = 0; q < kQ; ++q) S[q][p[n].j] -= buf[q][p[n].lane];
+    if constexpr (kSample >= kSampleStress)
+      for (int q = 0; q < 6; ++q) S[kStressSums + q][p[n].j] += sbuf[q][p[n].lane];
+  }
   const auto run = static_cast<__mmask8>(~pm);
   for (int d = 0; d < 3; ++d) f[d] = _mm512_maskz_mov_pd(run, f[d]);
   if constexpr (kFriction)
     for (int d = 0; d < 3; ++d) t[d] = _mm512_maskz_mov_pd(run, t[d]);
+  if constexpr (kSample >= kSampleStress)
+    for (int q = 0; q < 6; ++q) sj[q] = _mm512_maskz_mov_pd(run, sj[q]);
 }
 
 /// State of the 8 particles idx (idx3 = 3 idx) gathered lane by lane (without friction x, u, a).
@@ -277,8 +304,9 @@ struct Counts {
 /// The contact laws of contact_law.h on lanes. Inputs per pair: in[0..2] l = x_i − x_j + shift,
 /// in[3..5] u_i − u_j (predicted velocities: the normal dashpot), in[6..8] v_i − v_j (mid-step: the
 /// spring), in[9..11] ω_i, in[12..14] ω_j, in[15] a_i, in[16] a_j. Outputs: f on i (3), n × f_t (3),
-/// the lever arms a_i − δ/2 and a_j − δ/2 (torques −arm n × f_t). Lanes out of contact give zero
-/// force and a zero spring.
+/// the lever arms a_i − δ/2 and a_j − δ/2 (torques −arm n × f_t), n (3) and δ (0 out of contact), the
+/// last four for sampled passes only (dead code otherwise). Lanes out of contact give zero force and a
+/// zero spring.
 struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
@@ -302,10 +330,14 @@ struct Law {
     return N;
   }
 
-  /// Without friction: out[0..2] the force on i.
-  [[gnu::always_inline]] inline void frictionless(const V x[kInputs], __mmask8 mask, V out[3], Counts& cnt) const {
+  /// Without friction: out[0..2] the force on i, out[6..7] the lever arms, out[8..11] n and δ.
+  [[gnu::always_inline]] inline void frictionless(const V x[kInputs], __mmask8 mask, V out[kOutputs],
+                                                  Counts& cnt) const {
     const Normal N = normal(x, mask);
     out[0] = N.fn * N.nx, out[1] = N.fn * N.ny, out[2] = N.fn * N.nz;
+    const V hd = splat(0.5) * N.delta;
+    out[6] = x[15] - hd, out[7] = x[16] - hd;
+    out[8] = N.nx, out[9] = N.ny, out[10] = N.nz, out[11] = keep(N.on, N.delta);
     cnt.on += static_cast<std::size_t>(__builtin_popcount(N.on));
     cnt.tension += static_cast<std::size_t>(__builtin_popcount(N.tension));
   }
@@ -357,6 +389,7 @@ struct Law {
     out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
     out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
     out[6] = arm_i, out[7] = arm_j;
+    out[8] = nx, out[9] = ny, out[10] = nz, out[11] = keep(on, N.delta);
     cnt.on += static_cast<std::size_t>(__builtin_popcount(on));
     cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide));
     cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension));
@@ -375,8 +408,8 @@ struct Workspace {
 
 }  // namespace
 
-template <bool kFriction, bool kWriteHistory>
-bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick) {
+template <bool kFriction, bool kWriteHistory, int kSample>
+bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick, ContactSample* smp) {
   Particles& P = s.particles;
   const std::size_t n = P.size();
   static thread_local Workspace ws;
@@ -395,7 +428,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
     ws.worth_it = 2 * R.n_run_pairs() >= s.list.n_pairs(), ws.decided_serial = serial;
   if (!ws.worth_it) return false;
   Sums& S = ws.sums;
-  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
+  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(12 * S.stride, 0.0);  // zero between calls (unpack)
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
                  P.velocity.data(), kFriction ? P.omega.data() : nullptr, P.radius.data()};
   const ContactParams& p = s.params;
@@ -409,6 +442,14 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
   double* const run_xi = kFriction ? springs.run_order(kWriteHistory) : nullptr;
   double* spring = kFriction && !springs.empty() ? &springs.outside_runs()->x : nullptr;  // the groups'
   Counts cnt;
+  // Sampled passes: Σ δ² and Σ |ξ|² per lane (the springs as the pass leaves them in s.pair_spring).
+  V e_delta2 = _mm512_setzero_pd(), e_spring2 = _mm512_setzero_pd();
+  auto add_energies = [&](const V o[kOutputs], V sx, V sy, V sz) {
+    if constexpr (kSample >= kSampleEnergy) {
+      e_delta2 = fma(o[11], o[11], e_delta2);
+      if constexpr (kFriction) e_spring2 = fma(sx, sx, fma(sy, sy, fma(sz, sz, e_spring2)));
+    }
+  };
 
   // Runs: inputs from contiguous loads, the i side loaded once while i0 repeats (runs come in blocks
   // with the same i0, one per lattice direction, pair_runs.h) and its sums kept in registers; the j
@@ -416,7 +457,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
   const std::uint32_t kNone = ~std::uint32_t{0};
   std::uint32_t i_blk = kNone;
   PairState I{};
-  V fi[3], ti[3];
+  V fi[3], ti[3], si[6];
   auto flush = [&] {
     if (i_blk == kNone) return;
     for (int d = 0; d < 3; ++d) {
@@ -427,6 +468,11 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
         _mm512_storeu_pd(T, _mm512_add_pd(_mm512_loadu_pd(T), ti[d]));
       }
     }
+    if constexpr (kSample >= kSampleStress)
+      for (int q = 0; q < 6; ++q) {
+        double* Q = S[kStressSums + q] + i_blk;
+        _mm512_storeu_pd(Q, _mm512_add_pd(_mm512_loadu_pd(Q), si[q]));
+      }
   };
   std::size_t next_patch = 0;
   for (std::size_t r = 0; r < R.n_runs(); ++r) {
@@ -436,6 +482,8 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
       flush();
       I = load_run<kFriction>(st, i0), i_blk = i0;
       for (int d = 0; d < 3; ++d) fi[d] = ti[d] = _mm512_setzero_pd();
+      if constexpr (kSample >= kSampleStress)
+        for (int q = 0; q < 6; ++q) si[q] = _mm512_setzero_pd();
     }
     const Vec3& sh = s.list.shift(R.code[r]);
     V shift[3] = {_mm512_set1_pd(sh.x), _mm512_set1_pd(sh.y), _mm512_set1_pd(sh.z)};
@@ -445,12 +493,15 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
     if (pm) next_patch += patch_lanes<kFriction>(st, s.list, pm, patch, J, shift);
     V in[kInputs], o[kOutputs];
     law_inputs<kFriction>(I, J, shift, in);
-    V fj[3], tj[3];  // what the j side receives
+    V fj[3], tj[3], sj[6];  // what the j side receives
     if constexpr (kFriction) {
       double* xi = run_xi + 24 * r;  // the run's springs, lane order (pair_springs.h)
       V sx = _mm512_loadu_pd(xi), sy = _mm512_loadu_pd(xi + 8), sz = _mm512_loadu_pd(xi + 16);
+      const V old_x = sx, old_y = sy, old_z = sz;
       law(in, mask, sx, sy, sz, o, cnt);
       if constexpr (kWriteHistory) _mm512_storeu_pd(xi, sx), _mm512_storeu_pd(xi + 8, sy), _mm512_storeu_pd(xi + 16, sz);
+      if constexpr (kWriteHistory) add_energies(o, sx, sy, sz);
+      else add_energies(o, old_x, old_y, old_z);
       const V arm_i = o[6], arm_j = o[7];
       for (int d = 0; d < 3; ++d) {
         fi[d] = _mm512_add_pd(fi[d], o[d]);
@@ -460,8 +511,14 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
     } else {
       law.frictionless(in, mask, o, cnt);
       for (int d = 0; d < 3; ++d) fi[d] = _mm512_add_pd(fi[d], o[d]), fj[d] = o[d];
+      add_energies(o, o[0], o[0], o[0]);
     }
-    if (pm) patch_sums<kFriction>(S, pm, patch, fj, tj);  // patched lanes' j sums, those lanes then zeroed
+    if constexpr (kSample >= kSampleStress) {  // i: arm_i f ⊗ n; j: force −f, arm −arm_j n (contact_sample.h)
+      V sym[6];
+      sym_outer(o, sym);
+      for (int q = 0; q < 6; ++q) si[q] = fma(o[6], sym[q], si[q]), sj[q] = o[7] * sym[q];
+    }
+    if (pm) patch_sums<kFriction, kSample>(S, pm, patch, fj, tj, sj);  // patched lanes' j sums, those lanes then zeroed
     for (int d = 0; d < 3; ++d) {
       double* F = S[d] + j0;
       _mm512_storeu_pd(F, _mm512_sub_pd(_mm512_loadu_pd(F), fj[d]));
@@ -470,6 +527,11 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
         _mm512_storeu_pd(T, _mm512_sub_pd(_mm512_loadu_pd(T), tj[d]));
       }
     }
+    if constexpr (kSample >= kSampleStress)
+      for (int q = 0; q < 6; ++q) {
+        double* Q = S[kStressSums + q] + j0;
+        _mm512_storeu_pd(Q, _mm512_add_pd(_mm512_loadu_pd(Q), sj[q]));
+      }
   }
   flush();
 
@@ -495,12 +557,19 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
       const std::uint32_t* e = R.gpairs.data() + 8 * g;
       V sx, sy, sz;
       springs_in(spring, e, mask, sx, sy, sz);
+      const V old_x = sx, old_y = sy, old_z = sz;
       law(in, mask, sx, sy, sz, o, cnt);
       if constexpr (kWriteHistory) springs_out(spring, e, mask, sx, sy, sz);
+      if constexpr (kWriteHistory) add_energies(o, sx, sy, sz);
+      else add_energies(o, old_x, old_y, old_z);
     } else {
       law.frictionless(in, mask, o, cnt);
+      add_energies(o, o[0], o[0], o[0]);
     }
+    V sym[6];
+    if constexpr (kSample >= kSampleStress) sym_outer(o, sym);
     // Side idx receives sign f and −arm (n × f_t); sign ±1 is exact, so sign f + sum is sum ± f.
+    // Both sides receive arm sym(f ⊗ n) in the stress sums of a sampled pass.
     auto scatter_add = [&](__m256i idx, double sign, V arm) {
       for (int d = 0; d < 3; ++d) {
         double* F = S[d];
@@ -510,21 +579,35 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick)
           _mm512_mask_i32scatter_pd(T, mask, idx, _mm512_fnmadd_pd(arm, o[3 + d], _mm512_i32gather_pd(idx, T, 8)), 8);
         }
       }
+      if constexpr (kSample >= kSampleStress)
+        for (int q = 0; q < 6; ++q) {
+          double* Q = S[kStressSums + q];
+          _mm512_mask_i32scatter_pd(Q, mask, idx, fma(arm, sym[q], _mm512_i32gather_pd(idx, Q, 8)), 8);
+        }
     };
     scatter_add(vi, 1.0, o[6]);
     scatter_add(vj, -1.0, o[7]);
   }
-  unpack<kFriction>(S, P, half_kick);
+  unpack<kFriction, kSample>(S, P, half_kick, smp);
+  if constexpr (kSample >= kSampleEnergy) {
+    smp->elastic_normal += 0.5 * p.k_n * _mm512_reduce_add_pd(e_delta2);
+    if constexpr (kFriction) smp->elastic_tangential += 0.5 * p.k_t * _mm512_reduce_add_pd(e_spring2);
+  }
   c.n_contacts += cnt.on;
   c.n_sliding += cnt.slide;
   c.n_tension += cnt.tension;
   return true;
 }
 
-template bool pair_forces_avx512<false, false>(System&, double, StepCounters&, double);
-template bool pair_forces_avx512<false, true>(System&, double, StepCounters&, double);
-template bool pair_forces_avx512<true, false>(System&, double, StepCounters&, double);
-template bool pair_forces_avx512<true, true>(System&, double, StepCounters&, double);
+#define GW_INSTANTIATE(S)                                                                               \
+  template bool pair_forces_avx512<false, false, S>(System&, double, StepCounters&, double, ContactSample*); \
+  template bool pair_forces_avx512<false, true, S>(System&, double, StepCounters&, double, ContactSample*);  \
+  template bool pair_forces_avx512<true, false, S>(System&, double, StepCounters&, double, ContactSample*);  \
+  template bool pair_forces_avx512<true, true, S>(System&, double, StepCounters&, double, ContactSample*);
+GW_INSTANTIATE(kSampleNone)
+GW_INSTANTIATE(kSampleEnergy)
+GW_INSTANTIATE(kSampleStress)
+#undef GW_INSTANTIATE
 
 }  // namespace gw::dem
 

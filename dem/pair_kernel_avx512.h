@@ -5,6 +5,7 @@
 /// CPU). Same laws and results as the batched kernel of contact_forces.cpp to round-off; only the data
 /// movement differs (see pair_kernel_avx512.cpp). Other builds compile it out and kHaveAvx512PairKernel
 /// is false; contact_forces.cpp's pair_forces is the one place that picks it.
+#include "dem/contact_sample.h"
 #include "dem/system.h"
 
 namespace gw::dem {
@@ -25,7 +26,8 @@ inline constexpr bool kHaveAvx512PairKernel = false;
 /// With half_kick > 0 the pass that writes the sums into the particles also applies the half kick
 /// v += half_kick F/m, ω += half_kick T/I (contact_forces.h).
 /// kFriction = false: the frictionless scene (normal forces only, no springs or torques).
-template <bool kFriction, bool kWriteHistory>
-bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick = 0);
+/// kSample: what the pass also accumulates into `smp` (contact_sample.h, as pair_forces).
+template <bool kFriction, bool kWriteHistory, int kSample = kSampleNone>
+bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick = 0, ContactSample* smp = nullptr);
 
 }  // namespace gw::dem

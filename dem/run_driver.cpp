@@ -12,8 +12,7 @@
 namespace gw::dem {
 namespace {
 
-void sample_energy(const System& s, RunRecord& r) {
-  const Energies e = compute_energies(s);
+void sample_energy(const System& s, const Energies& e, RunRecord& r) {
   r.energy_time.push_back(s.time);
   r.kinetic.push_back(e.kinetic);
   r.rotational.push_back(e.rotational);
@@ -22,14 +21,18 @@ void sample_energy(const System& s, RunRecord& r) {
   r.wall_work.push_back(s.wall_work);
 }
 
-void sample_probes(const System& s, const RunSettings& rs, RunRecord& r) {
+/// The probes of the current state; `sample` holds the contact stresses of the force pass that ended the
+/// step (null: evaluated read-only, at t = 0).
+void sample_probes(const System& s, const RunSettings& rs, RunRecord& r, const ContactSample* sample,
+                   std::vector<int>* slab_hint = nullptr) {
   r.probe_time.push_back(s.time);
   for (const Wall& w : s.walls) {
     r.wall_stress.push_back(w.normal_stress());
     r.wall_position.push_back(w.position);
   }
   if (rs.slabs.size() == 0) return;
-  const SlabAverages av = slab_averages(s, rs.slabs, r.position0);
+  const SlabAverages av =
+      sample ? slab_averages(s, rs.slabs, r.position0, *sample, slab_hint) : slab_averages(s, rs.slabs, r.position0);
   for (std::size_t k = 0; k < rs.slabs.size(); ++k) {
     r.layer_stress.insert(r.layer_stress.end(), av.stress[k].begin(), av.stress[k].end());
     for (int d = 0; d < 3; ++d) {
@@ -71,12 +74,26 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double e_scale = 0.5 * s.params.k_n * std::pow(1e-6 * a_min, 2) * static_cast<double>(s.particles.size());
   res.energy_initial = compute_energies(s).total();
-  if (rs.energy_every > 0) sample_energy(s, r);
-  if (rs.probe_every > 0) sample_probes(s, rs, r);
+  if (rs.energy_every > 0) sample_energy(s, compute_energies(s), r);
+  if (rs.probe_every > 0) sample_probes(s, rs, r, nullptr);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t progress_every = std::max<std::int64_t>(1, rs.n_steps / 200);
+  // A sampled step's force pass accumulates what its samples need (contact_sample.h): the energies for
+  // the energy series and the blow-up check, each particle's contact stress for the slab probes; the
+  // other steps run the plain kernel.
+  ContactSample sample;
+  std::vector<int> slab_hint;  // each particle's slab at the previous probe
+  const bool slab_probes = rs.slabs.size() > 0;
   for (std::int64_t k = 1; k <= rs.n_steps; ++k) {
-    engine.step();
+    const bool check = k % rs.check_every == 0 || k == rs.n_steps;
+    const bool energy = rs.energy_every > 0 && k % rs.energy_every == 0;
+    const bool probe = rs.probe_every > 0 && k % rs.probe_every == 0;
+    if (check || energy || probe) {
+      sample.level = probe && slab_probes ? kSampleStress : kSampleEnergy;
+      engine.step(sample);
+    } else {
+      engine.step();
+    }
     const StepCounters& c = s.counters;
     const std::size_t n_c = c.n_contacts + c.n_wall_contacts;
     res.n_contacts_min = std::min(res.n_contacts_min, n_c);
@@ -84,10 +101,11 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
     res.n_sliding_max = std::max(res.n_sliding_max, c.n_sliding);
     res.n_tension_max = std::max(res.n_tension_max, c.n_tension);
     res.steps_done = k;
-    if (k % rs.check_every == 0 || k == rs.n_steps) {
+    const Energies e_k = check || energy ? energies_from_sample(s, sample) : Energies{};
+    if (check) {
       // Energy created from nothing: dashpots and sliding only remove energy, so E − E0 − W_walls stays at
       // the integrator's O((ω dt)²) error of the wave energy when stable and grows without bound when not.
-      const double e = compute_energies(s).total();
+      const double e = e_k.total();
       const double e_wave = (res.energy_initial - e_static) + std::abs(s.wall_work) + e_scale;
       const double created = e - res.energy_initial - s.wall_work;
       if (!state_finite(s) || !std::isfinite(e) || created > rs.blowup_factor * e_wave) {
@@ -100,8 +118,8 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
         break;
       }
     }
-    if (rs.energy_every > 0 && k % rs.energy_every == 0) sample_energy(s, r);
-    if (rs.probe_every > 0 && k % rs.probe_every == 0) sample_probes(s, rs, r);
+    if (energy) sample_energy(s, e_k, r);
+    if (probe) sample_probes(s, rs, r, &sample, &slab_hint);
     if (progress && (k % progress_every == 0 || k == rs.n_steps)) progress(k, rs.n_steps);
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

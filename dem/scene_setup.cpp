@@ -251,11 +251,12 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
   rs.n_steps = n_steps ? *n_steps : static_cast<std::int64_t>(std::llround(*duration / rs.dt));
   rs.allow_unstable_dt = sc.get_bool("time.allow_unstable_dt", false);
   rs.energy_every = sc.get_int("output.energy_every", 100, 0, 1LL << 40);
-  rs.probe_every = sc.get_int("output.probe_every", 0, 0, 1LL << 40);
   rs.check_every = sc.get_int("checks.every", 100, 1, 1LL << 40);
   rs.blowup_factor = sc.get_double("checks.blowup_factor", 1.0, {1.0, 1e300, true, false}, "1");
   read_perturbation_and_probes(sc, s, rs);
-  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone && rs.probe_every == 0) rs.probe_every = 5;
+  // Probes every 5 steps by default when a perturbation starts a wave; 0 switches them off in every scene.
+  const bool perturbed = rs.perturbation.kind != LayerPerturbation::Kind::kNone;
+  rs.probe_every = sc.get_int("output.probe_every", perturbed ? 5 : 0, 0, 1LL << 40);
   sc.check_unknown_keys();
 }
 

@@ -4,6 +4,12 @@ add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE gw_dem gw_flags)
 add_test(NAME bench_dem COMMAND bench_dem 10000 5)
 set_tests_properties(bench_dem PROPERTIES LABELS bench)
+# What the probes cost the run loop: the Fig. 4 scene with probes off, every 5 steps and every step.
+add_executable(bench_probes bench_probes.cpp)
+target_link_libraries(bench_probes PRIVATE gw_dem gw_flags)
+target_compile_definitions(bench_probes PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME bench_probes COMMAND bench_probes 10000 5)
+set_tests_properties(bench_probes PROPERTIES LABELS bench)
 # Random packing preparation (issue 7): damped dynamics vs FIRE, 6000 spheres to P0 = 62 kPa.
 add_executable(bench_preparation bench_preparation.cpp)
 target_link_libraries(bench_preparation PRIVATE gw_dem gw_flags)

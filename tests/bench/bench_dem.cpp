@@ -14,10 +14,14 @@
 #include <random>
 #include <vector>
 
+#include "bench_timing.h"
 #include "dem/engine.h"
 #include "dem/regular_packing.h"
 
 namespace {
+
+using gw::bench::median;
+using gw::bench::thread_cpu_seconds;
 
 gw::dem::System make_system(double mu) {
   gw::dem::System s;
@@ -37,12 +41,6 @@ gw::dem::System make_system(double mu) {
   return s;
 }
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 /// Wall and CPU time of n_steps [ns per particle-step].
 struct Timing {
   double wall = 0, cpu = 0;
@@ -58,11 +56,6 @@ Timing ns_per_particle_step(double mu, long n_steps) {
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double per = 1e9 / (double(n_steps) * double(s.particles.size()));
   return {per * sec, per * cpu};
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

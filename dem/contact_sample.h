@@ -1,0 +1,46 @@
+#pragma once
+/// \file contact_sample.h
+/// What the force pass of a sampled step accumulates for the probes and the energy series, so that a
+/// sample needs no second pass over the contacts (design.md §3: diagnostics are read-only; these sums
+/// are by-products of the pass that computes the forces, written nowhere else). Steps that are not
+/// sampled instantiate the kernels with kSampleNone and pay nothing.
+#include <array>
+#include <vector>
+
+namespace gw::dem {
+
+/// How much a force pass accumulates (a template argument of the kernels).
+inline constexpr int kSampleNone = 0;    ///< forces only
+inline constexpr int kSampleEnergy = 1;  ///< + the elastic energies
+inline constexpr int kSampleStress = 2;  ///< + each particle's contact stress sum
+
+/// Sums of one force pass.
+struct ContactSample {
+  int level = kSampleEnergy;  ///< kSampleEnergy or kSampleStress: what to accumulate
+  double elastic_normal = 0;      ///< Σ ½ k_n δ² over closed pair and wall contacts [J]
+  double elastic_tangential = 0;  ///< Σ ½ k_t |ξ|² over the springs after the pass [J]
+  /// Per particle p (level kSampleStress), Σ_c f^c ⊗ (x_p − x^c) symmetrised, Voigt xx, yy, zz, yz,
+  /// xz, xy, with f^c the force on p and x^c the contact point mid-overlap (x_p − x^c = (a_p − δ/2) n
+  /// pointing from the contact to p), so compression is positive [N m]; Luding (2004), Int. J. Solids
+  /// Struct. 41:5821, Eq. (8), the contact part of σ before the division by the volume.
+  std::array<std::vector<double>, 6> stress;
+
+  /// Zeroes the sums for `n` particles (the stress arrays only at level kSampleStress).
+  void reset(std::size_t n) {
+    elastic_normal = elastic_tangential = 0;
+    for (auto& a : stress) a.assign(level >= kSampleStress ? n : 0, 0.0);
+  }
+};
+
+/// Adds w · sym(f ⊗ n) in Voigt order to the six components at index i of `s`.
+inline void add_sym_outer(std::array<std::vector<double>, 6>& s, std::size_t i, const double f[3],
+                          const double n[3], double w) {
+  s[0][i] += w * f[0] * n[0];
+  s[1][i] += w * f[1] * n[1];
+  s[2][i] += w * f[2] * n[2];
+  s[3][i] += w * 0.5 * (f[1] * n[2] + f[2] * n[1]);
+  s[4][i] += w * 0.5 * (f[0] * n[2] + f[2] * n[0]);
+  s[5][i] += w * 0.5 * (f[0] * n[1] + f[1] * n[0]);
+}
+
+}  // namespace gw::dem

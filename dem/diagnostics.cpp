@@ -158,17 +158,31 @@ SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vecto
   const int ax = slabs.axis;
   const bool periodic = s.box.periodic[static_cast<std::size_t>(ax)];
   const double lo = s.box.lo[ax], len = s.box.length(ax);
+  // Sums over a stretch of particles in one slab (a layer of a regular packing is contiguous) are kept in
+  // registers and added to the slab when the slab changes: adding into the slab's entry particle by
+  // particle would wait on the previous store to it.
+  const bool rot = P.has_rotation();
+  Vec3 sum_u{}, sum_v{}, sum_w{};
+  double n_run = 0;
+  int k_run = -1;
+  auto flush_kinematics = [&] {
+    if (k_run < 0) return;
+    const auto k = static_cast<std::size_t>(k_run);
+    count[k] += n_run, out.displacement[k] += sum_u, out.velocity[k] += sum_v, out.angular_velocity[k] += sum_w;
+    sum_u = sum_v = sum_w = Vec3{}, n_run = 0;
+  };
   for (std::size_t i = 0; i < P.size(); ++i) {
     double c = P.position[i][ax];  // wrapped along the slab axis only (Box::wrap)
     if (periodic) c -= len * std::floor((c - lo) / len);
     slab_of[i] = slabs.find(c, slab_of[i]);
     if (slab_of[i] < 0) continue;
-    const auto k = static_cast<std::size_t>(slab_of[i]);
-    count[k] += 1;
-    out.displacement[k] += s.box.minimum_image(P.position[i] - position0[i]);
-    out.velocity[k] += P.velocity[i];
-    if (P.has_rotation()) out.angular_velocity[k] += P.omega[i];
+    if (slab_of[i] != k_run) flush_kinematics(), k_run = slab_of[i];
+    n_run += 1;
+    sum_u += s.box.minimum_image(P.position[i] - position0[i]);
+    sum_v += P.velocity[i];
+    if (rot) sum_w += P.omega[i];
   }
+  flush_kinematics();
   for (std::size_t k = 0; k < n_s; ++k)
     if (count[k] > 0) {
       out.displacement[k] *= 1.0 / count[k];
@@ -178,11 +192,8 @@ SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vecto
   std::vector<double> inv_vol(n_s);
   for (std::size_t k = 0; k < n_s; ++k) inv_vol[k] = 1.0 / (slabs.thickness(k) * slabs.cross_section);
   const bool has_contacts = sample.stress[0].size() == P.size();
-  // Sums over a stretch of particles in one slab (a layer of a regular packing is contiguous) are kept in
-  // registers and added to the slab when the slab changes: adding into out.stress[k] particle by particle
-  // would wait on the previous store of the same six values.
-  std::array<double, 6> run{0, 0, 0, 0, 0, 0};
-  int k_run = -1;
+  std::array<double, 6> run{0, 0, 0, 0, 0, 0};  // the stress of the stretch, as above
+  k_run = -1;
   auto flush = [&] {
     if (k_run < 0) return;
     const auto k = static_cast<std::size_t>(k_run);

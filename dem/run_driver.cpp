@@ -60,6 +60,13 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
   Engine engine(s, rs.dt);
   const std::size_t builds_before = s.list.n_builds();
   r.position0 = s.particles.position;
+  if (rs.probe_every > 0) {  // the series' final sizes, so that a long record is not copied as it grows
+    const auto n_t = static_cast<std::size_t>(rs.n_steps / rs.probe_every + 1), n_l = rs.slabs.size();
+    r.probe_time.reserve(n_t);
+    r.wall_stress.reserve(n_t * s.walls.size()), r.wall_position.reserve(n_t * s.walls.size());
+    r.layer_stress.reserve(n_t * n_l * 6);
+    for (auto* v : {&r.layer_displacement, &r.layer_velocity, &r.layer_angular_velocity}) v->reserve(n_t * n_l * 3);
+  }
   const double e_static = compute_energies(s).total();  // before the perturbation
   if (rs.perturbation.kind != LayerPerturbation::Kind::kNone) {
     const double ratio = opening_ratio(s, rs.slabs, rs.perturbation);

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 namespace gw::dem {
 namespace {
@@ -10,58 +12,86 @@ namespace {
 /// Which degrees of freedom take part: bit 0 translations, bit 1 rotations.
 enum Block { kTrans = 1, kRot = 2, kBoth = 3 };
 
-/// y = M^{-1/2} K M^{-1/2} x for the linearised network; x, y hold 6 values per particle (u, θ).
-void apply(const System& s, bool tangential, int block, const std::vector<double>& x, std::vector<double>& y) {
-  const Particles& P = s.particles;
-  const std::size_t n = P.size();
-  std::fill(y.begin(), y.end(), 0.0);
-  auto u = [&](std::size_t i) { return Vec3{x[6 * i], x[6 * i + 1], x[6 * i + 2]} * std::sqrt(P.inv_mass[i]); };
-  auto th = [&](std::size_t i) {
-    return Vec3{x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]} * std::sqrt(P.inv_inertia[i]);
+/// The linearised contact network, gathered once for the many products of a Lanczos run: each closed
+/// contact's particles (j < 0: a wall), normal and lever arms, and each particle's 1/sqrt(m) and 1/sqrt(I).
+struct Network {
+  struct Link {
+    std::uint32_t i;
+    std::int64_t j;
+    Vec3 n;
+    double arm_i, arm_j;
   };
+  std::vector<Link> links;
+  std::vector<double> sm, si;
+
+  explicit Network(const System& s) {
+    const Particles& P = s.particles;
+    const std::size_t n = P.size();
+    sm.resize(n), si.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      sm[i] = std::sqrt(P.inv_mass[i]);
+      si[i] = P.inv_inertia.size() == n ? std::sqrt(P.inv_inertia[i]) : 0.0;
+    }
+    const auto& start = s.list.row_start();
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
+        const std::uint32_t j = s.list.partner()[e];
+        const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+        const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
+        if (delta > 0) links.push_back({i, j, (1.0 / r) * l, P.radius[i] - 0.5 * delta, P.radius[j] - 0.5 * delta});
+      }
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+      const Wall& wall = s.walls[w];
+      Vec3 nrm{};
+      nrm[wall.axis] = wall.inward();
+      for (std::uint32_t i : s.wall_candidates[w]) {
+        const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
+        if (delta > 0) links.push_back({i, -1, nrm, P.radius[i] - 0.5 * delta, 0.0});
+      }
+    }
+  }
+};
+
+/// y = M^{-1/2} K M^{-1/2} x for the linearised network; x, y hold 6 values per particle (u, θ).
+template <bool kTangential, int kBlock>
+void apply(const Network& net, double k_n, double k_t, const std::vector<double>& x, std::vector<double>& y) {
+  constexpr bool kT = (kBlock & kTrans) != 0, kR = (kBlock & kRot) != 0;
+  std::fill(y.begin(), y.end(), 0.0);
+  auto u = [&](std::size_t i) { return Vec3{x[6 * i], x[6 * i + 1], x[6 * i + 2]} * net.sm[i]; };
+  auto th = [&](std::size_t i) { return Vec3{x[6 * i + 3], x[6 * i + 4], x[6 * i + 5]} * net.si[i]; };
   auto add = [&](std::size_t i, const Vec3& f, const Vec3& t) {
-    const double sm = std::sqrt(P.inv_mass[i]), si = std::sqrt(P.inv_inertia[i]);
     for (int d = 0; d < 3; ++d) {
-      if (block & kTrans) y[6 * i + d] -= sm * f[d];
-      if (block & kRot) y[6 * i + 3 + d] -= si * t[d];
+      if constexpr (kT) y[6 * i + d] -= net.sm[i] * f[d];
+      if constexpr (kR) y[6 * i + 3 + d] -= net.si[i] * t[d];
     }
   };
   // One contact: relative displacement Δ = u_i − u_j − (arm_i θ_i + arm_j θ_j) × n (j may be a wall).
-  auto contact = [&](std::size_t i, long j, const Vec3& nrm, double arm_i, double arm_j) {
-    Vec3 d = (block & kTrans) ? u(i) : Vec3{};
-    Vec3 w = (block & kRot) ? arm_i * th(i) : Vec3{};
-    if (j >= 0) {
-      if (block & kTrans) d -= u(static_cast<std::size_t>(j));
-      if (block & kRot) w += arm_j * th(static_cast<std::size_t>(j));
+  for (const Network::Link& c : net.links) {
+    Vec3 d = kT ? u(c.i) : Vec3{};
+    Vec3 w = kR ? c.arm_i * th(c.i) : Vec3{};
+    if (c.j >= 0) {
+      if constexpr (kT) d -= u(static_cast<std::size_t>(c.j));
+      if constexpr (kR) w += c.arm_j * th(static_cast<std::size_t>(c.j));
     }
-    if (tangential) d -= cross(w, nrm);
-    const double dn = dot(d, nrm);
-    Vec3 f = (-s.params.k_n * dn) * nrm;  // force on i
+    if constexpr (kTangential) d -= cross(w, c.n);
+    const double dn = dot(d, c.n);
+    Vec3 f = (-k_n * dn) * c.n;  // force on i
     Vec3 ft{};
-    if (tangential) ft = -s.params.k_t * (d - dn * nrm);
+    if constexpr (kTangential) ft = -k_t * (d - dn * c.n);
     f += ft;
-    const Vec3 nxf = cross(nrm, ft);
-    add(i, f, -arm_i * nxf);
-    if (j >= 0) add(static_cast<std::size_t>(j), -1.0 * f, -arm_j * nxf);
-  };
-  const auto& start = s.list.row_start();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
-      const std::uint32_t j = s.list.partner()[e];
-      const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
-      const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
-      if (delta <= 0) continue;
-      contact(i, j, (1.0 / r) * l, P.radius[i] - 0.5 * delta, P.radius[j] - 0.5 * delta);
-    }
-  for (std::size_t w = 0; w < s.walls.size(); ++w) {
-    const Wall& wall = s.walls[w];
-    Vec3 nrm{};
-    nrm[wall.axis] = wall.inward();
-    for (std::uint32_t i : s.wall_candidates[w]) {
-      const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
-      if (delta > 0) contact(i, -1, nrm, P.radius[i] - 0.5 * delta, 0.0);
-    }
+    const Vec3 nxf = cross(c.n, ft);
+    add(c.i, f, -c.arm_i * nxf);
+    if (c.j >= 0) add(static_cast<std::size_t>(c.j), -1.0 * f, -c.arm_j * nxf);
   }
+}
+
+/// apply() with its compile-time choices made from the run-time ones.
+void apply(const Network& net, const ContactParams& p, bool tangential, int block, const std::vector<double>& x,
+           std::vector<double>& y) {
+  if (!tangential) apply<false, kTrans>(net, p.k_n, p.k_t, x, y);
+  else if (block == kTrans) apply<true, kTrans>(net, p.k_n, p.k_t, x, y);
+  else if (block == kRot) apply<true, kRot>(net, p.k_n, p.k_t, x, y);
+  else apply<true, kBoth>(net, p.k_n, p.k_t, x, y);
 }
 
 /// Largest eigenvalue of a symmetric tridiagonal matrix (diagonal `a`, off-diagonal `b`) by bisection on
@@ -95,6 +125,7 @@ double tridiagonal_max_eigenvalue(const std::vector<double>& a, const std::vecto
 double lanczos_max(const System& s, bool tangential, int block, int max_it, int* n_it) {
   const std::size_t dim = 6 * s.particles.size();
   if (dim == 0) return 0.0;
+  const Network net(s);
   std::mt19937_64 rng(12345);
   std::normal_distribution<double> g(0.0, 1.0);
   std::vector<double> q(dim), q_prev(dim, 0.0), w(dim), alpha, beta;
@@ -105,10 +136,10 @@ double lanczos_max(const System& s, bool tangential, int block, int max_it, int*
   double nq = 0;
   for (double v : q) nq += v * v;
   for (double& v : q) v /= std::sqrt(nq);
-  double b_prev = 0;
+  double b_prev = 0, top_prev = 0;
   const int m = static_cast<int>(std::min<std::size_t>(max_it, dim));
   for (int it = 0; it < m; ++it) {
-    apply(s, tangential, block, q, w);
+    apply(net, s.params, tangential, block, q, w);
     double a = 0;
     for (std::size_t k = 0; k < dim; ++k) a += w[k] * q[k];
     double nb = 0;
@@ -120,6 +151,13 @@ double lanczos_max(const System& s, bool tangential, int block, int max_it, int*
     *n_it = it + 1;
     nb = std::sqrt(nb);
     if (nb < 1e-12 * std::abs(a) || it + 1 == m) break;
+    // The top Ritz value grows monotonically to the top eigenvalue; once it has moved by less than
+    // 1e-10 of itself over 10 iterations, later ones change dt_critical by less than that.
+    if ((it + 1) % 10 == 0) {
+      const double top = tridiagonal_max_eigenvalue(alpha, beta);
+      if (std::abs(top - top_prev) <= 1e-10 * std::abs(top)) break;
+      top_prev = top;
+    }
     beta.push_back(nb);
     for (std::size_t k = 0; k < dim; ++k) {
       q_prev[k] = q[k];

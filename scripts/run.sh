@@ -2,23 +2,32 @@
 # The README's main command: installs what is missing, builds, then runs the whole chain on the seed's
 # scenes (Mouraille & Luding): dem_run -> stiffness_from_fabric -> continuum_wave -> wave_report, and
 # prints the DEM speeds table and where the report is. Outputs go to out/ (or $1).
+# The scenes' chains are independent, so they run side by side, as many at a time as there are cores
+# (GW_JOBS overrides); each tool itself runs on one core. Stage times are each chain's own wall time.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-"$here/out"}
 "$here/scripts/setup.sh" "$here/build" >/dev/null
-mkdir -p "$out/report"
+mkdir -p "$out/report" "$out/logs"
 bin="$here/build/apps"
 scenes="$here/data/scenes"
+logs="$out/logs"
+jobs_max=${GW_JOBS:-$(nproc)}
 t0=$(date +%s.%N)
-echo "main job: stage times"
 
-# stamp LABEL: prints the seconds since the previous stamp (where the main job spends its time).
-t_prev=$t0
-stamp() {
-  local t
+# timed NAME CMD...: runs CMD with its output in logs/NAME.log, its wall time and exit code in logs/NAME.time.
+# CMD runs in a subshell with errexit, outside any && or || list (where bash would ignore errexit), so
+# that its first failing tool ends it.
+timed() {
+  local name=$1 t rc
+  shift
   t=$(date +%s.%N)
-  printf '  %-34s %6.1f s\n' "$1" "$(echo "$t - $t_prev" | bc)"
-  t_prev=$t
+  set +e
+  (set -e; "$@") >"$logs/$name.log" 2>&1
+  rc=$?
+  set -e
+  printf '%s %s\n' "$(echo "$(date +%s.%N) - $t" | bc)" "$rc" >"$logs/$name.time"
+  return "$rc"
 }
 
 # chain NAME SCENE CONTINUUM [--set key=value ...]: every stage of one scene with the same overrides;
@@ -37,29 +46,63 @@ chain() {
     report_args+=(--continuum "$out/$name.continuum.h5")
   fi
   "$bin/wave_report" "$out/$name.h5" "${report_args[@]}" -o "$out/report/$name" >/dev/null
-  stamp "$name"
 }
 
-"$bin/dem_run" "$scenes/seed_fig2_walls.toml" -o "$out/fig2_walls.h5" --summary "$out/fig2_walls.json" -q
-"$bin/wave_report" "$out/fig2_walls.h5" -o "$out/report/fig2_walls" >/dev/null
-stamp fig2_walls
-"$bin/dem_run" "$scenes/seed_fig3_friction.toml" -o "$out/fig3_friction.h5" --summary "$out/fig3_friction.json" -q \
-  --sweep material.mu=0,0.001,0.01,0.1,0.5
-"$bin/wave_report" "$out/fig3_friction.h5" -o "$out/report/fig3_friction" >/dev/null
-stamp "fig3_friction (5 runs)"
+fig2_walls() {
+  "$bin/dem_run" "$scenes/seed_fig2_walls.toml" -o "$out/fig2_walls.h5" --summary "$out/fig2_walls.json" -q
+  "$bin/wave_report" "$out/fig2_walls.h5" -o "$out/report/fig2_walls" >/dev/null
+}
+fig3_friction() {
+  "$bin/dem_run" "$scenes/seed_fig3_friction.toml" -o "$out/fig3_friction.h5" --summary "$out/fig3_friction.json" -q \
+    --sweep material.mu=0,0.001,0.01,0.1,0.5
+  "$bin/wave_report" "$out/fig3_friction.h5" -o "$out/report/fig3_friction" >/dev/null
+}
 # Seed Fig. 4 (one layer shifted: a broadband pulse), recorded 1.6 ms so that the dispersion fit sees
 # more than one period of the longest mode; the band-limited pulse (Hann over 13 layers, dominant
 # wavelength > 10 layers, data/scenes/fig4_band_limited.toml) is the one a continuum can follow.
-dem_only="--set time.duration=1.6e-3"
-chain fig4_P seed_fig4_periodic yes --set 'perturbation.direction="z"'
-chain fig4_S seed_fig4_periodic yes --set 'perturbation.direction="x"'
-chain rotational seed_rotational no
-dem_only=""
-chain fig4_band_limited fig4_band_limited yes
-# Issue 7: the same kick in a random polydisperse column (prepared by compression and FIRE in each run,
-# bit-identical for the same seed): DEM long waves at the relaxed tensor's speeds, short waves scattered.
-chain random_P random_column yes
-chain random_S random_column yes --set 'perturbation.direction="x"'
+fig4_P() { dem_only="--set time.duration=1.6e-3" chain fig4_P seed_fig4_periodic yes --set 'perturbation.direction="z"'; }
+fig4_S() { dem_only="--set time.duration=1.6e-3" chain fig4_S seed_fig4_periodic yes --set 'perturbation.direction="x"'; }
+rotational() { dem_only="--set time.duration=1.6e-3" chain rotational seed_rotational no; }
+fig4_band_limited() { chain fig4_band_limited fig4_band_limited yes; }
+# The same kick in a random polydisperse column (prepared by compression and FIRE, bit-identical for the
+# same seed): DEM long waves at the relaxed tensor's speeds, short waves scattered.
+random_P() { chain random_P random_column yes; }
+random_S() { chain random_S random_column yes --set 'perturbation.direction="x"'; }
+random_PS() {
+  timed random_P random_P  # a failure ends the group here (errexit): random_S is not run
+  timed random_S random_S
+}
+
+# The job pool: at most jobs_max groups at a time, the longest first.
+groups=(random_PS fig4_band_limited fig3_friction fig4_P fig4_S rotational fig2_walls)
+pids=()
+for g in "${groups[@]}"; do
+  while (($(jobs -rp | wc -l) >= jobs_max)); do wait -n || true; done
+  if [ "$g" = random_PS ]; then random_PS & else timed "$g" "$g" & fi
+  pids+=($!)
+done
+failed=0
+for p in "${pids[@]}"; do wait "$p" || failed=1; done
+
+echo "main job: stage times ($jobs_max chains at a time, each stage's own wall time)"
+stages=(fig2_walls fig3_friction fig4_P fig4_S rotational fig4_band_limited random_P random_S)
+for s in "${stages[@]}"; do
+  label=$s
+  [ "$s" = fig3_friction ] && label="fig3_friction (5 runs)"
+  if [ -f "$logs/$s.time" ]; then
+    read -r secs rc <"$logs/$s.time"
+    if [ "$rc" = 0 ]; then
+      printf '  %-34s %6.1f s\n' "$label" "$secs"
+    else
+      printf '  %-34s failed (exit %s), its output:\n' "$label" "$rc"
+      sed 's/^/    /' "$logs/$s.log"
+      failed=1
+    fi
+  else
+    printf '  %-34s not run (an earlier stage of its chain failed)\n' "$label"
+  fi
+done
+((failed)) && { echo "main job: a stage failed (logs in $logs)" >&2; exit 1; }
 "$bin/wave_report" --gallery "$out/report" >/dev/null
 t1=$(date +%s.%N)
 /usr/bin/python3 "$here/scripts/speeds_table.py" "$out"/fig2_walls.json "$out"/fig3_friction.json \

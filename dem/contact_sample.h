@@ -22,14 +22,19 @@ struct ContactSample {
   /// Per particle p (level kSampleStress), Σ_c f^c ⊗ (x_p − x^c) symmetrised, Voigt xx, yy, zz, yz,
   /// xz, xy, with f^c the force on p and x^c the contact point mid-overlap (x_p − x^c = (a_p − δ/2) n
   /// pointing from the contact to p), so compression is positive [N m]; Luding (2004), Int. J. Solids
-  /// Struct. 41:5821, Eq. (8), the contact part of σ before the division by the volume.
+  /// Struct. 41:5821, Eq. (8), the contact part of σ before the division by the volume. Each array
+  /// holds n + kStressPadding values, the last ones zero, so that a vector kernel's 8-wide access at
+  /// i ≤ n − 1 stays inside it.
   std::array<std::vector<double>, 6> stress;
+  static constexpr std::size_t kStressPadding = 8;
 
   /// Zeroes the sums for `n` particles (the stress arrays only at level kSampleStress).
   void reset(std::size_t n) {
     elastic_normal = elastic_tangential = 0;
-    for (auto& a : stress) a.assign(level >= kSampleStress ? n : 0, 0.0);
+    for (auto& a : stress) a.assign(level >= kSampleStress ? n + kStressPadding : 0, 0.0);
   }
+  /// Whether the stress sums are there for `n` particles.
+  bool has_stress(std::size_t n) const { return stress[0].size() == n + kStressPadding; }
 };
 
 /// Adds w · sym(f ⊗ n) in Voigt order to the six components at index i of `s`.

@@ -142,73 +142,74 @@ int Slabs::find(double c, int hint) const {
   return find(c);
 }
 
+namespace {
+
+/// What one pass over the particles sums per slab: count, Σ u, Σ v, Σ ω, Σ m, Σ m v, Σ m v ⊗ v (Voigt) and
+/// the contact stress sums.
+struct SlabSums {
+  double n = 0, m = 0;
+  Vec3 u, v, w, mv;
+  std::array<double, 6> mvv{0, 0, 0, 0, 0, 0}, contact{0, 0, 0, 0, 0, 0};
+  void add(const SlabSums& o) {
+    n += o.n, m += o.m, u += o.u, v += o.v, w += o.w, mv += o.mv;
+    for (std::size_t q = 0; q < 6; ++q) mvv[q] += o.mvv[q], contact[q] += o.contact[q];
+  }
+};
+
+}  // namespace
+
 SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vector<Vec3>& position0,
                            const ContactSample& sample, std::vector<int>* slab_hint) {
   const Particles& P = s.particles;
   const std::size_t n_s = slabs.size();
+  std::vector<int> own;
+  std::vector<int>& slab_of = slab_hint ? *slab_hint : own;
+  if (slab_of.size() != P.size()) slab_of.assign(P.size(), -1);
+  const int ax = slabs.axis;
+  const bool periodic = s.box.periodic[static_cast<std::size_t>(ax)], rot = P.has_rotation();
+  const bool has_contacts = sample.has_stress(P.size());
+  const double lo = s.box.lo[ax], len = s.box.length(ax);
+  // One pass. A stretch of particles in one slab (a layer of a regular packing is contiguous) is summed in
+  // registers and added to its slab when the slab changes (adding into the slab's entry particle by
+  // particle would wait on the previous store to it).
+  std::vector<SlabSums> slab(n_s);
+  SlabSums run;
+  int k_run = -1;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    double c = P.position[i][ax];  // wrapped along the slab axis only (Box::wrap)
+    if (periodic) c -= len * std::floor((c - lo) / len);
+    const int k = slab_of[i] = slabs.find(c, slab_of[i]);
+    if (k < 0) continue;
+    if (k != k_run) {
+      if (k_run >= 0) slab[static_cast<std::size_t>(k_run)].add(run);
+      run = SlabSums{}, k_run = k;
+    }
+    const Vec3& v = P.velocity[i];
+    const double m = P.mass[i];
+    run.n += 1, run.m += m, run.u += s.box.minimum_image(P.position[i] - position0[i]), run.v += v, run.mv += m * v;
+    if (rot) run.w += P.omega[i];
+    add_outer(run.mvv, m * v, v, 1.0);
+    if (has_contacts)
+      for (std::size_t q = 0; q < 6; ++q) run.contact[q] += sample.stress[q][i];
+  }
+  if (k_run >= 0) slab[static_cast<std::size_t>(k_run)].add(run);
   SlabAverages out;
   out.stress.assign(n_s, {0, 0, 0, 0, 0, 0});
   out.displacement.assign(n_s, {});
   out.velocity.assign(n_s, {});
   out.angular_velocity.assign(n_s, {});
-  std::vector<int> own;
-  std::vector<int>& slab_of = slab_hint ? *slab_hint : own;
-  if (slab_of.size() != P.size()) slab_of.assign(P.size(), -1);
-  std::vector<double> count(n_s, 0.0);
-  const int ax = slabs.axis;
-  const bool periodic = s.box.periodic[static_cast<std::size_t>(ax)];
-  const double lo = s.box.lo[ax], len = s.box.length(ax);
-  // Sums over a stretch of particles in one slab (a layer of a regular packing is contiguous) are kept in
-  // registers and added to the slab when the slab changes: adding into the slab's entry particle by
-  // particle would wait on the previous store to it.
-  const bool rot = P.has_rotation();
-  Vec3 sum_u{}, sum_v{}, sum_w{};
-  double n_run = 0;
-  int k_run = -1;
-  auto flush_kinematics = [&] {
-    if (k_run < 0) return;
-    const auto k = static_cast<std::size_t>(k_run);
-    count[k] += n_run, out.displacement[k] += sum_u, out.velocity[k] += sum_v, out.angular_velocity[k] += sum_w;
-    sum_u = sum_v = sum_w = Vec3{}, n_run = 0;
-  };
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    double c = P.position[i][ax];  // wrapped along the slab axis only (Box::wrap)
-    if (periodic) c -= len * std::floor((c - lo) / len);
-    slab_of[i] = slabs.find(c, slab_of[i]);
-    if (slab_of[i] < 0) continue;
-    if (slab_of[i] != k_run) flush_kinematics(), k_run = slab_of[i];
-    n_run += 1;
-    sum_u += s.box.minimum_image(P.position[i] - position0[i]);
-    sum_v += P.velocity[i];
-    if (rot) sum_w += P.omega[i];
+  for (std::size_t k = 0; k < n_s; ++k) {
+    const SlabSums& t = slab[k];
+    if (t.n == 0) continue;
+    const Vec3 vbar = (1.0 / t.n) * t.v;
+    out.displacement[k] = (1.0 / t.n) * t.u, out.velocity[k] = vbar, out.angular_velocity[k] = (1.0 / t.n) * t.w;
+    // Σ m (v − v̄) ⊗ (v − v̄) = Σ m v ⊗ v − v̄ ⊗ Σ m v − Σ m v ⊗ v̄ + (Σ m) v̄ ⊗ v̄, symmetric (add_outer's order).
+    std::array<double, 6> kin = t.mvv;
+    add_outer(kin, vbar, t.mv, -2.0);
+    add_outer(kin, t.m * vbar, vbar, 1.0);
+    const double inv_vol = 1.0 / (slabs.thickness(k) * slabs.cross_section);
+    for (std::size_t q = 0; q < 6; ++q) out.stress[k][q] = inv_vol * (kin[q] + t.contact[q]);
   }
-  flush_kinematics();
-  for (std::size_t k = 0; k < n_s; ++k)
-    if (count[k] > 0) {
-      out.displacement[k] *= 1.0 / count[k];
-      out.velocity[k] *= 1.0 / count[k];
-      out.angular_velocity[k] *= 1.0 / count[k];
-    }
-  std::vector<double> inv_vol(n_s);
-  for (std::size_t k = 0; k < n_s; ++k) inv_vol[k] = 1.0 / (slabs.thickness(k) * slabs.cross_section);
-  const bool has_contacts = sample.stress[0].size() == P.size();
-  std::array<double, 6> run{0, 0, 0, 0, 0, 0};  // the stress of the stretch, as above
-  k_run = -1;
-  auto flush = [&] {
-    if (k_run < 0) return;
-    const auto k = static_cast<std::size_t>(k_run);
-    for (std::size_t q = 0; q < 6; ++q) out.stress[k][q] += inv_vol[k] * run[q];
-    run = {0, 0, 0, 0, 0, 0};
-  };
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (slab_of[i] < 0) continue;
-    if (slab_of[i] != k_run) flush(), k_run = slab_of[i];
-    const Vec3 vp = P.velocity[i] - out.velocity[static_cast<std::size_t>(k_run)];
-    add_outer(run, P.mass[i] * vp, vp, 1.0);
-    if (has_contacts)
-      for (std::size_t q = 0; q < 6; ++q) run[q] += sample.stress[q][i];
-  }
-  flush();
   return out;
 }
 

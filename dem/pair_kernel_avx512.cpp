@@ -42,8 +42,8 @@ using V = __m512d;
 using Y = __m256d;
 
 /// The force and torque sums of the pairs, one array per component (f_x, f_y, f_z, t_x, t_y, t_z),
-/// then the six stress sums of a sampled pass (contact_sample.h, Voigt order, zero between passes),
-/// each padded by 8 so that a vector at i ≤ n − 8 never leaves its array.
+/// each padded by 8 so that a vector at i ≤ n − 8 never leaves its array. A sampled pass adds its stress
+/// sums straight into the sample's arrays (contact_sample.h, padded alike).
 struct Sums {
   std::vector<double> buf;
   std::size_t stride = 0;
@@ -58,8 +58,6 @@ struct State {
 
 /// Inputs and outputs of the law per pair (layout of Law).
 constexpr int kInputs = 17, kOutputs = 12;
-/// The first of the stress sums in Sums.
-constexpr int kStressSums = 6;
 
 /// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back: element 3 k + d of the 24 sits in
 /// vector (3 k + d) / 8 at (3 k + d) % 8; each output takes two two-source permutes.
@@ -86,8 +84,8 @@ inline void interleave(V out[3], V x, V y, V z) {
 /// lines are in cache now; a memset at the start would touch them cold). With half_kick > 0 it also
 /// kicks, v += half_kick F/m and ω += half_kick T/I, from the values in registers. Without
 /// friction only the forces.
-template <bool kFriction, int kSample>
-void unpack(Sums& S, Particles& P, double half_kick, ContactSample* smp) {
+template <bool kFriction>
+void unpack(Sums& S, Particles& P, double half_kick) {
   const std::size_t n = P.size();
   Vec3* dst[2] = {P.force.data(), P.torque.data()};
   Vec3* vel[2] = {P.velocity.data(), P.omega.data()};
@@ -119,12 +117,6 @@ void unpack(Sums& S, Particles& P, double half_kick, ContactSample* smp) {
       if (half_kick > 0) w[i] += (half_kick * im[i]) * v[i];
     }
   }
-  if constexpr (kSample >= kSampleStress)
-    for (int q = 0; q < 6; ++q) {
-      double* src = S[kStressSums + q];
-      double* dst_q = smp->stress[static_cast<std::size_t>(q)].data();
-      for (std::size_t k = 0; k < n; ++k) dst_q[k] += src[k], src[k] = 0.0;
-    }
 }
 
 /// The symmetric part of f ⊗ n in Voigt order (xx, yy, zz, yz, xz, xy) of 8 lanes: o[0..2] f, o[8..10] n.
@@ -202,7 +194,8 @@ inline std::size_t patch_lanes(const State& st, const NeighbourList& list, __mma
 /// With kSample ≥ kSampleStress the same for the six stress sums `sj`, which are added (the j side's
 /// stress is arm_j f ⊗ n, with the sign of the i side).
 template <bool kFriction, int kSample>
-inline void patch_sums(Sums& S, __mmask8 pm, const PairRuns::Patch* p, V f[3], V t[3], V sj[6]) {
+inline void patch_sums(Sums& S, double* const stress[6], __mmask8 pm, const PairRuns::Patch* p, V f[3], V t[3],
+                       V sj[6]) {
   constexpr int kQ = kFriction ? 6 : 3;
   alignas(64) double buf[6][8], sbuf[6][8];
   for (int d = 0; d < 3; ++d) _mm512_store_pd(buf[d], f[d]);
@@ -214,7 +207,7 @@ inline void patch_sums(Sums& S, __mmask8 pm, const PairRuns::Patch* p, V f[3], V
   for (__mmask8 m = pm; m; m = static_cast<__mmask8>(m & (m - 1)), ++n) {
     for (int q = 0; q < kQ; ++q) S[q][p[n].j] -= buf[q][p[n].lane];
     if constexpr (kSample >= kSampleStress)
-      for (int q = 0; q < 6; ++q) S[kStressSums + q][p[n].j] += sbuf[q][p[n].lane];
+      for (int q = 0; q < 6; ++q) stress[q][p[n].j] += sbuf[q][p[n].lane];
   }
   const auto run = static_cast<__mmask8>(~pm);
   for (int d = 0; d < 3; ++d) f[d] = _mm512_maskz_mov_pd(run, f[d]);
@@ -428,7 +421,10 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
     ws.worth_it = 2 * R.n_run_pairs() >= s.list.n_pairs(), ws.decided_serial = serial;
   if (!ws.worth_it) return false;
   Sums& S = ws.sums;
-  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(12 * S.stride, 0.0);  // zero between calls (unpack)
+  if (S.stride != n + 8) S.stride = n + 8, S.buf.assign(6 * S.stride, 0.0);  // zero between calls (unpack)
+  double* stress[6] = {};  // the sample's per-particle stress sums, zeroed and padded by its reset()
+  if constexpr (kSample >= kSampleStress)
+    for (int q = 0; q < 6; ++q) stress[q] = smp->stress[static_cast<std::size_t>(q)].data();
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
                  P.velocity.data(), kFriction ? P.omega.data() : nullptr, P.radius.data()};
   const ContactParams& p = s.params;
@@ -512,12 +508,12 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
       V sym[6];
       sym_outer(o, sym);
       for (int q = 0; q < 6; ++q) {
-        double* Q = S[kStressSums + q] + i0;
+        double* Q = stress[q] + i0;
         _mm512_storeu_pd(Q, fma(o[6], sym[q], _mm512_loadu_pd(Q)));
         sj[q] = o[7] * sym[q];
       }
     }
-    if (pm) patch_sums<kFriction, kSample>(S, pm, patch, fj, tj, sj);  // patched lanes' j sums, those lanes then zeroed
+    if (pm) patch_sums<kFriction, kSample>(S, stress, pm, patch, fj, tj, sj);  // patched lanes' j sums, those lanes then zeroed
     for (int d = 0; d < 3; ++d) {
       double* F = S[d] + j0;
       _mm512_storeu_pd(F, _mm512_sub_pd(_mm512_loadu_pd(F), fj[d]));
@@ -528,7 +524,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
     }
     if constexpr (kSample >= kSampleStress)
       for (int q = 0; q < 6; ++q) {
-        double* Q = S[kStressSums + q] + j0;
+        double* Q = stress[q] + j0;
         _mm512_storeu_pd(Q, _mm512_add_pd(_mm512_loadu_pd(Q), sj[q]));
       }
   }
@@ -580,14 +576,14 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
       }
       if constexpr (kSample >= kSampleStress)
         for (int q = 0; q < 6; ++q) {
-          double* Q = S[kStressSums + q];
+          double* Q = stress[q];
           _mm512_mask_i32scatter_pd(Q, mask, idx, fma(arm, sym[q], _mm512_i32gather_pd(idx, Q, 8)), 8);
         }
     };
     scatter_add(vi, 1.0, o[6]);
     scatter_add(vj, -1.0, o[7]);
   }
-  unpack<kFriction, kSample>(S, P, half_kick, smp);
+  unpack<kFriction>(S, P, half_kick);
   if constexpr (kSample >= kSampleEnergy) {
     smp->elastic_normal += 0.5 * p.k_n * _mm512_reduce_add_pd(e_delta2);
     if constexpr (kFriction) smp->elastic_tangential += 0.5 * p.k_t * _mm512_reduce_add_pd(e_spring2);

@@ -76,7 +76,7 @@ void check_sampled_pass(double mu, double gamma_t, bool walls) {
   REQUIRE(scale > 0);
   double err = 0;
   for (std::size_t q = 0; q < 6; ++q) {
-    REQUIRE(smp.stress[q].size() == P.size());
+    REQUIRE(smp.has_stress(P.size()));
     for (std::size_t i = 0; i < P.size(); ++i) err = std::max(err, std::abs(smp.stress[q][i] - expect.stress[q][i]));
   }
   CHECK(err <= 1e-12 * scale);
@@ -212,5 +212,35 @@ TEST_CASE("output.probe_every = 0 switches the probes off in a perturbed scene",
     REQUIRE(run_simulation(s, rs, rec).steps_done == 10);
     CHECK(rec.probe_time.size() == (every == "0" ? 0u : 4u));  // t = 0 and steps 3, 6, 9
     CHECK(rec.layer_stress.size() == rec.probe_time.size() * rs.slabs.size() * 6);
+  }
+}
+
+TEST_CASE("slab stress kinetic part is the velocity fluctuation about the slab mean", "[unit][dem][probes]") {
+  // Four spheres far apart (no contacts) in two slabs of a periodic box: σ_k = (1/V_k) Σ m (v − v̄_k) ⊗ (v − v̄_k),
+  // written out here per component; the one-pass sums must give it to round-off (the fluctuations are
+  // a tenth of the mean, so Σ m v ⊗ v − M v̄ ⊗ v̄ cancels one digit: 1e-13 relative).
+  System s;
+  s.box.lo = {0, 0, 0}, s.box.hi = {0.1, 0.1, 0.2}, s.box.periodic = {true, true, true};
+  const Vec3 x[4] = {{0.01, 0.01, 0.05}, {0.06, 0.06, 0.05}, {0.01, 0.06, 0.15}, {0.06, 0.01, 0.15}};
+  const Vec3 v[4] = {{1.0, 2.0, 3.0}, {1.2, 1.7, 3.1}, {-2.0, 0.5, 1.0}, {-2.3, 0.4, 1.2}};
+  for (int p = 0; p < 4; ++p) s.particles.add(x[p], 1e-3 * (1 + 0.1 * p), 2000), s.particles.velocity[p] = v[p];
+  Slabs sl;
+  sl.edges = {0.0, 0.1, 0.2};
+  sl.cross_section = 0.01;
+  ContactSample none;
+  none.level = kSampleEnergy;
+  const SlabAverages av = slab_averages(s, sl, s.particles.position, none);
+  for (int k = 0; k < 2; ++k) {
+    const int p = 2 * k, q = 2 * k + 1;
+    const Vec3 vbar = 0.5 * (v[p] + v[q]);
+    CHECK(av.velocity[k].x == Approx(vbar.x).epsilon(1e-14));
+    std::array<double, 6> want{0, 0, 0, 0, 0, 0};
+    for (int r : {p, q}) {
+      const Vec3 d = v[r] - vbar;
+      const double m = s.particles.mass[r] / (0.1 * 0.01);
+      want[0] += m * d.x * d.x, want[1] += m * d.y * d.y, want[2] += m * d.z * d.z;
+      want[3] += m * d.y * d.z, want[4] += m * d.x * d.z, want[5] += m * d.x * d.y;
+    }
+    for (std::size_t c = 0; c < 6; ++c) CHECK(av.stress[k][c] == Approx(want[c]).epsilon(1e-12).margin(1e-15 * std::abs(want[0])));
   }
 }

@@ -100,9 +100,13 @@ TEST_CASE("layer shift / kick: P and S arrivals at z1 travel at sqrt(C33/rho), s
   // So the centroid is taken of the signal smoothed by a unit-mass Gaussian of width sigma = 2h/c:
   // convolution adds centroids (the kernel's is 0), so for a complete record nothing changes, but the
   // lattice-scale content (kh >= 1: factor exp(-(kh sigma c/h)^2/2) <= 0.14) no longer enters.
-  // The smoothed pulse (15.5 +- 6 h/c) lies well inside the window. Measured: P +6.6e-4 (shift),
-  // +5.2e-4 (kick), S -3.2e-4, -3.1e-4 (probe plane mid-element, 8 nodes per 2h). Tolerance 1e-3
-  // (issue #5); a wrong tensor entry (C33 vs C55 vs C44) or a source offset of one layer fails by > 5 %.
+  // Within 3 sigma of the record's end the kernel is cut off, and a cut Gaussian passes the
+  // lattice-scale ringing (a few % of the peak, its phase at the end set by dt: the centroid then
+  // swung by up to 3e-3 for dt changes of 0.3 %); so the centroid stops at 36 h/c - 3 sigma = 30 h/c,
+  // where the smoothed signal is complete, and the smoothed pulse (15.5 +- 6.5 h/c) lies inside.
+  // Measured: P +3.5e-6 (shift), +2.8e-6 (kick), S -1.2e-6, -1.1e-6 (probe plane mid-element, 8 nodes
+  // per 2h; 1e-6 to 1e-5 for steps 0.3 % apart). Tolerance 1e-3; a wrong tensor entry (C33 vs C55 vs
+  // C44) or a source offset of one layer fails by > 5 %.
   const double rho = 1.5;
   const VoigtStiffness c = anisotropic();
   struct Case {
@@ -125,8 +129,12 @@ TEST_CASE("layer shift / kick: P and S arrivals at z1 travel at sqrt(C33/rho), s
     // mean is taken out), a constant the centroid must not see.
     for (const ProbeSample& x : s) f.push_back(shift ? x.displacement[1][k.component] : x.velocity[1][k.component]);
     for (std::size_t i = f.size(); i-- > 0;) f[i] -= f[0];
-    const std::vector<double> g = smoothed(s, f, 2.0 * h / k.exact);
-    const double t1 = centroid(s, [&](const ProbeSample& x) { return g[static_cast<std::size_t>(&x - s.data())]; });
+    const double sigma = 2.0 * h / k.exact;
+    const std::vector<double> g = smoothed(s, f, sigma);
+    std::vector<ProbeSample> inner;  // the samples where the smoothed signal is complete
+    for (const ProbeSample& x : s)
+      if (x.time <= 36.0 * h / k.exact - 3.0 * sigma) inner.push_back(x);
+    const double t1 = centroid(inner, [&](const ProbeSample& x) { return g[static_cast<std::size_t>(&x - inner.data())]; });
     const double speed = (z1 - z_l) / t1;
     std::printf("[continuum] %s along %s: speed %.8f (exact %.8f, rel %.2e), %zu steps\n", k.type.c_str(),
                 k.direction.c_str(), speed, k.exact, speed / k.exact - 1, s.size());

@@ -3,6 +3,7 @@ add_library(gw_continuum STATIC
   continuum_version.cpp
   voigt_stiffness.cpp
   elastic_operator.cpp
+  column_space.cpp
   elastic_wave_solver.cpp
   solver_fields.cpp
   probe_writer.cpp

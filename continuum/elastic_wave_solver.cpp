@@ -1,20 +1,11 @@
 /// \file elastic_wave_solver.cpp
-/// The degree-independent part of the column solver: mesh with periodic lateral (and optionally z)
-/// faces, DoFs and periodicity constraints, lumped mass, power-iteration time step, the two explicit
-/// schemes with optional Kelvin–Voigt damping, and the wall reaction. Probes, initial field, energy and
-/// L2 errors live in solver_fields.cpp, the cell kernels in elastic_operator.cpp.
+/// The mesh-independent part of the column solver: vectors, lumped mass and wall rows on the ColumnSpace
+/// (column_space.h: the 3-D box or the 1-D plane-wave column), power-iteration time step, the two
+/// explicit schemes with optional Kelvin–Voigt damping, and the wall reaction. Probes, initial field,
+/// energy and L2 errors live in solver_fields.cpp, the cell kernels in elastic_operator.cpp.
 #include "continuum/elastic_wave_solver.h"
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/quadrature_lib.h>
-#include <deal.II/distributed/tria.h>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_system.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_q.h>
-#include <deal.II/grid/grid_generator.h>
-#include <deal.II/grid/grid_tools.h>
 
 #include <cmath>
 #include <sstream>
@@ -67,7 +58,8 @@ void validate(const ColumnProblem& p) {
     throw InputError("", key + ".degree", "degree " + std::to_string(p.degree) + " is not built (1, 2 or 4)");
   for (int a = 0; a < 3; ++a) {
     if (!(p.hi[a] > p.lo[a])) throw InputError("", key + ".box", "box must have hi > lo on every axis");
-    if (p.n_cells[a] == 0) throw InputError("", key + ".n_cells", "at least one element per axis");
+    if (p.n_cells[a] == 0 && (a == 2 || p.lateral == Lateral::kResolved))
+      throw InputError("", key + ".n_cells", "at least one element per axis");
   }
   if (!(p.rho > 0.0)) throw InputError("", "rho", "density must be positive");
   if (!p.stiffness.is_positive_definite())
@@ -88,72 +80,31 @@ void validate(const ColumnProblem& p) {
   }
 }
 
-/// Boundary ids of a colorized hyper-rectangle: 2a on the low and 2a + 1 on the high face of axis a.
-constexpr dealii::types::boundary_id kZLo = 4, kZHi = 5;
-
 }  // namespace
 
 ElasticWaveSolver::Impl::Impl(const ColumnProblem& p)
-    : problem(p), tria(MPI_COMM_WORLD), fe(dealii::FE_Q<kDim>(dealii::QGaussLobatto<1>(p.degree + 1)), kDim) {
-  make_mesh();
-  setup_dofs();
-  setup_planes();
+    : problem(p), space(internal::make_column_space(p)), comm(space->comm()) {
+  area = (problem.hi[0] - problem.lo[0]) * (problem.hi[1] - problem.lo[1]);
+  setup_vectors();
   lambda = power_iteration(*op);
   if (visc) lambda_d = power_iteration(*visc);
   choose_dt();
   apply_initial_field();
 }
 
-void ElasticWaveSolver::Impl::make_mesh() {
-  const dealii::Point<kDim> lo(problem.lo[0], problem.lo[1], problem.lo[2]);
-  const dealii::Point<kDim> hi(problem.hi[0], problem.hi[1], problem.hi[2]);
-  const std::vector<unsigned> reps(problem.n_cells.begin(), problem.n_cells.end());
-  dealii::GridGenerator::subdivided_hyper_rectangle(tria, reps, lo, hi, true);
-  // Periodic x and y faces: boundary ids (0, 1) and (2, 3) of the colorized box.
-  std::vector<dealii::GridTools::PeriodicFacePair<dealii::parallel::distributed::Triangulation<kDim>::cell_iterator>>
-      pairs;
-  dealii::GridTools::collect_periodic_faces(tria, 0, 1, 0, pairs);
-  dealii::GridTools::collect_periodic_faces(tria, 2, 3, 1, pairs);
-  if (problem.periodic_z) dealii::GridTools::collect_periodic_faces(tria, kZLo, kZHi, 2, pairs);
-  tria.add_periodicity(pairs);
-  area = (problem.hi[0] - problem.lo[0]) * (problem.hi[1] - problem.lo[1]);
-}
-
-void ElasticWaveSolver::Impl::setup_dofs() {
-  dof_handler.reinit(tria);
-  dof_handler.distribute_dofs(fe);
-  owned = dof_handler.locally_owned_dofs();
-  dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-  constraints.reinit(relevant);
-  dealii::DoFTools::make_periodicity_constraints(dof_handler, 0, 1, 0, constraints);
-  dealii::DoFTools::make_periodicity_constraints(dof_handler, 2, 3, 1, constraints);
-  if (problem.periodic_z) dealii::DoFTools::make_periodicity_constraints(dof_handler, kZLo, kZHi, 2, constraints);
-  constraints.close();
-  op = internal::make_elastic_operator(problem.degree, dof_handler, constraints, problem.stiffness, problem.rho);
-  if (problem.viscosity)
-    visc = internal::make_elastic_operator(problem.degree, dof_handler, constraints, *problem.viscosity, problem.rho);
+void ElasticWaveSolver::Impl::setup_vectors() {
+  op = space->make_operator(problem.stiffness, problem.rho);
+  if (problem.viscosity) visc = space->make_operator(*problem.viscosity, problem.rho);
   for (Vector* v : {&u_prev, &u, &u_next, &r, &w, &s, &mass, &minv, &vel, &tmp_a, &tmp_b}) op->initialize_dof_vector(*v);
-  ghost_a.reinit(owned, relevant, comm);
-  ghost_b.reinit(owned, relevant, comm);
+  space->reinit_ghosted(ghost_a);
+  space->reinit_ghosted(ghost_b);
   op->lumped_mass(mass);
   for (unsigned i = 0; i < mass.locally_owned_size(); ++i)
     minv.local_element(i) = mass.local_element(i) > 0.0 ? 1.0 / mass.local_element(i) : 0.0;
-  if (!problem.periodic_z) drive_dofs = wall_dofs(kZLo);
-  if (!problem.periodic_z && problem.far_end == FarEnd::kFixed) fixed_dofs = wall_dofs(kZHi);
+  if (!problem.periodic_z) drive_dofs = space->wall_dofs(false, u);
+  if (!problem.periodic_z && problem.far_end == FarEnd::kFixed) fixed_dofs = space->wall_dofs(true, u);
   for (const auto* list : {&drive_dofs, &fixed_dofs})
     for (const WallDof& d : *list) minv.local_element(d.local) = 0.0;
-}
-
-std::vector<WallDof> ElasticWaveSolver::Impl::wall_dofs(dealii::types::boundary_id id) const {
-  std::vector<WallDof> out;
-  for (unsigned c = 0; c < kDim; ++c) {
-    const dealii::IndexSet on_wall =
-        dealii::DoFTools::extract_boundary_dofs(dof_handler, fe.component_mask(dealii::FEValuesExtractors::Scalar(c)), {id});
-    for (const auto i : on_wall)
-      if (owned.is_element(i) && !constraints.is_constrained(i))
-        out.push_back({static_cast<unsigned>(u.get_partitioner()->global_to_local(i)), c});
-  }
-  return out;
 }
 
 double ElasticWaveSolver::Impl::power_iteration(const internal::ElasticOperator& a) {
@@ -164,7 +115,7 @@ double ElasticWaveSolver::Impl::power_iteration(const internal::ElasticOperator&
   Vector& x = tmp_a;
   Vector& y = tmp_b;
   for (unsigned i = 0; i < x.locally_owned_size(); ++i)
-    x.local_element(i) = minv.local_element(i) * mass.local_element(i) * hash_unit(owned.nth_index_in_set(i));
+    x.local_element(i) = minv.local_element(i) * mass.local_element(i) * hash_unit(space->global_index(i));
   double quotient = 0.0;
   for (int it = 0; it < kIterations; ++it) {
     a.apply_stiffness(y, x);
@@ -211,13 +162,6 @@ void ElasticWaveSolver::Impl::set_wall_values(Vector& v, double time) const {
   for (const WallDof& d : fixed_dofs) v.local_element(d.local) = 0.0;
 }
 
-void ElasticWaveSolver::Impl::ghosted_copy(Vector& ghosted, const Vector& v) const {
-  ghosted.zero_out_ghost_values();
-  ghosted.copy_locally_owned_data_from(v);
-  constraints.distribute(ghosted);
-  ghosted.update_ghost_values();
-}
-
 void ElasticWaveSolver::Impl::add_damping_force() {
   // Kelvin–Voigt force D v^n needs v^n = (u^{n+1} - u^{n-1}) / (2 dt), which is implicit. Predictor:
   // v^n ~ v^{n-1/2} + (dt/2) a*, v^{n-1/2} = (u^n - u^{n-1}) / dt, a* = -M^-1 (K u^n + D v^{n-1/2}),
@@ -249,13 +193,13 @@ double ElasticWaveSolver::dt_critical_elastic() const { return impl_->dt_crit_el
 double ElasticWaveSolver::lambda_max() const { return impl_->lambda; }
 double ElasticWaveSolver::damping_max() const { return impl_->lambda_d; }
 double ElasticWaveSolver::time() const { return impl_->t; }
-std::uint64_t ElasticWaveSolver::n_dofs() const { return impl_->dof_handler.n_dofs(); }
+std::uint64_t ElasticWaveSolver::n_dofs() const { return impl_->space->n_dofs(); }
 double ElasticWaveSolver::wall_work() const { return impl_->work; }
 
 double ElasticWaveSolver::total_mass() const {
   double sum = 0.0;
   for (unsigned i = 0; i < impl_->mass.locally_owned_size(); ++i) sum += impl_->mass.local_element(i);
-  return dealii::Utilities::MPI::sum(sum, impl_->comm) / kDim;
+  return dealii::Utilities::MPI::sum(sum, impl_->comm) / 3;  // the mass of one component
 }
 
 std::vector<std::string> ElasticWaveSolver::wall_names() const {

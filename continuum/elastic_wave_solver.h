@@ -4,8 +4,9 @@
 /// [lo, hi], periodic in x and y, a wall at z = lo driven by u = g(t) e_drive (all components
 /// prescribed), the far wall z = hi fixed (u = 0) or traction-free. Vector FE_Q(p) on Gauss–Lobatto
 /// points with Gauss–Lobatto quadrature (diagonal mass), p in {1, 2, 4}; central differences or the
-/// fourth-order modified-equation scheme. This header holds no deal.II types (pimpl), so apps and tests
-/// include it without deal.II's compile cost.
+/// fourth-order modified-equation scheme; a 3-D mesh, or a 1-D one along z for a laterally uniform
+/// column (Lateral). This header holds no deal.II types (pimpl), so apps and tests include it without
+/// deal.II's compile cost.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -27,6 +28,24 @@ enum class TimeScheme {
 /// Condition at z = hi.
 enum class FarEnd { kFixed, kFree };
 
+/// How the column is resolved across x and y.
+///
+/// A column periodic in x and y whose initial field and wall motion do not depend on x and y carries
+/// u(x, t) = u(z, t) exactly, for any homogeneous C (anisotropic too): with grad u = u' e_z^T the
+/// equations become rho u_i,tt = (C_i3j3 u_j')' (a function of z only), the periodic lateral faces are
+/// satisfied trivially, the walls' conditions (u prescribed, or the traction sigma e_z = 0) depend on z
+/// alone, and the solution is unique. The discrete column inherits this: with periodic lateral faces the
+/// laterally constant functions of FE_Q(p)^3 span an invariant subspace of M^-1 K (the x, y derivatives
+/// of the test functions integrate to zero over a period, and the Gauss–Lobatto lateral weights factor
+/// out of K and M alike), on which M^-1 K is the 1-D operator of the same degree and z mesh. So the 1-D
+/// column gives the 3-D one's laterally uniform solution for the same dt, to roundoff; its lambda_max
+/// (and so its CFL step) leaves out the lateral modes, which a uniform field never excites.
+enum class Lateral {
+  kResolved,  ///< 3-D: n_cells[0] x n_cells[1] elements across, periodic x and y faces (any initial field)
+  kUniform    ///< 1-D along z, n_cells[2] elements, u = u(z) (n_cells[0], n_cells[1] unused); the initial
+              ///< field must not depend on x, y (checked: gw::InputError)
+};
+
 /// A vector field of position: u(x) [m], du/dt(x) [m/s], an exact solution for error norms.
 using VectorField = std::function<std::array<double, 3>(const std::array<double, 3>& x)>;
 
@@ -44,6 +63,7 @@ struct ColumnProblem {
   std::array<double, 3> lo{{0.0, 0.0, 0.0}};  ///< box corner [m]
   std::array<double, 3> hi{{1.0, 1.0, 1.0}};  ///< box corner [m]
   std::array<unsigned, 3> n_cells{{1, 1, 16}};  ///< elements per axis
+  Lateral lateral = Lateral::kResolved;        ///< 3-D mesh or the plane-wave column (Lateral)
   unsigned degree = 2;                       ///< polynomial degree p (1, 2 or 4)
   VoigtStiffness stiffness;                  ///< C [Pa]
   double rho = 1.0;                          ///< density [kg/m^3]
@@ -130,8 +150,8 @@ public:
   /// int rho u^n dV per component [kg m] (= sum_i m_i u_i: the Gauss–Lobatto mass integrates each
   /// degree-p shape function exactly): the first moment of a shift, t times the momentum of a kick.
   std::array<double, 3> mass_moment() const;
-  /// L2 norm of u^n - other.u^n over the box for a solver on the same mesh and degree (e.g. the same
-  /// problem with another dt); throws gw::InputError when the discretizations differ.
+  /// L2 norm of u^n - other.u^n over the box for a solver on the same mesh, degree and lateral model (e.g.
+  /// the same problem with another dt); throws gw::InputError when the discretizations differ.
   double l2_difference(const ElasticWaveSolver& other) const;
 
 private:

@@ -1,8 +1,9 @@
 /// \file column_setup.cpp
 /// Scene keys of continuum_wave (all optional unless marked):
 ///   [continuum] degree (1|2|4, default 4), scheme ("leapfrog"|"fourth_order", default fourth_order),
-///     nodes_per_wavelength (default 10) or elements_per_length [1/m], n_lateral (elements across x, y,
-///     default 1), cfl_safety (default 0.5), dt [s] (default from the CFL estimate),
+///     nodes_per_wavelength (default 10) or elements_per_length [1/m], lateral ("uniform"|"resolved",
+///     default uniform unless n_lateral is set; see read_discretization), n_lateral (elements across x, y
+///     of the resolved column, default 1), cfl_safety (default 0.5), dt [s] (default from the CFL estimate),
 ///     far_end ("fixed"|"free", default fixed), drive (pulse table, default "perturbation.pulse",
 ///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
 ///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
@@ -217,6 +218,18 @@ void read_discretization(Scene& scene, ColumnRun& run) {
   p.cfl_safety = scene.get_double("continuum.cfl_safety", 0.5, {0.0, 1.0, true, false}, "1");
   p.dt = scene.get_double("continuum.dt", 0.0, Range::non_negative(), "s");
   p.far_end = scene.get_string("continuum.far_end", "fixed", {"fixed", "free"}) == "free" ? FarEnd::kFree : FarEnd::kFixed;
+  // The lateral resolution (Lateral, elastic_wave_solver.h). Every source this reader builds is uniform
+  // across the column (a layer perturbation moves whole slabs, the wall drive the whole z = lo face) and
+  // the lateral faces are periodic, so u = u(z, t) exactly, whatever the anisotropy of C: the 1-D
+  // column ("uniform", default) carries 3 (p n_z + 1) DoFs where one element across carries
+  // (p + 1)^2 times as many, with the same probe series (to roundoff at equal dt). "resolved" is the 3-D
+  // mesh with n_lateral elements across; setting n_lateral selects it.
+  const bool has_n_lateral = scene.has("continuum.n_lateral");
+  const bool uniform =
+      scene.get_string("continuum.lateral", has_n_lateral ? "resolved" : "uniform", {"uniform", "resolved"}) == "uniform";
+  if (uniform && has_n_lateral)
+    scene.fail("continuum.n_lateral", "elements across need continuum.lateral = \"resolved\" (the uniform column has none)");
+  p.lateral = uniform ? Lateral::kUniform : Lateral::kResolved;
   const auto n_lat = static_cast<unsigned>(scene.get_int("continuum.n_lateral", 1, 1, 1024));
   run.speeds = p.stiffness.speeds_z(p.rho);
   const double length = p.hi[2] - p.lo[2];

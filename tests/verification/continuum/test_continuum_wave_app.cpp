@@ -2,7 +2,8 @@
 /// The continuum_wave app end to end: the /probes schema of its output, exit codes for bad input,
 /// and `mpirun -np 2` reproducing the serial probe series (1e-12 relative: the two runs differ only in
 /// the order of the MPI sums, i.e. roundoff ~1e-16 per operation, amplified by at most a few thousand
-/// steps of a stable, non-chaotic linear scheme).
+/// steps of a stable, non-chaotic linear scheme), for the distributed 3-D column and the laterally
+/// uniform one (which every rank runs whole).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -119,22 +120,26 @@ TEST_CASE("continuum_wave under mpirun -np 2 equals the serial run", "[continuum
   const char* path = std::getenv("PATH");
   const std::string mpirun = "env -i PATH='" + std::string(path ? path : "/usr/bin:/bin") +
                              "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 ";
-  for (const std::string& extra : {std::string(), periodic}) {
+  const std::string resolved = " --set continuum.lateral=resolved";
+  for (const std::string& extra : {resolved, resolved + periodic, std::string(), periodic}) {
     REQUIRE(run(kExe + " " + kScene + " -o serial.h5" + kFast + extra) == 0);
     REQUIRE(run(mpirun + kExe + " " + kScene + " -o parallel.h5" + kFast + extra) == 0);
     gw::h5::File a("serial.h5", gw::h5::File::Mode::kRead), b("parallel.h5", gw::h5::File::Mode::kRead);
-    CHECK(a.exists("probes/walls") == extra.empty());
+    const bool has_walls = extra.find("periodic") == std::string::npos;
+    const std::string label = std::string(has_walls ? " (walls, " : " (periodic, ") +
+                              (extra.find("resolved") == std::string::npos ? "uniform)" : "resolved)");
+    CHECK(a.exists("probes/walls") == has_walls);
     for (const char* name : {"probes/walls/sigma_n", "probes/layers/stress", "probes/layers/displacement",
                              "probes/layers/velocity"}) {
       if (!a.exists(name)) continue;
       const auto x = a.read_double(name), y = b.read_double(name);
       REQUIRE(x.size() == y.size());
       const double d = max_rel_diff(x, y);
-      INFO(name << (extra.empty() ? " (walls)" : " (periodic)") << ": max relative difference " << d);
+      INFO(name << label << ": max relative difference " << d);
       // Periodic: the projected box carries lattice-scale content, whose gradients and velocities
       // amplify the reordered sums' roundoff (measured 1.3e-12 for stress and velocity, 1e-14 for u);
       // 1e-11 still fails any missing or doubled ghost contribution (an O(1) difference).
-      CHECK(d < (extra.empty() ? 1e-12 : 1e-11));
+      CHECK(d < (has_walls ? 1e-12 : 1e-11));
     }
     CHECK(a.get_attr_double("continuum", "dt") == Approx(b.get_attr_double("continuum", "dt")).epsilon(1e-14));
   }

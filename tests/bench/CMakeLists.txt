@@ -22,4 +22,9 @@ if(GW_WITH_CONTINUUM)
   target_link_libraries(bench_continuum PRIVATE gw_continuum gw_flags)
   add_test(NAME bench_continuum COMMAND bench_continuum 3)
   set_tests_properties(bench_continuum PROPERTIES LABELS bench)
+  # continuum_wave on random_column, laterally uniform against one element across, alternated
+  # (docs/benchmarks.md, "Continuum: lateral resolution").
+  add_test(NAME bench_continuum_lateral
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_continuum_lateral.sh $<TARGET_FILE_DIR:continuum_wave> ${PROJECT_SOURCE_DIR} 5)
+  set_tests_properties(bench_continuum_lateral PROPERTIES LABELS bench)
 endif()

@@ -244,3 +244,20 @@ TEST_CASE("slab stress kinetic part is the velocity fluctuation about the slab m
     for (std::size_t c = 0; c < 6; ++c) CHECK(av.stress[k][c] == Approx(want[c]).epsilon(1e-12).margin(1e-15 * std::abs(want[0])));
   }
 }
+
+TEST_CASE("a state that turns non-finite between blow-up checks is caught, with the probes in bounds",
+          "[unit][dem][probes]") {
+  // γ_t = 1e300 makes the velocities non-finite within a few steps, long before the check at step 100;
+  // the probe steps in between must not index a slab from a NaN position (the sanitizer tier reads this).
+  const std::string file = std::string(GW_SOURCE_DIR) + "/data/scenes/seed_fig4_periodic.toml";
+  Scene sc = Scene::from_file(file, {"packing.n_layers=20", "probes.positions=[0.00768, 0.0190]",
+                                     "material.gamma_t=1e300", "time.duration=4e-5"});
+  System s;
+  RunSettings rs;
+  setup_from_scene(sc, s, rs);
+  RunRecord rec;
+  const RunResult res = run_simulation(s, rs, rec);
+  CHECK(res.blew_up);
+  CHECK(res.steps_done == 100);
+  CHECK(rec.probe_time.size() == 25);  // t = 0 and steps 4 … 96: the check at step 100 stops before its sample
+}

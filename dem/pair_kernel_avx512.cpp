@@ -453,7 +453,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
   const std::uint32_t kNone = ~std::uint32_t{0};
   std::uint32_t i_blk = kNone;
   PairState I{};
-  V fi[3], ti[3];
+  V fi[3], ti[3], si[6];
   auto flush = [&] {
     if (i_blk == kNone) return;
     for (int d = 0; d < 3; ++d) {
@@ -464,6 +464,11 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
         _mm512_storeu_pd(T, _mm512_add_pd(_mm512_loadu_pd(T), ti[d]));
       }
     }
+    if constexpr (kSample >= kSampleStress)
+      for (int q = 0; q < 6; ++q) {
+        double* Q = stress[q] + i_blk;
+        _mm512_storeu_pd(Q, _mm512_add_pd(_mm512_loadu_pd(Q), si[q]));
+      }
   };
   std::size_t next_patch = 0;
   for (std::size_t r = 0; r < R.n_runs(); ++r) {
@@ -473,6 +478,8 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
       flush();
       I = load_run<kFriction>(st, i0), i_blk = i0;
       for (int d = 0; d < 3; ++d) fi[d] = ti[d] = _mm512_setzero_pd();
+      if constexpr (kSample >= kSampleStress)
+        for (int q = 0; q < 6; ++q) si[q] = _mm512_setzero_pd();
     }
     const Vec3& sh = s.list.shift(R.code[r]);
     V shift[3] = {_mm512_set1_pd(sh.x), _mm512_set1_pd(sh.y), _mm512_set1_pd(sh.z)};
@@ -503,15 +510,9 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
       add_energies(o, o[0], o[0], o[0]);
     }
     if constexpr (kSample >= kSampleStress) {  // i: arm_i f ⊗ n; j: force −f, arm −arm_j n (contact_sample.h)
-      // The i side as a read–modify–write per run like the j side (accumulators for the block would
-      // hold six more registers across the law).
       V sym[6];
       sym_outer(o, sym);
-      for (int q = 0; q < 6; ++q) {
-        double* Q = stress[q] + i0;
-        _mm512_storeu_pd(Q, fma(o[6], sym[q], _mm512_loadu_pd(Q)));
-        sj[q] = o[7] * sym[q];
-      }
+      for (int q = 0; q < 6; ++q) si[q] = fma(o[6], sym[q], si[q]), sj[q] = o[7] * sym[q];
     }
     if (pm) patch_sums<kFriction, kSample>(S, stress, pm, patch, fj, tj, sj);  // patched lanes' j sums, those lanes then zeroed
     for (int d = 0; d < 3; ++d) {

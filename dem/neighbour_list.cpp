@@ -34,7 +34,8 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
   for (int d = 0; d < 3; ++d) nc[d] = std::max(1, static_cast<int>(std::floor(box.length(d) / cell)));
   const double inv_w[3] = {nc[0] / box.length(0), nc[1] / box.length(1), nc[2] / box.length(2)};
 
-  // Counting sort of particles into cells (cell id = cx + nc0 (cy + nc1 cz)).
+  // Counting sort of particles into cells (cell id = cx + nc0 (cy + nc1 cz)), and the particles' position
+  // and radius copied in cell order, so that the candidates of a cell are read from contiguous memory.
   std::vector<int> cell_of(n);
   std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(nc[0]) * nc[1] * nc[2] + 1, 0), order(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -44,52 +45,101 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     ++cell_start[cell_of[i] + 1];
   }
   for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+  std::vector<Vec3> cell_x(n);
+  std::vector<double> cell_a(n);
   {
     std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = fill[cell_of[i]]++;
+      order[k] = static_cast<std::uint32_t>(i), cell_x[k] = x[i], cell_a[k] = a[i];
+    }
   }
   const std::vector<int> st[3] = {stencil(nc[0], box.periodic[0]), stencil(nc[1], box.periodic[1]),
                                   stencil(nc[2], box.periodic[2])};
+  // The image of a neighbour cell across a periodic face is the image of every pair found in it: with
+  // at least 3 cells along the axis a cell is at least one cutoff wide, so a pair within the cutoff
+  // has no other image within it. With fewer cells the image is the minimum image of each pair.
+  bool per_pair[3];
+  for (int d = 0; d < 3; ++d) per_pair[d] = box.periodic[d] && nc[d] < 3;
+  const bool any_per_pair = per_pair[0] || per_pair[1] || per_pair[2];
 
-  std::vector<std::uint32_t> new_start(n + 1, 0), new_j;
-  std::vector<std::uint8_t> new_shift;
-  std::vector<std::pair<std::uint32_t, std::uint8_t>> row;
-  for (std::size_t i = 0; i < n; ++i) {
-    row.clear();
-    const int c0 = cell_of[i] % nc[0], c1 = (cell_of[i] / nc[0]) % nc[1], c2 = cell_of[i] / (nc[0] * nc[1]);
+  // Rows are found cell by cell. The stencil of a cell is a few ranges of the cell-ordered arrays (cells
+  // adjacent along x are adjacent there), each with one image shift; every particle of the cell runs
+  // through them with a branch-free test (j > i and the distance decide whether the slot just written
+  // is kept: the outcome is unpredictable). Each row lands in its slot of `found`, copied into CSR
+  // order at the end.
+  struct Range {
+    std::uint32_t begin, end;
+    std::uint8_t code;
+  };
+  std::vector<Range> ranges;
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> found;
+  found.reserve(j_.size() + j_.size() / 4 + 64);
+  std::vector<std::size_t> row_at(n);
+  std::vector<std::uint32_t> new_start(n + 1, 0);
+  for (int cid0 = 0; cid0 < nc[0] * nc[1] * nc[2]; ++cid0) {
+    if (cell_start[cid0] == cell_start[cid0 + 1]) continue;
+    const int c0 = cid0 % nc[0], c1 = (cid0 / nc[0]) % nc[1], c2 = cid0 / (nc[0] * nc[1]);
+    ranges.clear();
+    std::size_t n_cand = 0;
     for (int oz : st[2])
       for (int oy : st[1])
         for (int ox : st[0]) {
-          int c[3] = {c0 + ox, c1 + oy, c2 + oz};
+          int c[3] = {c0 + ox, c1 + oy, c2 + oz}, sh[3] = {0, 0, 0};
           bool skip = false;
           for (int d = 0; d < 3; ++d) {
             if (c[d] < 0 || c[d] >= nc[d]) {
               if (!box.periodic[d]) skip = true;
+              sh[d] = c[d] < 0 ? 1 : -1;  // j's image is x_j ∓ L: the shift added to x_i − x_j is ±L
               c[d] = (c[d] + nc[d]) % nc[d];
             }
           }
           if (skip) continue;
           const int cid = c[0] + nc[0] * (c[1] + nc[1] * c[2]);
-          for (std::uint32_t k = cell_start[cid]; k < cell_start[cid + 1]; ++k) {
-            const std::uint32_t j = order[k];
-            if (j <= i) continue;
-            Vec3 d = x[i] - x[j];
-            int s[3] = {0, 0, 0};
-            for (int ax = 0; ax < 3; ++ax)
-              if (box.periodic[ax]) s[ax] = -static_cast<int>(std::nearbyint(d[ax] / box.length(ax)));
-            const std::uint8_t code = encode(s[0], s[1], s[2]);
-            d += shifts_[code];
-            const double rc = a[i] + a[j] + skin_;
-            if (norm2(d) < rc * rc) row.emplace_back(j, code);
-          }
+          const Range r{cell_start[cid], cell_start[cid + 1], encode(sh[0], sh[1], sh[2])};
+          n_cand += r.end - r.begin;
+          if (!ranges.empty() && ranges.back().end == r.begin && ranges.back().code == r.code) ranges.back().end = r.end;
+          else if (r.end > r.begin) ranges.push_back(r);
         }
-    std::sort(row.begin(), row.end());
-    for (const auto& [j, code] : row) {
-      new_j.push_back(j);
-      new_shift.push_back(code);
+    for (std::uint32_t ki = cell_start[cid0]; ki < cell_start[cid0 + 1]; ++ki) {
+      const std::uint32_t i = order[ki];
+      const Vec3 xi = cell_x[ki];
+      const double ai = cell_a[ki];
+      const std::size_t at = found.size();
+      found.resize(at + n_cand);
+      auto* out = found.data() + at;
+      std::size_t m = 0;
+      for (const Range& r : ranges) {
+        const Vec3 shift = shifts_[r.code];
+        for (std::uint32_t k = r.begin; k < r.end; ++k) {
+          Vec3 d = xi - cell_x[k];
+          std::uint8_t code = r.code;
+          if (any_per_pair) {
+            int sh[3] = {code % 3 - 1, (code / 3) % 3 - 1, code / 9 - 1};
+            for (int ax = 0; ax < 3; ++ax)
+              if (per_pair[ax]) sh[ax] = -static_cast<int>(std::nearbyint(d[ax] / box.length(ax)));
+            code = encode(sh[0], sh[1], sh[2]);
+            d += shifts_[code];
+          } else {
+            d += shift;
+          }
+          const double rc = ai + cell_a[k] + skin_;  // (a_i + a_j) + skin: symmetric in i and j
+          out[m] = {order[k], code};
+          m += static_cast<std::size_t>((order[k] > i) & (norm2(d) < rc * rc));
+        }
+      }
+      std::sort(out, out + m);
+      found.resize(at + m);
+      row_at[i] = at;
+      new_start[i + 1] = static_cast<std::uint32_t>(m);
     }
-    new_start[i + 1] = static_cast<std::uint32_t>(new_j.size());
   }
+  for (std::size_t i = 0; i < n; ++i) new_start[i + 1] += new_start[i];
+  std::vector<std::uint32_t> new_j(found.size());
+  std::vector<std::uint8_t> new_shift(found.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t e = new_start[i], k = 0; e < new_start[i + 1]; ++e, ++k)
+      new_j[e] = found[row_at[i] + k].first, new_shift[e] = found[row_at[i] + k].second;
 
   if (history) {
     // Merge old and new sorted rows: a pair keeps its history; new pairs start from zero.

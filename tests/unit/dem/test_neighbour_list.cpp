@@ -8,6 +8,8 @@
 //    periodic axis (2-cell stencil) and a long thin box (1 cell across on an open axis). Pair sets
 //    are compared exactly; a pair whose distance lies within 1e-12 of the cutoff could be classified
 //    differently by the two codes' roundings, so such configurations are rejected (never observed).
+//  * Each row holds partners j > i in increasing order (the history merge across rebuilds and the
+//    run search of pair_runs.h rely on it).
 //  * The image shift stored with each pair gives the minimum-image separation: |x_i − x_j + shift|
 //    equals |minimum_image(x_i − x_j)| to 1e-15 relative (one addition of a box length, exact up to
 //    a rounding of the coordinates).
@@ -102,10 +104,13 @@ TEST_CASE("cell list equals brute force on random configurations, periodic image
         REQUIRE(got.size() == expect.size());
         CHECK(got == expect);
         total_pairs += got.size();
-        // Shifts give the minimum image.
+        // Rows sorted, partners above the row; shifts give the minimum image.
         for (std::uint32_t i = 0; i < x.size(); ++i)
           for (std::uint32_t e = nl.row_start()[i]; e < nl.row_start()[i + 1]; ++e) {
             const std::uint32_t j = nl.partner()[e];
+            REQUIRE(j > i);
+            if (e > nl.row_start()[i]) REQUIRE(nl.partner()[e - 1] < j);
+            REQUIRE(nl.first()[e] == i);
             const Vec3 shift = nl.shift(nl.shift_code()[e]);
             const Vec3 via_list = x[i] - x[j] + shift;
             const Vec3 mi = box.minimum_image(x[i] - x[j]);

@@ -1,7 +1,7 @@
 #include "dem/pair_runs.h"
 
 #include <algorithm>
-#include <tuple>
+#include <cassert>
 
 namespace gw::dem {
 
@@ -19,12 +19,15 @@ void group_leftovers(const NeighbourList& list, std::vector<std::uint32_t> rest,
   const auto& pi = list.first();
   const auto& pj = list.partner();
   const auto& code = list.shift_code();
-  std::sort(rest.begin(), rest.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const auto key = [&](std::uint32_t e) {
-      return std::make_tuple(std::int64_t{pj[e]} - std::int64_t{pi[e]}, code[e], pi[e]);
-    };
-    return key(a) < key(b);
-  });
+  // The order as two packed words per pair ((j − i, code) and (i, list index)); j > i in a half list.
+  // Sorting them directly instead of comparing tuples through the indices: the key is unique.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> key(rest.size());
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    const std::uint32_t e = rest[k];
+    key[k] = {(std::uint64_t{pj[e] - pi[e]} << 8) | code[e], (std::uint64_t{pi[e]} << 32) | e};
+  }
+  std::sort(key.begin(), key.end());
+  for (std::size_t k = 0; k < rest.size(); ++k) rest[k] = static_cast<std::uint32_t>(key[k].second);
   constexpr int kW = PairRuns::kWidth;
   int lane = kW;  // lanes used in the open group (none open)
   for (std::uint32_t e : rest) {
@@ -46,10 +49,12 @@ void group_leftovers(const NeighbourList& list, std::vector<std::uint32_t> rest,
   }
 }
 
-/// The first run of block i0 whose lane is free, or n_runs().
-std::size_t free_run(const PairRuns& out, std::uint32_t i0, std::uint32_t lane) {
-  auto r = static_cast<std::size_t>(std::lower_bound(out.i0.begin(), out.i0.end(), i0) - out.i0.begin());
-  for (; r < out.n_runs() && out.i0[r] == i0; ++r)
+/// The first run of block i0 whose lane is free, or n_runs(); block_first[b] is the first run of
+/// block b (runs are ordered by i0).
+std::size_t free_run(const PairRuns& out, const std::vector<std::uint32_t>& block_first, std::uint32_t i0,
+                     std::uint32_t lane) {
+  const std::size_t b = i0 / PairRuns::kWidth;
+  for (std::size_t r = block_first[b]; r < block_first[b + 1]; ++r)
     if (!((out.mask[r] >> lane) & 1)) return r;
   return out.n_runs();
 }
@@ -63,12 +68,16 @@ void patch_runs(const NeighbourList& list, std::vector<std::uint32_t>& rest, Pai
   constexpr std::uint32_t kW = PairRuns::kWidth;
   std::vector<std::pair<std::size_t, PairRuns::Patch>> found;  // (run, patch)
   std::vector<std::uint32_t> kept;
+  const std::size_t n_blocks = list.row_start().empty() ? 0 : (list.row_start().size() - 1 + kW - 1) / kW;
+  std::vector<std::uint32_t> block_first(n_blocks + 1, 0);
+  for (std::uint32_t i0 : out.i0) ++block_first[i0 / kW + 1];
+  for (std::size_t b = 0; b < n_blocks; ++b) block_first[b + 1] += block_first[b];
   for (std::uint32_t e : rest) {
     std::uint32_t lane = pi[e] % kW;
-    std::size_t r = free_run(out, pi[e] - lane, lane);
+    std::size_t r = free_run(out, block_first, pi[e] - lane, lane);
     PairRuns::Patch p{pj[e], static_cast<std::uint8_t>(lane), code[e], 0};
     if (r == out.n_runs()) {
-      lane = pj[e] % kW, r = free_run(out, pj[e] - lane, lane);
+      lane = pj[e] % kW, r = free_run(out, block_first, pj[e] - lane, lane);
       p = {pi[e], static_cast<std::uint8_t>(lane), NeighbourList::opposite(code[e]), 1};
     }
     if (r == out.n_runs()) {
@@ -113,31 +122,40 @@ PairRuns find_translation_runs(const NeighbourList& list) {
   // Block by block (the rows i0 … i0 + 7 of the CSR list; a lattice has ≈ 50 pairs there), the pairs
   // sorted by (j − i, code, lane): the pairs of a run are adjacent. Sorting within a block, not the
   // whole list, keeps this linear in the pairs (a list that is rebuilt often pays it each time).
-  std::vector<std::tuple<std::uint32_t, std::uint8_t, std::uint32_t, std::uint32_t>> key;  // (j − i, code, lane, pair)
+  // (j − i, code, lane, offset of the pair in the block) packed into one word, so that the sort
+  // compares integers; the offset is below 2^24 for any block of 8 rows of a list.
+  std::vector<std::uint64_t> key;
   for (std::uint32_t i0 = 0; i0 < n_rows; i0 += kW) {
     key.clear();
+    const std::uint32_t e0 = row[i0];
     for (std::uint32_t i = i0; i < std::min<std::size_t>(i0 + kW, n_rows); ++i)
-      for (std::uint32_t e = row[i]; e < row[i + 1]; ++e) key.emplace_back(pj[e] - pi[e], code[e], i - i0, e);
+      for (std::uint32_t e = row[i]; e < row[i + 1]; ++e) {
+        assert(e - e0 < (1u << 24));
+        key.push_back((std::uint64_t{pj[e] - pi[e]} << 32) | (std::uint64_t{code[e]} << 27) |
+                      (std::uint64_t{i - i0} << 24) | (e - e0));
+      }
     std::sort(key.begin(), key.end());
     for (std::size_t a = 0; a < key.size();) {
-      const std::uint32_t delta = std::get<0>(key[a]);
-      const std::uint8_t c = std::get<1>(key[a]);
+      const std::uint64_t group = key[a] >> 27;  // (j − i, code)
+      const auto delta = static_cast<std::uint32_t>(key[a] >> 32);
+      const auto c = static_cast<std::uint8_t>(group & 31);
       std::size_t b = a + 1;
-      while (b < key.size() && std::get<0>(key[b]) == delta && std::get<1>(key[b]) == c) ++b;
-      const bool fits = i0 + kW <= n_rows && i0 + delta + kW <= n_rows;  // delta wraps for j < i
+      while (b < key.size() && key[b] >> 27 == group) ++b;
+      const bool fits = i0 + kW <= n_rows && i0 + delta + kW <= n_rows;
+      const auto lane_of = [&](std::size_t k) { return static_cast<std::uint32_t>((key[k] >> 24) & 7); };
+      const auto pair_of = [&](std::size_t k) { return e0 + static_cast<std::uint32_t>(key[k] & 0xFFFFFF); };
       if (fits && b - a >= static_cast<std::size_t>(PairRuns::kMinLanes)) {
         out.i0.push_back(i0), out.j0.push_back(i0 + delta), out.code.push_back(c);
         std::uint8_t mask = 0;
         const std::size_t base = out.pairs.size();
         out.pairs.resize(base + kW, PairRuns::kAbsent);
         for (std::size_t k = a; k < b; ++k) {
-          const std::uint32_t lane = std::get<2>(key[k]);
-          mask = static_cast<std::uint8_t>(mask | (1u << lane));
-          out.pairs[base + lane] = std::get<3>(key[k]);
+          mask = static_cast<std::uint8_t>(mask | (1u << lane_of(k)));
+          out.pairs[base + lane_of(k)] = pair_of(k);
         }
         out.mask.push_back(mask), out.patch_mask.push_back(0), out.flip_mask.push_back(0);
       } else {
-        for (std::size_t k = a; k < b; ++k) rest.push_back(std::get<3>(key[k]));
+        for (std::size_t k = a; k < b; ++k) rest.push_back(pair_of(k));
       }
       a = b;
     }

@@ -8,6 +8,7 @@ add_library(gw_dem STATIC
   pair_kernel_avx512.cpp
   pair_runs.cpp
   pair_springs.cpp
+  particle_order.cpp
   regular_packing.cpp
   diagnostics.cpp
   stability.cpp

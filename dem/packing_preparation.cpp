@@ -9,6 +9,7 @@
 #include "dem/diagnostics.h"
 #include "dem/engine.h"
 #include "dem/fire.h"
+#include "dem/particle_order.h"
 
 namespace gw::dem {
 namespace {
@@ -499,6 +500,9 @@ PreparationReport prepare_packing(System& s, const PreparationSpec& spec) {
   rep.n_fire_restarts = pr.stepper.restarts();
   rep.kinetic_ratio = pr.kinetic_ratio;
   rep.force_ratio = pr.force_ratio;
+  // The packing leaves numbered for the pair kernel (particle_order.h): the relaxation moved the
+  // spheres away from the order they were given before the compression.
+  renumber(s, strip_order(s.particles, s.box));
   rep.stats = packing_stats(s, s.frictional() ? 2 : 4);
   finish(s, run_params);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,6 +12,8 @@
 //   Z' ≥ 6 − 6/N' and Z' ≤ 6.25.
 // - Same seed → bit-identical packing after the whole preparation; different seeds → statistically
 //   equivalent: three seeds' φ within ±0.01 of their mean (4× the expected spread at N = 500).
+// - The prepared packing is numbered in strip order (particle_order.h), periodic and between walls:
+//   strip_order of the result is the identity.
 // - Damped dynamics reaches the same criteria, and FIRE needs fewer steps (the speed-up is the point of
 //   FIRE; measured, not assumed).
 // - A stress anisotropy σ_zz = 1.5 σ_xx is reached per axis within the tolerance.
@@ -31,6 +33,7 @@
 #include "common/scene.h"
 #include "dem/engine.h"
 #include "dem/packing_preparation.h"
+#include "dem/particle_order.h"
 #include "dem/random_packing.h"
 #include "dem/scene_setup.h"
 
@@ -57,6 +60,13 @@ System build(const std::string& text) {
   return s;
 }
 
+bool in_strip_order(const System& s) {
+  const std::vector<std::uint32_t> order = strip_order(s.particles, s.box);
+  for (std::uint32_t k = 0; k < order.size(); ++k)
+    if (order[k] != k) return false;
+  return true;
+}
+
 /// Re-measures the equilibrium independently: forces from scratch, max |F| / ⟨f_n⟩.
 double force_ratio(System& s) {
   evaluate_forces_readonly(s, 0.0);
@@ -79,6 +89,7 @@ TEST_CASE("frictionless equal spheres jam near RCP, isostatic, at P0 with the cr
   CHECK(st.coordination_no_rattlers < 6.25);
   for (int a = 0; a < 3; ++a) CHECK(std::abs(st.stress[a] - p0) <= 0.02 * p0);
   CHECK(force_ratio(s) < 1e-3);
+  CHECK(in_strip_order(s));
 }
 
 TEST_CASE("same seed gives the same packing bit for bit, and other seeds the same volume fraction", "[preparation]") {
@@ -151,6 +162,7 @@ TEST_CASE("between walls a stress-controlled top wall brings both walls and the 
     CHECK(std::abs(w.normal_stress() - p0) <= 0.02 * p0);
   }
   CHECK(force_ratio(s) < 1e-3);
+  CHECK(in_strip_order(s));
 }
 
 TEST_CASE("friction during preparation gives a looser, less connected packing", "[preparation]") {

@@ -5,31 +5,42 @@
 // medians and their ratio are printed, so that a noisy shared machine affects both alike. Both the wall
 // time and the CPU time of the thread are reported: on a machine shared with other jobs the CPU time
 // leaves out the time the thread waited for a core.
-//   bench_dem [n_steps=10000] [repeats=5]
+// With a packing file (packing.h5, e.g. from data/scenes/random_periodic_p0.toml) each repeat also runs
+// the frictional scene on that packing (same material, skin 0.2 a_min as dem_run, the same random
+// velocities), and the ratio of its CPU-time median to the lattice's is printed.
+//   bench_dem [n_steps=10000] [repeats=5] [packing.h5]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "dem/engine.h"
+#include "dem/packing_file.h"
 #include "dem/regular_packing.h"
 
 namespace {
 
-gw::dem::System make_system(double mu) {
+/// The lattice, or the packing of `file` when given.
+gw::dem::System make_system(double mu, const std::string& file = "") {
   gw::dem::System s;
   s.params.k_n = 1e5;
   s.params.k_t = 0.2e5;
   s.params.gamma_n = 0.04;
   s.params.mu = mu;
-  gw::dem::RegularPackingSpec spec;
-  spec.pressure = 62e3;
-  spec.periodic_z = true;
-  gw::dem::build_regular_packing(spec, s.params.k_n, s);
-  s.list = gw::dem::NeighbourList(0.2e-3);
+  if (file.empty()) {
+    gw::dem::RegularPackingSpec spec;
+    spec.pressure = 62e3;
+    spec.periodic_z = true;
+    gw::dem::build_regular_packing(spec, s.params.k_n, s);
+    s.list = gw::dem::NeighbourList(0.2e-3);
+  } else {
+    gw::dem::read_packing_file(file, 2000.0, s, file, "packing");
+    s.list = gw::dem::NeighbourList(0.2 * *std::min_element(s.particles.radius.begin(), s.particles.radius.end()));
+  }
   // A small random velocity field (1e-4 m/s) so the springs and rotations do real work.
   std::mt19937_64 rng(7);
   std::normal_distribution<double> g(0.0, 1e-4);
@@ -48,8 +59,8 @@ struct Timing {
   double wall = 0, cpu = 0;
 };
 
-Timing ns_per_particle_step(double mu, long n_steps) {
-  gw::dem::System s = make_system(mu);
+Timing ns_per_particle_step(double mu, long n_steps, const std::string& file = "") {
+  gw::dem::System s = make_system(mu, file);
   gw::dem::Engine engine(s, 4e-7);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu_seconds();
@@ -70,16 +81,26 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const long n_steps = argc > 1 ? std::atol(argv[1]) : 10000;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
-  std::vector<double> fr, fl, fr_cpu, fl_cpu;
+  const std::string packing = argc > 3 ? argv[3] : "";
+  std::vector<double> fr, fl, fr_cpu, fl_cpu, rp_cpu;
   for (int r = 0; r < repeats; ++r) {
     const Timing a = ns_per_particle_step(0.5, n_steps), b = ns_per_particle_step(0.0, n_steps);
     fr.push_back(a.wall), fr_cpu.push_back(a.cpu), fl.push_back(b.wall), fl_cpu.push_back(b.cpu);
-    std::printf("repeat %d: frictional %.1f ns (CPU %.1f), frictionless %.1f ns (CPU %.1f) per particle-step\n", r,
+    std::printf("repeat %d: frictional %.1f ns (CPU %.1f), frictionless %.1f ns (CPU %.1f) per particle-step", r,
                 a.wall, a.cpu, b.wall, b.cpu);
+    if (!packing.empty()) {
+      const Timing c = ns_per_particle_step(0.5, n_steps, packing);
+      rp_cpu.push_back(c.cpu);
+      std::printf("; packing, frictional %.1f ns (CPU %.1f)", c.wall, c.cpu);
+    }
+    std::printf("\n");
   }
   std::printf("median over %d repeats of %ld steps, 6000 particles: frictional %.1f ns, frictionless %.1f ns, "
               "ratio %.2f\n",
               repeats, n_steps, median(fr), median(fl), median(fr) / median(fl));
   std::printf("CPU time medians: frictional %.1f ns, frictionless %.1f ns\n", median(fr_cpu), median(fl_cpu));
+  if (!packing.empty())
+    std::printf("packing %s, frictional: CPU time median %.1f ns, %.2f x the lattice's\n", packing.c_str(),
+                median(rp_cpu), median(rp_cpu) / median(fr_cpu));
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "dem/packing_file.h"
 
+#include <cstdio>
+#include <unistd.h>
 #include <vector>
 
 #include "common/errors.h"
@@ -8,17 +10,15 @@
 
 namespace gw::dem {
 
-void write_packing_file(const std::string& path, const System& s, const PackingStats& st,
-                        const std::string& scene_file, const std::string& scene_text) {
-  h5::File f(path, h5::File::Mode::kCreate);
+namespace {
+
+void write_contents(h5::File& f, const System& s, const PackingStats& st, const std::string& scene_file,
+                    const std::string& scene_text, const PackingOrigin& origin) {
   write_provenance(f, "dem_run (packing)", scene_file, scene_text, "");
   const std::size_t n = s.particles.size();
   std::vector<double> x;
   x.reserve(3 * n);
-  for (const Vec3& p : s.particles.position) {
-    const Vec3 w = s.box.wrap(p);
-    x.insert(x.end(), {w.x, w.y, w.z});
-  }
+  for (const Vec3& p : s.particles.position) x.insert(x.end(), {p.x, p.y, p.z});
   f.write("packing/position", x, {n, 3}, "m");
   f.write("packing/radius", s.particles.radius, {n}, "m");
   const std::vector<bool> r = find_rattlers(s, st.min_contacts);
@@ -47,13 +47,44 @@ void write_packing_file(const std::string& path, const System& s, const PackingS
   f.set_attr(g, "stress_anisotropy", st.stress_anisotropy);
   f.set_attr(g, "fabric_anisotropy", st.fabric_anisotropy);
   f.set_attr(g, "mean_normal_force", st.mean_normal_force);
+  if (!origin.inputs.empty()) f.set_attr("packing", "preparation_inputs", origin.inputs);
+  if (!origin.summary.empty()) f.set_attr("packing", "preparation_summary", origin.summary);
+}
+
+/// A file without the packing datasets is an InputError.
+void require_packing(const h5::File& f, const std::string& scene_file, const std::string& key) {
+  if (!f.exists("packing/position") || !f.exists("packing/radius"))
+    throw InputError(scene_file, key, f.path() + " is not a grainwave packing (no /packing/position, /packing/radius)");
+}
+
+}  // namespace
+
+void write_packing_file(const std::string& path, const System& s, const PackingStats& st,
+                        const std::string& scene_file, const std::string& scene_text, const PackingOrigin& origin) {
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  try {
+    {
+      h5::File f(tmp, h5::File::Mode::kCreate);
+      write_contents(f, s, st, scene_file, scene_text, origin);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw IoError("cannot rename " + tmp + " to " + path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+}
+
+PackingOrigin read_packing_origin(const std::string& path, const std::string& scene_file, const std::string& key) {
+  const h5::File f(path, h5::File::Mode::kRead);
+  require_packing(f, scene_file, key);
+  return {f.get_attr_string_or("packing", "preparation_inputs", ""),
+          f.get_attr_string_or("packing", "preparation_summary", "")};
 }
 
 void read_packing_file(const std::string& path, double density, System& s, const std::string& scene_file,
                        const std::string& key) {
-  h5::File f(path, h5::File::Mode::kRead);
-  if (!f.exists("packing/position") || !f.exists("packing/radius"))
-    throw InputError(scene_file, key, path + " is not a grainwave packing (no /packing/position, /packing/radius)");
+  const h5::File f(path, h5::File::Mode::kRead);
+  require_packing(f, scene_file, key);
   std::vector<std::size_t> dims;
   const std::vector<double> x = f.read_double("packing/position", &dims);
   const std::vector<double> a = f.read_double("packing/radius");
@@ -64,6 +95,10 @@ void read_packing_file(const std::string& path, double density, System& s, const
   if (lo.size() != 3 || hi.size() != 3 || per.size() != 3)
     throw InputError(scene_file, key, path + ": /packing needs attributes box_lo, box_hi, periodic (3 values each)");
   s.particles = Particles{};
+  s.list = NeighbourList(s.list.skin());
+  s.pair_spring.edit().clear();
+  s.wall_spring.clear();
+  s.wall_candidates.clear();
   for (std::size_t i = 0; i < a.size(); ++i) s.particles.add({x[3 * i], x[3 * i + 1], x[3 * i + 2]}, a[i], density);
   s.box.lo = {lo[0], lo[1], lo[2]};
   s.box.hi = {hi[0], hi[1], hi[2]};

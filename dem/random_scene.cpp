@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <initializer_list>
 
 #include "common/errors.h"
+#include "common/provenance.h"
 #include "dem/contact_params.h"
 #include "dem/packing_file.h"
 
@@ -71,6 +74,45 @@ PreparationSpec read_preparation(Scene& sc, const System& s, double t_c) {
   return p;
 }
 
+/// One "name = v1 v2 ..." line of numbers, printed to round-trip exactly.
+std::string line(const char* name, std::initializer_list<double> values) {
+  std::string out = name;
+  out += " =";
+  for (double v : values) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, " %.17g", v);
+    out += buf;
+  }
+  return out + "\n";
+}
+
+/// Everything the placement and preparation depend on, as text: two scenes with the same text make
+/// the same packing bit for bit with the same build (the code's version is part of it; other compiler
+/// flags or another CPU may round differently), so packing.reuse may take a packing stored with that
+/// text instead of preparing it again.
+std::string preparation_inputs(const std::vector<double>& radii, std::uint64_t seed, const PlacementSpec& place,
+                               const PreparationSpec& p, const System& s) {
+  std::string radii_bytes(reinterpret_cast<const char*>(radii.data()), radii.size() * sizeof(double));
+  std::string out = std::string("code = ") + version_string() + " " + git_describe() + "\n";
+  out += "radii = " + std::to_string(radii.size()) + " spheres, hash " + fnv1a64_hex(radii_bytes) + "\n";
+  out += "seed = " + std::to_string(seed) + "\n";
+  out += line("placement (phi0, aspect, periodic)",
+              {place.volume_fraction, place.aspect.x, place.aspect.y, place.aspect.z, double(place.periodic[0]),
+               double(place.periodic[1]), double(place.periodic[2])});
+  const ContactParams& c = s.params;
+  out += line("material (density, k_n, k_t, gamma_n, gamma_t, tension clip)",
+              {s.density, c.k_n, c.k_t, c.gamma_n, c.gamma_t, double(c.tension == DashpotTension::kClip)});
+  out += line("neighbour skin", {s.list.skin()});
+  out += line("preparation (fire, walls, pressure, volume_fraction, stress_ratio, mu, dt, strain_rate)",
+              {double(p.method == PreparationSpec::Method::kFire), double(p.walls), p.pressure, p.volume_fraction,
+               p.stress_ratio.x, p.stress_ratio.y, p.stress_ratio.z, p.mu, p.dt, p.strain_rate});
+  out += line("preparation (background_damping, tol_kinetic, tol_force, tol_pressure, max_steps, check_every, "
+              "max_cycles, wall_mass, wall_damping)",
+              {p.background_damping, p.tol_kinetic, p.tol_force, p.tol_pressure, double(p.max_steps),
+               double(p.check_every), double(p.max_cycles), p.wall_mass, p.wall_damping});
+  return out;
+}
+
 }  // namespace
 
 RandomPackingScene::RandomPackingScene(Scene& sc, double density) {
@@ -96,6 +138,19 @@ double RandomPackingScene::build(Scene& sc, System& s) {
   PackingRng rng(seed_ ^ 0x9E3779B97F4A7C15ULL);
   const double a_min = *std::min_element(radii_.begin(), radii_.end());
   s.list = NeighbourList(sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m"));
+  const std::string save = sc.get_string("packing.save", "");
+  const std::string reuse = sc.get_string("packing.reuse", "");
+  if (!save.empty() && !reuse.empty())
+    sc.fail("packing.reuse", "give packing.save or packing.reuse, not both (packing.reuse writes the packing it prepares)");
+  const std::string inputs = preparation_inputs(radii_, seed_, place, prep, s);
+  if (!reuse.empty() && std::ifstream(reuse).good()) {
+    const PackingOrigin stored = read_packing_origin(reuse, sc.file(), "packing.reuse");
+    if (stored.inputs == inputs) {
+      read_packing_file(reuse, s.density, s, sc.file(), "packing.reuse");
+      summary_ = stored.summary + " [read from " + reuse + ", prepared earlier from the same inputs]";
+      return prep.pressure;
+    }
+  }
   place_random(radii_, place, s.density, rng, s);
   const PreparationReport rep = prepare_packing(s, prep);
   if (!rep.converged) {
@@ -108,8 +163,12 @@ double RandomPackingScene::build(Scene& sc, System& s) {
     throw InputError(sc.file(), "packing.preparation.max_steps", msg);
   }
   summary_ = preparation_summary(rep);
-  const std::string save = sc.get_string("packing.save", "");
-  if (!save.empty()) write_packing_file(save, s, rep.stats, sc.file(), sc.text());
+  if (!save.empty()) write_packing_file(save, s, rep.stats, sc.file(), sc.text(), {inputs, summary_});
+  if (!reuse.empty()) {
+    // Written, then read back: a run that prepared and one that reuses start from the same numbers.
+    write_packing_file(reuse, s, rep.stats, sc.file(), sc.text(), {inputs, summary_});
+    read_packing_file(reuse, s.density, s, sc.file(), "packing.reuse");
+  }
   return prep.pressure;
 }
 

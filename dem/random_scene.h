@@ -22,6 +22,10 @@ public:
   double reference_mass() const { return reference_mass_; }
   /// Places, compresses and relaxes into `s` (whose params and density are set); saves it when
   /// packing.save is given; keeps the summary (summary()). Returns the target pressure P0 (0 for a φ target).
+  /// With packing.reuse, a packing stored there from the same inputs (placement, preparation, material,
+  /// skin, radii, seed and this build's version, compared as text) is read instead of prepared; else
+  /// the packing is prepared, written there and read back, so that both cases start the run from the
+  /// same stored numbers. A file there that is not a grainwave packing is a gw::InputError.
   /// A preparation that misses its criteria within max_steps is a gw::InputError naming the numbers.
   double build(Scene& sc, System& s);
   /// preparation_summary() of the last build (empty before).

@@ -6,15 +6,23 @@
 // placement has no overlap (brute-force pair search) and exactly the requested volume fraction (the box
 // is sized from it, so only rounding enters: 1e-12); rattlers are found iteratively; the packing file
 // round-trips bit for bit; and every bad input of the issue is an InputError naming file and key.
+// packing.reuse: the first run prepares and writes the packing, a second run of the same inputs
+// (another perturbation) reads it, and both start from exactly the state of a run without the key
+// (positions, radii, box, walls, bit for bit; periodic and between walls), so their results are those
+// of preparing each time; other inputs (another seed) prepare again and rewrite the file; a file that
+// is not a packing, or packing.save beside packing.reuse, is an InputError naming the key.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <numeric>
 #include <string>
 
 #include "common/errors.h"
+#include "common/h5_file.h"
 #include "common/scene.h"
+#include "dem/engine.h"
 #include "dem/packing_file.h"
 #include "dem/random_packing.h"
 #include "dem/scene_setup.h"
@@ -180,4 +188,81 @@ TEST_CASE("bad random packings are InputErrors naming file and key", "[random_pa
                "empty");
   expect_error(scene("distribution = \"uniform\"\nmin = 1.0e-3\nmax = 0.5e-3\n"), "packing.radii.max", ">=");
   expect_error(scene("distribution = \"gaussian\"\nmean = 1.0e-3\nwidth = 6.0e-4\n"), "packing.radii.width", "<= 0");
+}
+
+namespace {
+
+struct Prepared {
+  System s;
+  RunSettings rs;
+};
+
+Prepared setup(const std::string& text) {
+  Scene sc = Scene::from_string(text, kFile);
+  Prepared p;
+  setup_from_scene(sc, p.s, p.rs);
+  return p;
+}
+
+bool same_state(const System& a, const System& b) {
+  auto same = [](const Vec3& p, const Vec3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; };
+  bool ok = a.particles.size() == b.particles.size() && same(a.box.lo, b.box.lo) && same(a.box.hi, b.box.hi) &&
+            a.box.periodic == b.box.periodic && a.walls.size() == b.walls.size();
+  for (std::size_t i = 0; ok && i < a.particles.size(); ++i)
+    ok = same(a.particles.position[i], b.particles.position[i]) && a.particles.radius[i] == b.particles.radius[i] &&
+         a.particles.mass[i] == b.particles.mass[i];
+  for (std::size_t w = 0; ok && w < a.walls.size(); ++w)
+    ok = a.walls[w].name == b.walls[w].name && a.walls[w].position == b.walls[w].position;
+  return ok;
+}
+
+}  // namespace
+
+TEST_CASE("packing.reuse prepares once and later runs start from the same numbers", "[random_packing]") {
+  const std::string radii = "distribution = \"uniform\"\nmin = 0.9e-3\nmax = 1.1e-3\n";
+  const std::string path = "test_random_packing_reuse.h5";
+  for (const std::string boundary : {"periodic", "walls"}) {
+    INFO("boundary " << boundary);
+    std::remove(path.c_str());
+    // The scene with extra [packing] keys and the boundary added to its [packing.preparation].
+    auto with = [&](const std::string& packing_keys) {
+      std::string t = scene(radii, packing_keys);
+      const std::string prep = "[packing.preparation]\n";
+      t.insert(t.find(prep) + prep.size(), "boundary = \"" + boundary + "\"\n");
+      return t;
+    };
+    const Prepared fresh = setup(with(""));
+    const Prepared first = setup(with("reuse = \"" + path + "\"\n"));
+    REQUIRE(std::ifstream(path).good());
+    const Prepared second = setup(with("reuse = \"" + path + "\"\n"));
+    CHECK(first.rs.preparation.find("read from") == std::string::npos);
+    CHECK(second.rs.preparation.find("read from " + path) != std::string::npos);
+    CHECK(second.rs.preparation.find(first.rs.preparation) == 0);  // the stored summary, then the note
+    CHECK(second.rs.pressure == fresh.rs.pressure);
+    CHECK(same_state(fresh.s, first.s));
+    CHECK(same_state(fresh.s, second.s));
+    CHECK(fresh.s.walls.size() == (boundary == "walls" ? 2u : 0u));
+    {  // and the runs from them are the same
+      Prepared a = fresh, b = second;
+      Engine ea(a.s, a.rs.dt), eb(b.s, b.rs.dt);
+      ea.run(100), eb.run(100);
+      CHECK(same_state(a.s, b.s));
+    }
+    // Other inputs: prepared again, and the file now holds that packing.
+    const Prepared other = setup(with("seed = 2\nreuse = \"" + path + "\"\n"));
+    CHECK(other.rs.preparation.find("read from") == std::string::npos);
+    CHECK_FALSE(same_state(fresh.s, other.s));
+    const Prepared other_again = setup(with("seed = 2\nreuse = \"" + path + "\"\n"));
+    CHECK(other_again.rs.preparation.find("read from") != std::string::npos);
+    CHECK(same_state(other.s, other_again.s));
+  }
+  std::remove(path.c_str());
+  const std::string other_file = "test_random_packing_not_a_packing.h5";
+  {
+    h5::File f(other_file, h5::File::Mode::kCreate);
+    f.write("x", std::vector<double>{1.0}, "1");
+  }
+  expect_error(scene(radii, "reuse = \"" + other_file + "\"\n"), "packing.reuse", "not a grainwave packing");
+  std::remove(other_file.c_str());
+  expect_error(scene(radii, "save = \"a.h5\"\nreuse = \"b.h5\"\n"), "packing.reuse", "not both");
 }

@@ -56,10 +56,14 @@ chain fig4_S seed_fig4_periodic yes --set 'perturbation.direction="x"'
 chain rotational seed_rotational no
 dem_only=""
 chain fig4_band_limited fig4_band_limited yes
-# Issue 7: the same kick in a random polydisperse column (prepared by compression and FIRE in each run,
-# bit-identical for the same seed): DEM long waves at the relaxed tensor's speeds, short waves scattered.
-chain random_P random_column yes
-chain random_S random_column yes --set 'perturbation.direction="x"'
+# The same kick in a random polydisperse column: DEM long waves at the relaxed tensor's speeds, short
+# waves scattered. P and S share one packing: the P run prepares it (compression and FIRE) and writes it
+# to packing.reuse, the S run reads it back (the same inputs; a run that prepared and one that read start
+# from the same stored numbers). Removed first, so that every main job prepares it once with this build.
+packing="$out/random_column.packing.h5"
+rm -f "$packing"
+chain random_P random_column yes --set "packing.reuse=\"$packing\""
+chain random_S random_column yes --set "packing.reuse=\"$packing\"" --set 'perturbation.direction="x"'
 "$bin/wave_report" --gallery "$out/report" >/dev/null
 t1=$(date +%s.%N)
 /usr/bin/python3 "$here/scripts/speeds_table.py" "$out"/fig2_walls.json "$out"/fig3_friction.json \

@@ -249,8 +249,12 @@ struct Prep {
   }
   /// The relaxation criteria on the current state (docs/scene_keys.md).
   bool relaxed(const Measure& m) {
-    const Energies e = compute_energies(s);
+    // The kinetic energies as compute_energies() sums them, without its pass over the contacts.
     const Particles& P = s.particles;
+    double kinetic = 0, rotational = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) kinetic += 0.5 * P.mass[i] * norm2(P.velocity[i]);
+    if (P.has_rotation())
+      for (std::size_t i = 0; i < P.size(); ++i) rotational += 0.5 * norm2(P.omega[i]) / P.inv_inertia[i];
     double f_max = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
       double f2 = norm2(P.force[i]);
@@ -263,7 +267,7 @@ struct Prep {
     const double d_floor = 1e-6 * a_mean;
     const double e_ref = std::max(m.mean_elastic, 0.5 * s.params.k_n * d_floor * d_floor);
     const double f_ref = std::max(m.mean_fn, s.params.k_n * d_floor);
-    kinetic_ratio = (e.kinetic + e.rotational) / double(P.size()) / e_ref;
+    kinetic_ratio = (kinetic + rotational) / double(P.size()) / e_ref;
     force_ratio = std::sqrt(f_max) / f_ref;
     return kinetic_ratio < spec.tol_kinetic && force_ratio < spec.tol_force;
   }

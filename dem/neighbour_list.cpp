@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <memory>
 
 namespace gw::dem {
 namespace {
@@ -73,8 +74,14 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
     std::uint8_t code;
   };
   std::vector<Range> ranges;
-  std::vector<std::pair<std::uint32_t, std::uint8_t>> found;
-  found.reserve(j_.size() + j_.size() / 4 + 64);
+  // Slots written before they are known to be kept: a plain buffer, not zeroed as a vector would be.
+  struct Slot {
+    std::uint32_t j;
+    std::uint8_t code;
+    bool operator<(const Slot& o) const { return j != o.j ? j < o.j : code < o.code; }
+  };
+  std::size_t capacity = j_.size() + j_.size() / 4 + 1024, n_found = 0;
+  std::unique_ptr<Slot[]> found(new Slot[capacity]);
   std::vector<std::size_t> row_at(n);
   std::vector<std::uint32_t> new_start(n + 1, 0);
   for (int cid0 = 0; cid0 < nc[0] * nc[1] * nc[2]; ++cid0) {
@@ -105,9 +112,14 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
       const std::uint32_t i = order[ki];
       const Vec3 xi = cell_x[ki];
       const double ai = cell_a[ki];
-      const std::size_t at = found.size();
-      found.resize(at + n_cand);
-      auto* out = found.data() + at;
+      const std::size_t at = n_found;
+      if (at + n_cand > capacity) {
+        capacity = 2 * (at + n_cand);
+        std::unique_ptr<Slot[]> grown(new Slot[capacity]);
+        std::copy(found.get(), found.get() + at, grown.get());
+        found.swap(grown);
+      }
+      Slot* out = found.get() + at;
       std::size_t m = 0;
       for (const Range& r : ranges) {
         const Vec3 shift = shifts_[r.code];
@@ -129,17 +141,17 @@ void NeighbourList::build(const std::vector<Vec3>& x, const std::vector<double>&
         }
       }
       std::sort(out, out + m);
-      found.resize(at + m);
+      n_found = at + m;
       row_at[i] = at;
       new_start[i + 1] = static_cast<std::uint32_t>(m);
     }
   }
   for (std::size_t i = 0; i < n; ++i) new_start[i + 1] += new_start[i];
-  std::vector<std::uint32_t> new_j(found.size());
-  std::vector<std::uint8_t> new_shift(found.size());
+  std::vector<std::uint32_t> new_j(n_found);
+  std::vector<std::uint8_t> new_shift(n_found);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t e = new_start[i], k = 0; e < new_start[i + 1]; ++e, ++k)
-      new_j[e] = found[row_at[i] + k].first, new_shift[e] = found[row_at[i] + k].second;
+      new_j[e] = found[row_at[i] + k].j, new_shift[e] = found[row_at[i] + k].code;
 
   if (history) {
     // Merge old and new sorted rows: a pair keeps its history; new pairs start from zero.

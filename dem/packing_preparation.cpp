@@ -48,35 +48,42 @@ struct Measure {
   double pressure() const { return (stress[0] + stress[1] + stress[2]) / 3.0; }
 };
 
-/// One pass over the pair list (no allocation, unlike extract_fabric) plus the wall contacts; forces
-/// from the stored springs, as in diagnostics.h (read-only).
-Measure measure(const System& s) {
+/// Calls on_pair(i, j, e, l, r, δ) for every pair of the list in contact (δ > 0), l = x_i − x_j + shift.
+template <class Fn>
+void for_each_pair_contact(const System& s, Fn&& on_pair) {
   const Particles& P = s.particles;
-  const double inv_v = 1.0 / packing_volume(s);
-  const bool fr = s.frictional() && P.has_rotation();
-  Measure m;
   const auto& start = s.list.row_start();
-  const std::vector<Vec3>& springs = s.pair_spring.list();
   for (std::uint32_t i = 0; i < P.size(); ++i)
     for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::uint32_t j = s.list.partner()[e];
       const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
       const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
-      if (delta <= 0) continue;
-      const Vec3 n = (1.0 / r) * l, dv = P.velocity[i] - P.velocity[j];
-      const double fn = normal_force(s.params, delta, -dot(dv, n));
-      Vec3 f = fn * n;
-      if (fr) {
-        const Vec3 vc = dv - cross((P.radius[i] - 0.5 * delta) * P.omega[i] + (P.radius[j] - 0.5 * delta) * P.omega[j], n);
-        f += tangential_force(s.params, n, vc - dot(vc, n) * n, fn, springs[e], 0.0).force;
-      }
-      add_outer(m.stress, f, l, inv_v);  // σ = (1/V) Σ f ⊗ l (Luding 2004, Eq. 8, static part)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) m.c[a][b] += inv_v * s.params.k_n * r * r * n[a] * n[a] * n[b] * n[b];
-      m.mean_fn += fn;
-      m.mean_elastic += 0.5 * s.params.k_n * delta * delta;
-      ++m.n_contacts;
+      if (delta > 0) on_pair(i, j, e, l, r, delta);
     }
+}
+
+/// One pass over the pair list (no allocation, unlike extract_fabric) plus the wall contacts; forces
+/// from the stored springs, as in diagnostics.h (read-only). Without the affine stiffness, which only
+/// a correction needs (affine_stiffness): it is most of the arithmetic per contact.
+Measure measure(const System& s) {
+  const Particles& P = s.particles;
+  const double inv_v = 1.0 / packing_volume(s);
+  const bool fr = s.frictional() && P.has_rotation();
+  Measure m;
+  const std::vector<Vec3>& springs = s.pair_spring.list();
+  for_each_pair_contact(s, [&](std::uint32_t i, std::uint32_t j, std::uint32_t e, const Vec3& l, double r, double delta) {
+    const Vec3 n = (1.0 / r) * l, dv = P.velocity[i] - P.velocity[j];
+    const double fn = normal_force(s.params, delta, -dot(dv, n));
+    Vec3 f = fn * n;
+    if (fr) {
+      const Vec3 vc = dv - cross((P.radius[i] - 0.5 * delta) * P.omega[i] + (P.radius[j] - 0.5 * delta) * P.omega[j], n);
+      f += tangential_force(s.params, n, vc - dot(vc, n) * n, fn, springs[e], 0.0).force;
+    }
+    add_outer(m.stress, f, l, inv_v);  // σ = (1/V) Σ f ⊗ l (Luding 2004, Eq. 8, static part)
+    m.mean_fn += fn;
+    m.mean_elastic += 0.5 * s.params.k_n * delta * delta;
+    ++m.n_contacts;
+  });
   for (std::size_t w = 0; w < s.walls.size(); ++w) {
     const Wall& wall = s.walls[w];
     for (std::uint32_t i : s.wall_candidates[w]) {
@@ -89,6 +96,18 @@ Measure measure(const System& s) {
   }
   if (m.n_contacts) m.mean_fn /= double(m.n_contacts), m.mean_elastic /= double(m.n_contacts);
   return m;
+}
+
+/// Fills m.c, the affine stiffness over the pair contacts of the current state.
+void affine_stiffness(const System& s, Measure& m) {
+  const double inv_v = 1.0 / packing_volume(s);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) m.c[a][b] = 0;
+  for_each_pair_contact(s, [&](std::uint32_t, std::uint32_t, std::uint32_t, const Vec3& l, double r, double) {
+    const Vec3 n = (1.0 / r) * l;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) m.c[a][b] += inv_v * s.params.k_n * r * r * n[a] * n[a] * n[b] * n[b];
+  });
 }
 
 /// The engine's list rebuild after an external change of positions or box, then the walls' areas.
@@ -455,7 +474,7 @@ void cycles(Prep& pr, PreparationReport& rep) {
   Vec3 predicted;
   bool have_prev = false, prev_mean_only = false;
   for (rep.n_cycles = 0; rep.n_cycles < sp.max_cycles && pr.budget_left();) {
-    const Measure m = relax(pr);
+    Measure m = relax(pr);
     ++rep.n_cycles;
     rep.pressure_error = pr.stress_error(m);
     const bool still = pr.relaxed(m);
@@ -469,6 +488,7 @@ void cycles(Prep& pr, PreparationReport& rep) {
     // After an early (loose) stop only the mean stress is trusted: the deviator of a state still relaxing
     // is not, and its correction, amplified by 1/ρ_dev, would drive the shape the wrong way.
     const bool mean_only = pr.loose;
+    affine_stiffness(pr.s, m);
     if (have_prev)
       update_ratios(m, prev, predicted, n_axes, sp.tol_pressure * sp.pressure, mean_only || prev_mean_only, rho);
     Vec3 eps = correction(m, pr.target, n_axes, rho, mean_only);

@@ -64,10 +64,15 @@ fig4_P() { dem_only="--set time.duration=1.6e-3" chain fig4_P seed_fig4_periodic
 fig4_S() { dem_only="--set time.duration=1.6e-3" chain fig4_S seed_fig4_periodic yes --set 'perturbation.direction="x"'; }
 rotational() { dem_only="--set time.duration=1.6e-3" chain rotational seed_rotational no; }
 fig4_band_limited() { chain fig4_band_limited fig4_band_limited yes; }
-# The same kick in a random polydisperse column (prepared by compression and FIRE, bit-identical for the
-# same seed): DEM long waves at the relaxed tensor's speeds, short waves scattered.
-random_P() { chain random_P random_column yes; }
-random_S() { chain random_S random_column yes --set 'perturbation.direction="x"'; }
+# The same kick in a random polydisperse column: DEM long waves at the relaxed tensor's speeds, short
+# waves scattered. P and S share one packing: the P run prepares it (compression and FIRE) and writes it
+# to packing.reuse, the S run, after it, reads it back (the same inputs; a run that prepared and one that
+# read start from the same stored numbers). Removed first, so that every main job prepares it once with
+# this build.
+packing="$out/random_column.packing.h5"
+rm -f "$packing"
+random_P() { chain random_P random_column yes --set "packing.reuse=\"$packing\""; }
+random_S() { chain random_S random_column yes --set "packing.reuse=\"$packing\"" --set 'perturbation.direction="x"'; }
 random_PS() {
   timed random_P random_P  # a failure ends the group here (errexit): random_S is not run
   timed random_S random_S

@@ -4,11 +4,17 @@
 //   wave_report RUN.h5 [--stiffness S.h5] [--continuum C.h5] -o DIR [--summary FILE.json] [--no-figures]
 //   wave_report --gallery DIR     (DIR/index.html linking every DIR/*/index.html with its speeds table)
 // Exit codes: 2 input error, 3 I/O error (also: the plotting script failed), 4 numerical failure.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -31,6 +37,21 @@ struct Options {
   bool no_figures = false;
 };
 
+/// Runs `argv[0]` (looked up on PATH when it has no slash) with exactly these arguments, no shell in
+/// between, so that no character of a path is ever interpreted; returns its exit status, -1 when it
+/// could not be started or did not exit normally.
+int run_program(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 /// The plotting script installed next to this executable, run with Debian's python3 (design.md §7:
 /// the first python3 on PATH may lack matplotlib) unless GW_PYTHON names another.
 void draw(const std::string& mode, const std::string& dir) {
@@ -38,9 +59,9 @@ void draw(const std::string& mode, const std::string& dir) {
   if (!fs::exists(script)) throw gw::IoError(script.string() + ": plotting script not found next to wave_report");
   const char* env = std::getenv("GW_PYTHON");
   const std::string python = env && *env ? env : "/usr/bin/python3";
-  const std::string cmd = "'" + python + "' '" + script.string() + "' " + mode + " '" + dir + "'";
-  if (std::system(cmd.c_str()) != 0)
-    throw gw::IoError(dir + ": drawing the figures failed (" + cmd + "; needs Debian's python3-matplotlib)");
+  if (run_program({python, script.string(), mode, dir}) != 0)
+    throw gw::IoError(dir + ": drawing the figures failed (" + python + " " + script.string() + " " + mode +
+                      "; needs Debian's python3-matplotlib)");
 }
 
 /// Throws gw::InputError naming `option` when `path` is set but not a file.

@@ -8,10 +8,11 @@ gw_add_test(cross_model_stiffness LABEL cross_model
   LIBS gw_dem gw_analysis gw_common)
 add_dependencies(cross_model_stiffness stiffness_from_fabric)
 target_compile_definitions(cross_model_stiffness PRIVATE GW_STIFFNESS_EXE="$<TARGET_FILE:stiffness_from_fabric>")
-# The tools chained on one scene: DEM vs continuum arrival times and the report (issue 6).
+# The tools chained on one scene: DEM vs continuum arrival times and the report (issue 6); the tools under
+# hostile input and failing I/O (test_tool_faults.cpp).
 if(GW_WITH_CONTINUUM)
   gw_add_test(cross_model_chain LABEL cross_model
-    SOURCES test_dem_continuum_arrivals.cpp test_wave_report.cpp test_random_column.cpp
+    SOURCES test_dem_continuum_arrivals.cpp test_wave_report.cpp test_random_column.cpp test_tool_faults.cpp
     LIBS gw_analysis gw_common)
   add_dependencies(cross_model_chain dem_run stiffness_from_fabric continuum_wave wave_report)
   target_compile_definitions(cross_model_chain PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>"

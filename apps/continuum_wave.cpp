@@ -72,7 +72,7 @@ std::vector<double> flat(const gc::VoigtStiffness& v) {
 void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun& run,
                   const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec) {
   const std::string tmp = o.output + ".tmp";
-  {
+  try {
     gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
     std::string overrides;
     for (const auto& s : scene.overrides()) overrides += s + "\n";
@@ -92,6 +92,10 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     f.write("continuum/C_voigt", flat(p.stiffness), {6, 6}, "Pa");
     if (p.viscosity) f.write("continuum/eta_voigt", flat(*p.viscosity), {6, 6}, "Pa s");
     rec.write(f);
+    f.close();
+  } catch (...) {
+    std::remove(tmp.c_str());  // never leave a half-written file behind
+    throw;
   }
   if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
 }

@@ -150,6 +150,7 @@ int run(const Options& o) {
       sets += "--sweep " + o.sweep + "\n";
     }
     gw::write_provenance(f, "dem_run", o.scene, text, sets);
+    f.close();
   }
   if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
   summary["output"] = o.output;

@@ -79,6 +79,7 @@ int run(const Options& o) {
     out.set_attr("/", "input_file", o.input);
     out.set_attr("/", "volume_spec", o.volume == "auto" ? "auto:" + kind : o.volume);
     write_stiffness(out, r);
+    out.close();
   } catch (...) {
     std::remove(tmp.c_str());  // never leave a half-written file behind
     throw;

@@ -7,9 +7,14 @@
 namespace gw::h5 {
 namespace {
 
-/// Silences HDF5's own error stack printing; we throw our own messages instead.
+/// Silences HDF5's own error stack printing (we throw our own messages instead), and keeps the library
+/// from closing files at exit: every File closes its own, and HDF5 1.10 crashes when its exit handler
+/// meets a file whose close failed (disk full), turning an I/O error into a segmentation fault.
 struct QuietErrors {
-  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  QuietErrors() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const QuietErrors quiet_errors;
 
@@ -59,10 +64,16 @@ void write_impl(hid_t file, const std::string& path, const std::string& name, co
     fail(path, "cannot create dataset '" + name + "'");
   }
   herr_t st = n ? H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) : 0;
-  write_string_attr(ds, "units", units, path);
-  H5Dclose(ds);
+  try {
+    write_string_attr(ds, "units", units, path);
+  } catch (...) {
+    H5Dclose(ds);
+    H5Sclose(space);
+    throw;
+  }
+  const herr_t closed = H5Dclose(ds);  // flushes the dataset's buffered data: a failed write may show here
   H5Sclose(space);
-  if (st < 0) fail(path, "cannot write dataset '" + name + "'");
+  if (st < 0 || closed < 0) fail(path, "cannot write dataset '" + name + "'");
 }
 
 template <class T>
@@ -104,6 +115,17 @@ File::File(const std::string& path, Mode mode) : path_(path) {
 
 File::~File() {
   if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+}
+
+void File::close() {
+  if (id_ < 0) return;
+  const hid_t id = static_cast<hid_t>(id_);
+  id_ = -1;
+  // H5Fflush first: it reports a failed write of the cached metadata, and a failed H5Fclose alone can
+  // leave the library holding the half-written file until exit.
+  const herr_t flushed = H5Fflush(id, H5F_SCOPE_LOCAL);
+  const herr_t closed = H5Fclose(id);
+  if (flushed < 0 || closed < 0) fail(path_, "cannot write the file completely (disk full or file-size limit?)");
 }
 
 void File::write(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& dims,

@@ -14,11 +14,16 @@ class File {
 public:
   enum class Mode { kCreate, kRead, kAppend };
   File(const std::string& path, Mode mode);
+  /// Closes the file if close() was not called, ignoring any failure: call close() to learn of one.
   ~File();
   File(const File&) = delete;
   File& operator=(const File&) = delete;
 
   const std::string& path() const { return path_; }
+
+  /// Flushes and closes the file; throws gw::IoError naming it when the data could not all be written
+  /// (disk full, file-size limit). A file written for output must be closed this way before it is used.
+  void close();
 
   /// Writes a dataset of shape `dims` (row-major, product of dims == data.size()).
   void write(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& dims,

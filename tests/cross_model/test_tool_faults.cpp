@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "analysis/fabric.h"
+#include "common/h5_file.h"
 #include "tool_run.h"
 
 namespace {
@@ -25,6 +27,31 @@ fs::path scratch(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
+}
+
+/// The names in `dir` (files and folders), sorted, space-separated: what a failed check prints.
+std::string listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) out += n + " ";
+  return out;
+}
+
+/// A run file holding the fabric of the analysis' small regular packing (what stiffness_from_fabric reads).
+void write_small_run(const fs::path& path) {
+  gw::h5::File f(path.string(), gw::h5::File::Mode::kCreate);
+  gw::analysis::write_fabric(f, gw::analysis::regular_layers_fabric({}));
+  f.close();
+}
+
+/// `command` (one executable and its arguments) run in `dir` with any file it writes limited to `kib`
+/// KiB (prlimit counts bytes; the shells' ulimit -f units differ). SIGXFSZ is ignored, as a write onto a
+/// full disk fails without a signal: the tool sees the failed write.
+std::string limited(const fs::path& dir, int kib, const std::string& command) {
+  const std::string bytes = std::to_string(1024 * kib);
+  return "cd " + dir.string() + " && trap '' XFSZ && prlimit --fsize=" + bytes + ":" + bytes + " " + command;
 }
 
 }  // namespace
@@ -44,5 +71,38 @@ TEST_CASE("wave_report: a folder name reaches the plotting script as one argumen
   CHECK_FALSE(fs::exists(dir / "PWNED"));
   const std::string args = gw::test::slurp((dir / "args.txt").string());
   CHECK(args.find("\ngallery\n" + hostile + "\n") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a failed write is an I/O error (3) and leaves no output and no temporary file", "[cross_model][faults]") {
+  const fs::path dir = scratch("write");
+  write_small_run(dir / "run.h5");
+  const std::string log = (dir / "log").string();
+  SECTION("stiffness_from_fabric, cut at every size below the whole file") {
+    REQUIRE(gw::test::run_tool("cd " + dir.string() + " && " + kStiffness + " run.h5 -o st.h5", log) == 0);
+    const auto kib = static_cast<int>(fs::file_size(dir / "st.h5") / 1024);
+    fs::remove(dir / "st.h5");
+    // Cuts early in the file fail in a dataset; the last few KiB hold the metadata that only the final
+    // flush (the close) writes, so those fail there: both ways must end in exit 3 and a clean folder.
+    std::vector<int> cuts;
+    for (int k = 1; k < kib - 8; k *= 2) cuts.push_back(k);
+    for (int k = std::max(1, kib - 8); k < kib; ++k) cuts.push_back(k);
+    int n_failed_at_close = 0;
+    for (int k : cuts) {
+      INFO("file-size limit " << k << " KiB: " << gw::test::slurp(log));
+      CHECK(gw::test::run_tool(limited(dir, k, kStiffness + " run.h5 -o st.h5"), log) == 3);
+      CHECK(gw::test::slurp(log).find("I/O error") != std::string::npos);
+      n_failed_at_close += gw::test::slurp(log).find("cannot write the file completely") != std::string::npos;
+      CHECK(listing(dir) == "log run.h5 ");
+    }
+    CHECK(n_failed_at_close > 0);
+  }
+  SECTION("dem_run") {
+    const std::string sets = " -q --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=30 --set time.duration=4e-4";
+    CHECK(gw::test::run_tool(limited(dir, 64, kDemRun + " " + kScenes + "seed_fig2_walls.toml -o out.h5" + sets), log) == 3);
+    INFO(gw::test::slurp(log));
+    CHECK(gw::test::slurp(log).find("I/O error") != std::string::npos);
+    CHECK(listing(dir) == "log run.h5 ");
+  }
   fs::remove_all(dir);
 }

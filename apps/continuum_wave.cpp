@@ -21,6 +21,7 @@
 #include "common/h5_file.h"
 #include "common/provenance.h"
 #include "common/scene.h"
+#include "common/temp_output.h"
 #include "continuum/column_setup.h"
 #include "continuum/elastic_wave_solver.h"
 #include "continuum/probe_writer.h"
@@ -71,9 +72,9 @@ std::vector<double> flat(const gc::VoigtStiffness& v) {
 
 void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun& run,
                   const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec) {
-  const std::string tmp = o.output + ".tmp";
-  try {
-    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
+  gw::TempOutput tmp(o.output);  // removed unless committed
+  {
+    gw::h5::File f(tmp.path(), gw::h5::File::Mode::kCreate);
     std::string overrides;
     for (const auto& s : scene.overrides()) overrides += s + "\n";
     gw::write_provenance(f, "continuum_wave", scene.file(), scene.text(), overrides);
@@ -93,11 +94,8 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     if (p.viscosity) f.write("continuum/eta_voigt", flat(*p.viscosity), {6, 6}, "Pa s");
     rec.write(f);
     f.close();
-  } catch (...) {
-    std::remove(tmp.c_str());  // never leave a half-written file behind
-    throw;
   }
-  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
+  tmp.commit();
 }
 
 int run(const Options& o) {

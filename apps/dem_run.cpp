@@ -14,6 +14,7 @@
 #include "common/h5_file.h"
 #include "common/provenance.h"
 #include "common/scene.h"
+#include "common/temp_output.h"
 #include "dem/contact_params.h"
 #include "dem/engine.h"
 #include "dem/run_driver.h"
@@ -118,11 +119,11 @@ std::pair<std::string, std::vector<std::string>> parse_sweep(const std::string& 
 }
 
 int run(const Options& o) {
-  const std::string tmp = o.output + ".tmp" + std::to_string(getpid());
+  gw::TempOutput out(o.output);
   nlohmann::json summary;
   bool blew_up = false;
   {
-    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
+    gw::h5::File f(out.path(), gw::h5::File::Mode::kCreate);
     std::string text, sets;
     for (const auto& s : o.sets) sets += s + "\n";
     if (o.sweep.empty()) {
@@ -152,7 +153,7 @@ int run(const Options& o) {
     gw::write_provenance(f, "dem_run", o.scene, text, sets);
     f.close();
   }
-  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
+  out.commit();
   summary["output"] = o.output;
   if (!o.summary.empty()) gw::write_summary_file(o.summary, summary.dump(2));
   if (!o.quiet) std::printf("wrote %s\n", o.output.c_str());
@@ -178,6 +179,5 @@ int main(int argc, char** argv) {
   app.add_flag("--allow-unstable-dt", o.allow_unstable, "run even if dt exceeds the stability limit");
   app.set_version_flag("--version", std::string("dem_run ") + gw::version_string() + " (" + gw::git_describe() + ")");
   CLI11_PARSE(app, argc, argv);
-  const std::string tmp = o.output + ".tmp" + std::to_string(getpid());
-  return gw::run_reporting_errors("dem_run", [&] { return run(o); }, [&] { std::remove(tmp.c_str()); });
+  return gw::run_reporting_errors("dem_run", [&] { return run(o); });
 }

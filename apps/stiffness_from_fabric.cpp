@@ -22,6 +22,7 @@
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
+#include "common/temp_output.h"
 
 namespace {
 
@@ -72,19 +73,16 @@ int run(const Options& o) {
     scene_text = in.get_attr_string_or("/", "scene_text", "");
     overrides = in.get_attr_string_or("/", "overrides", "");
   }
-  const std::string tmp = o.output + ".tmp";
-  try {
-    gw::h5::File out(tmp, gw::h5::File::Mode::kCreate);
+  {
+    gw::TempOutput tmp(o.output);  // removed unless committed
+    gw::h5::File out(tmp.path(), gw::h5::File::Mode::kCreate);
     gw::write_provenance(out, "stiffness_from_fabric", scene_file, scene_text, overrides);
     out.set_attr("/", "input_file", o.input);
     out.set_attr("/", "volume_spec", o.volume == "auto" ? "auto:" + kind : o.volume);
     write_stiffness(out, r);
     out.close();
-  } catch (...) {
-    std::remove(tmp.c_str());  // never leave a half-written file behind
-    throw;
+    tmp.commit();
   }
-  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
   Eigen::Index axis = 2;
   r.scene_direction.cwiseAbs().maxCoeff(&axis);
   gw::apps::MeasuredSpeeds measured = gw::apps::read_measured_speeds(o.speeds, "xyz"[axis]);

@@ -25,6 +25,7 @@
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
+#include "common/temp_output.h"
 
 namespace {
 
@@ -117,13 +118,14 @@ int run(const Options& o) {
   require_file(o.continuum, "--continuum");
   const json report = build_report(o);
   fs::create_directories(o.output);
-  const std::string path = o.output + "/report.json", tmp = path + ".tmp";
   {
-    std::ofstream out(tmp);
+    gw::TempOutput tmp(o.output + "/report.json");
+    std::ofstream out(tmp.path());
     out << report.dump(1) << "\n";
-    if (!out) throw gw::IoError(tmp + ": cannot write");
+    out.close();
+    if (!out) throw gw::IoError(tmp.path() + ": cannot write");
+    tmp.commit();
   }
-  fs::rename(tmp, path);
   if (!o.no_figures) draw("report", o.output);
   if (!o.summary.empty()) gw::write_summary_file(o.summary, json{{"report", o.output}, {"speeds", report["speeds"]}}.dump(1) + "\n");
   std::printf("wave_report: %s/%s (%zu speed estimates)\n", o.output.c_str(), o.no_figures ? "report.json" : "index.html",

@@ -4,6 +4,7 @@ add_library(gw_common STATIC
   scene.cpp
   provenance.cpp
   pulse.cpp
+  temp_output.cpp
 )
 add_library(gw::common ALIAS gw_common)
 target_include_directories(gw_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/errors.h"
+#include "common/temp_output.h"
 
 namespace gw {
 
@@ -34,10 +35,15 @@ int run_reporting_errors(const char* tool, Body&& body, const std::function<void
   }
 }
 
-/// Writes a tool's JSON summary (`text`) to `path`; a failed open or write is a gw::IoError naming the file.
+/// Writes a tool's JSON summary (`text`) to `path` atomically (common/temp_output.h); a failed open or
+/// write is a gw::IoError naming the file.
 inline void write_summary_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!(out << text << "\n")) throw IoError("cannot write summary " + path);
+  TempOutput tmp(path);
+  std::ofstream out(tmp.path());
+  out << text << "\n";
+  out.close();
+  if (!out) throw IoError("cannot write summary " + path);
+  tmp.commit();
 }
 
 }  // namespace gw

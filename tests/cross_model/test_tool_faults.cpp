@@ -4,10 +4,20 @@
 // stopped run leaves no temporary file. Every case runs the real executables on tiny inputs.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "analysis/fabric.h"
 #include "common/h5_file.h"
@@ -105,4 +115,53 @@ TEST_CASE("a failed write is an I/O error (3) and leaves no output and no tempor
     CHECK(listing(dir) == "log run.h5 ");
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("concurrent runs onto one output each write their own temporary file", "[cross_model][faults]") {
+  const fs::path dir = scratch("concurrent");
+  write_small_run(dir / "run.h5");
+  std::string cmd = "cd " + dir.string() + " && for k in 1 2 3 4; do (" + kStiffness +
+                    " run.h5 -o st.h5 > log$k 2>&1; echo $? > rc$k) & done; wait";
+  REQUIRE(gw::test::run_tool(cmd) == 0);
+  for (int k = 1; k <= 4; ++k) {
+    INFO("run " << k << ": " << gw::test::slurp((dir / ("log" + std::to_string(k))).string()));
+    CHECK(gw::test::slurp((dir / ("rc" + std::to_string(k))).string()) == "0\n");
+  }
+  CHECK(listing(dir) == "log1 log2 log3 log4 rc1 rc2 rc3 rc4 run.h5 st.h5 ");
+  const gw::h5::File out((dir / "st.h5").string(), gw::h5::File::Mode::kRead);
+  CHECK(out.exists("stiffness/relaxed/C_voigt"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("dem_run stopped by SIGTERM or SIGINT leaves no temporary file", "[cross_model][faults]") {
+  for (int sig : {SIGTERM, SIGINT}) {
+    INFO("signal " << sig);
+    const fs::path dir = scratch("signal");
+    const std::string scene = kScenes + "seed_fig2_walls.toml", out = (dir / "run.h5").string();
+    std::vector<std::string> args = {kDemRun, scene, "-o", out, "-q", "--set", "time.duration=10"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    REQUIRE(posix_spawn(&pid, argv[0], &io, nullptr, argv.data(), environ) == 0);
+    posix_spawn_file_actions_destroy(&io);
+    // The temporary file is created before the scene is prepared: wait for it (bounded), then stop the run.
+    bool seen = false;
+    for (int k = 0; k < 3000 && !seen; ++k) {
+      for (const auto& e : fs::directory_iterator(dir)) seen |= e.path().filename().string().rfind("run.h5.tmp.", 0) == 0;
+      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    CHECK(seen);
+    kill(pid, sig);
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(listing(dir).empty());
+    fs::remove_all(dir);
+  }
 }

@@ -95,11 +95,14 @@ ProbeSeries read_probe_series(const std::string& path, const std::string& group)
   const bool has_layers = f.exists(p + "/layers/z"), has_walls = f.exists(p + "/walls/sigma_n");
   if (!has_layers && !has_walls) throw InputError(path, p, "the file has no layer or wall probes");
   ProbeSeries s;
+  if (!f.has_attr(p, "axis")) throw InputError(path, p + ".axis", "missing attribute (x, y or z)");
   const std::string axis = f.get_attr_string(p, "axis");
   if (axis != "x" && axis != "y" && axis != "z") throw InputError(path, p + ".axis", "axis must be x, y or z");
   s.axis = axis[0] - 'x';
   std::vector<std::size_t> dims;
+  if (!f.exists(p + "/time")) throw InputError(path, p + "/time", "missing dataset (required by docs/hdf5_schema.md)");
   s.time = f.read_double(p + "/time", &dims);
+  if (dims.size() != 1) throw InputError(path, p + "/time", "unexpected shape (want 1-D)");
   if (f.has_attr(p, "source")) s.source = f.get_attr_double(p, "source");
   if (has_walls) read_walls(f, p, s.n_t(), &s.walls);
   if (!has_layers) return s;

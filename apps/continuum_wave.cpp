@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "apps/command_line.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -157,6 +158,6 @@ int main(int argc, char** argv) {
   app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
   app.set_version_flag("--version", std::string("continuum_wave ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("continuum_wave", [&] { return run(o); });
 }

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "apps/command_line.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -178,6 +179,6 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
   app.add_flag("--allow-unstable-dt", o.allow_unstable, "run even if dt exceeds the stability limit");
   app.set_version_flag("--version", std::string("dem_run ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("dem_run", [&] { return run(o); });
 }

@@ -17,6 +17,7 @@
 
 #include "analysis/fabric.h"
 #include "analysis/stiffness_file.h"
+#include "apps/command_line.h"
 #include "apps/stiffness_summary.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
@@ -116,6 +117,6 @@ int main(int argc, char** argv) {
   app.add_option("--vs", o.v_s, "measured S speed [m/s] (overrides --speeds)");
   app.set_version_flag("--version",
                        std::string("stiffness_from_fabric ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("stiffness_from_fabric", [&] { return run(o); });
 }

@@ -14,12 +14,14 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "analysis/fabric.h"
+#include "apps/command_line.h"
 #include "apps/report_sections.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
@@ -70,6 +72,16 @@ void require_file(const std::string& path, const std::string& option) {
   if (!path.empty() && !fs::is_regular_file(path)) throw gw::InputError(path, option, "no such file");
 }
 
+/// Creates the report folder (and its parents); gw::IoError naming it when that is impossible: a file of
+/// that name, a read-only or missing file system.
+void make_output_folder(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw gw::IoError(dir + ": cannot create the report folder: a file of that name exists");
+  fs::create_directories(dir, ec);
+  if (ec) throw gw::IoError(dir + ": cannot create the report folder (" + ec.message() + ")");
+}
+
 json build_report(const Options& o) {
   const gw::h5::File f(o.run, gw::h5::File::Mode::kRead);
   const bool sweep = f.has_attr("sweep", "key");
@@ -117,7 +129,7 @@ int run(const Options& o) {
   require_file(o.stiffness, "--stiffness");
   require_file(o.continuum, "--continuum");
   const json report = build_report(o);
-  fs::create_directories(o.output);
+  make_output_folder(o.output);
   {
     gw::TempOutput tmp(o.output + "/report.json");
     std::ofstream out(tmp.path());
@@ -146,6 +158,6 @@ int main(int argc, char** argv) {
   app.add_flag("--no-figures", o.no_figures, "write report.json only");
   app.add_option("--gallery", o.gallery, "write DIR/index.html linking the reports in DIR's subfolders");
   app.set_version_flag("--version", std::string("wave_report ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("wave_report", [&] { return run(o); });
 }

@@ -165,3 +165,49 @@ TEST_CASE("dem_run stopped by SIGTERM or SIGINT leaves no temporary file", "[cro
     fs::remove_all(dir);
   }
 }
+
+TEST_CASE("a bad command line is bad input (2) for every tool, --help exits 0", "[cross_model][faults]") {
+  const std::string log = "faults_cli.log";
+  for (const std::string& exe : {kDemRun, kStiffness, kContinuum, kReport}) {
+    INFO(exe << ": " << gw::test::slurp(log));
+    CHECK(gw::test::run_tool(exe + " --no-such-option x", log) == 2);
+    CHECK(gw::test::slurp(log).find("no-such-option") != std::string::npos);
+    CHECK(gw::test::run_tool(exe + " --help", log) == 0);
+  }
+  CHECK(gw::test::run_tool(kDemRun, log) == 2);             // the scene is required
+  CHECK(gw::test::run_tool(kStiffness + " a.h5 b.h5 c.h5", log) == 2);  // one run file only
+  CHECK(gw::test::run_tool(kContinuum + " s.toml --tensor bogus", log) == 2);
+  std::remove(log.c_str());
+}
+
+TEST_CASE("wave_report: an output folder that cannot be made is an I/O error (3) naming it", "[cross_model][faults]") {
+  const fs::path dir = scratch("report_out");
+  const std::string log = (dir / "log").string(), run = (dir / "run.h5").string();
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig2_walls.toml -o " + run + " -q --set packing.n_x=4 "
+                             "--set packing.n_y=4 --set packing.n_layers=30 --set time.duration=4e-4", log) == 0);
+  std::ofstream(dir / "a_file") << "not a folder";
+  // An existing file, a path through a file, a file system that takes no new folders (even for root).
+  for (const std::string& out : {(dir / "a_file").string(), (dir / "a_file/sub").string(), std::string("/proc/gw_report")}) {
+    const int code = gw::test::run_tool(kReport + " " + run + " --no-figures -o " + out, log);
+    INFO(out << ": " << gw::test::slurp(log));
+    CHECK(code == 3);
+    CHECK(gw::test::slurp(log).find(out + ": cannot create the report folder") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("wave_report: a run file without /probes/time is bad input (2) naming the file and dataset", "[cross_model][faults]") {
+  const fs::path dir = scratch("no_time");
+  const std::string run = (dir / "run.h5").string(), log = (dir / "log").string();
+  {
+    gw::h5::File f(run, gw::h5::File::Mode::kCreate);
+    f.write("probes/walls/sigma_n", std::vector<double>(6, 1.0), {3, 2}, "Pa");
+    f.set_attr("probes", "axis", "z");
+    f.close();
+  }
+  CHECK(gw::test::run_tool(kReport + " " + run + " --no-figures -o " + (dir / "report").string(), log) == 2);
+  INFO(gw::test::slurp(log));
+  CHECK(gw::test::slurp(log).find(run) != std::string::npos);
+  CHECK(gw::test::slurp(log).find("probes/time") != std::string::npos);
+  fs::remove_all(dir);
+}

@@ -22,6 +22,7 @@
 #include "common/h5_file.h"
 #include "common/provenance.h"
 #include "common/scene.h"
+#include "common/step_count.h"
 #include "common/temp_output.h"
 #include "continuum/column_setup.h"
 #include "continuum/elastic_wave_solver.h"
@@ -108,6 +109,7 @@ int run(const Options& o) {
     for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   gc::ElasticWaveSolver solver(run.problem);
+  gw::check_step_count(scene, run.duration, solver.dt(), "continuum.dt", solver.dt_critical());
   if (root && solver.dt_critical() < 0.5 * solver.dt_critical_elastic())
     std::fprintf(stderr, "continuum_wave: warning: Kelvin-Voigt damping limits dt to %.3e s, %.1f times below the "
                  "elastic limit %.3e s (--viscosity none runs undamped)\n", solver.dt_critical(),

@@ -5,6 +5,7 @@ add_library(gw_common STATIC
   provenance.cpp
   pulse.cpp
   temp_output.cpp
+  step_count.cpp
 )
 add_library(gw::common ALIAS gw_common)
 target_include_directories(gw_common PUBLIC ${PROJECT_SOURCE_DIR})

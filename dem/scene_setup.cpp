@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/pulse.h"
+#include "common/step_count.h"
 #include "dem/contact_params.h"
 #include "dem/regular_packing.h"
 #include "dem/random_scene.h"
@@ -248,6 +249,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
                                               : std::nullopt;
   if (duration && n_steps) sc.fail("time.n_steps", "give either time.duration or time.n_steps, not both");
   if (!duration && !n_steps) sc.fail("time.duration", "required key is missing (s, > 0), or give time.n_steps");
+  if (duration) check_step_count(sc, *duration, rs.dt, "time.dt", t_c / 50.0);
   rs.n_steps = n_steps ? *n_steps : static_cast<std::int64_t>(std::llround(*duration / rs.dt));
   rs.allow_unstable_dt = sc.get_bool("time.allow_unstable_dt", false);
   rs.energy_every = sc.get_int("output.energy_every", 100, 0, 1LL << 40);

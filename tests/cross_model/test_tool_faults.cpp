@@ -211,3 +211,29 @@ TEST_CASE("wave_report: a run file without /probes/time is bad input (2) naming 
   CHECK(gw::test::slurp(log).find("probes/time") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a duration and time step that make no step or too many are refused naming the key (2)", "[cross_model][faults]") {
+  const fs::path dir = scratch("steps");
+  const std::string log = (dir / "log").string(), out = " -q -o " + (dir / "out.h5").string();
+  const std::string dem = kDemRun + " " + kScenes + "seed_fig2_walls.toml" + out +
+                          " --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=30";
+  const std::string cont = kContinuum + " " + GW_SOURCE_DIR + "/tests/verification/continuum/column_isotropic.toml" + out +
+                           " --set continuum.degree=2";
+  const std::pair<std::string, std::string> cases[] = {
+      {dem + " --set time.duration=1e308", "key 'time.duration'"},
+      {dem + " --set time.dt=1e-300", "key 'time.dt'"},
+      {dem + " --set time.duration=1e-12", "key 'time.duration'"},  // below dt/2
+      {cont + " --set time.duration=1e308", "key 'time.duration'"},
+      {cont + " --set continuum.dt=1e-300", "key 'continuum.dt'"},
+      {cont + " --set time.duration=1e-12", "key 'time.duration'"},
+  };
+  for (const auto& [command, key] : cases) {
+    const int code = gw::test::run_tool(command, log);
+    INFO(command << ": " << gw::test::slurp(log));
+    CHECK(code == 2);
+    CHECK(gw::test::slurp(log).find(key) != std::string::npos);
+    CHECK(gw::test::slurp(log).find("allowed") != std::string::npos);
+    CHECK(listing(dir) == "log ");
+  }
+  fs::remove_all(dir);
+}

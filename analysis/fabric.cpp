@@ -22,6 +22,17 @@ std::vector<double> read_table(const h5::File& f, const std::string& name, std::
   return v;
 }
 
+/// Entry `row` of the index dataset `name`: an integer in [0, n), checked before any cast (a double such
+/// as 1e300 or -1 cannot become an index); `what` names the indexed thing in the message.
+std::int64_t index_at(const h5::File& f, const std::string& name, const std::vector<double>& v, std::size_t row,
+                      std::size_t n, const char* what) {
+  const double x = v[row];
+  if (x >= 0 && x < static_cast<double>(n) && x == std::floor(x)) return static_cast<std::int64_t>(x);
+  std::ostringstream msg;
+  msg << "row " << row << ": " << what << " index " << x << " not an integer in 0.." << static_cast<double>(n) - 1;
+  throw InputError(f.path(), name, msg.str());
+}
+
 Eigen::Vector3d row3(const std::vector<double>& v, std::size_t r) { return {v[3 * r], v[3 * r + 1], v[3 * r + 2]}; }
 
 void read_box(const h5::File& f, Fabric& fab) {
@@ -87,8 +98,8 @@ void read_contacts(const h5::File& f, Fabric& fab) {
   fab.contacts.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     Contact& k = fab.contacts[c];
-    k.i = static_cast<std::int64_t>(ci[c]);
-    k.j = static_cast<std::int64_t>(cj[c]);
+    k.i = index_at(f, "fabric/i", ci, c, fab.n_particles(), "particle");
+    k.j = index_at(f, "fabric/j", cj, c, fab.n_particles(), "particle");
     k.branch = row3(l, c);
     k.normal = row3(nn, c);
     k.overlap = ov[c];
@@ -120,11 +131,13 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
   if (!has_k && n > 0 && !f.exists("material"))
     throw InputError(f.path(), "material", "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
   const LawFallback law = material_law(f);
+  // Walls are the run's /walls entries; a file without them may still name up to a box's six faces.
+  const std::size_t n_walls = fab.walls.empty() ? 6 : fab.walls.size();
   fab.wall_contacts.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     WallContact& w = fab.wall_contacts[c];
-    w.particle = static_cast<std::int64_t>(wp[c]);
-    w.wall = static_cast<std::int64_t>(ww[c]);
+    w.particle = index_at(f, "fabric/walls/particle", wp, c, fab.n_particles(), "particle");
+    w.wall = index_at(f, "fabric/walls/wall", ww, c, n_walls, "wall");
     w.normal = row3(nn, c);
     w.overlap = ov[c];
     w.f_n = fn[c];
@@ -133,8 +146,7 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
     w.gamma_n = has_gamma ? gn[c] : law.gamma_n;
     w.gamma_t = has_gamma ? gt[c] : law.gamma_t;
     w.sliding = has_k && sl[c] != 0.0;
-    const auto p = static_cast<std::size_t>(w.particle);
-    w.arm = p < fab.radius.size() ? fab.radius[p] - w.overlap : 0.0;  // checked by validate_fabric
+    w.arm = fab.radius[static_cast<std::size_t>(w.particle)] - w.overlap;  // > 0: checked by validate_fabric
   }
 }
 
@@ -244,6 +256,9 @@ void validate_fabric(const Fabric& fab, const std::string& source) {
     const WallContact& w = fab.wall_contacts[c];
     const std::string where = "wall contact " + std::to_string(c) + ": ";
     if (w.particle < 0 || w.particle >= n) throw InputError(source, "fabric/walls", where + "particle id out of range");
+    const auto n_walls = static_cast<std::int64_t>(fab.walls.empty() ? 6 : fab.walls.size());
+    if (w.wall < 0 || w.wall >= n_walls)
+      throw InputError(source, "fabric/walls/wall", where + "wall index not in 0.." + std::to_string(n_walls - 1));
     const Eigen::Vector3d a = w.normal.cwiseAbs();
     if (std::abs(w.normal.norm() - 1.0) > 1e-6 || a.maxCoeff() < 1.0 - 1e-9)
       throw InputError(source, "fabric/walls/normal", where + "not a unit vector along a box axis");
@@ -263,8 +278,8 @@ Fabric read_fabric(const std::string& run_h5) {
   read_box(f, fab);
   read_particles(f, fab);
   read_contacts(f, fab);
+  read_walls(f, fab);  // before the wall contacts, whose wall indices it bounds
   read_wall_contacts(f, fab);
-  read_walls(f, fab);
   validate_fabric(fab, run_h5);
   return fab;
 }

@@ -6,6 +6,7 @@
 // optionally writes it as JSON (apps/stiffness_summary.h).
 // Volume: `auto` = `walls` when the run has wall contacts, else `box` (analysis/stiffness_tensor.h).
 // Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <regex>
@@ -48,8 +49,18 @@ AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, con
     throw gw::InputError("", "--volume", "expected auto, box, walls or layers:i..j, got '" + spec + "'");
   if (!f.exists("probes/layers/z") || !f.exists("probes/layers/thickness"))
     throw gw::InputError(f.path(), "probes/layers", "--volume layers:i..j needs /probes/layers/z and thickness");
-  return slab_from_layers(f.read_double("probes/layers/z"), f.read_double("probes/layers/thickness"),
-                          std::stoi(m[1]), std::stoi(m[2]));
+  const std::vector<double> z = f.read_double("probes/layers/z");
+  if (z.empty()) throw gw::InputError(f.path(), "probes/layers/z", "--volume layers:i..j: the run has no layers");
+  // The indices are checked as numbers of any length before they become ints.
+  const auto index = [&](const std::string& digits) {
+    unsigned long long layer = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), layer);
+    if (ec != std::errc() || end != digits.data() + digits.size() || layer >= z.size())
+      throw gw::InputError(f.path(), "--volume", "layers " + m[1].str() + ".." + m[2].str() + ": layer " + digits +
+                                                     " not in 0.." + std::to_string(z.size() - 1) + " (/probes/layers/z)");
+    return static_cast<int>(layer);
+  };
+  return slab_from_layers(z, f.read_double("probes/layers/thickness"), index(m[1]), index(m[2]));
 }
 
 Eigen::Vector3d scene_axis(const gw::h5::File& f) {

@@ -2,6 +2,9 @@
 
 #include <hdf5.h>
 
+#include <cstdio>
+#include <limits>
+
 #include "common/errors.h"
 
 namespace gw::h5 {
@@ -17,6 +20,9 @@ struct QuietErrors {
   }
 };
 const QuietErrors quiet_errors;
+
+/// deflate's largest compression ratio (zlib's technical details: 1032:1), rounded up.
+constexpr double kMaxCompression = 1100.0;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw IoError("HDF5 file '" + path + "': " + what);
@@ -86,7 +92,23 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   std::vector<hsize_t> hd(rank > 0 ? rank : 0);
   if (rank > 0) H5Sget_simple_extent_dims(space, hd.data(), nullptr);
   std::size_t n = 1;
-  for (auto d : hd) n *= d;
+  bool overflow = false;
+  for (auto d : hd) {
+    overflow |= d != 0 && n > std::numeric_limits<std::size_t>::max() / sizeof(T) / d;
+    n *= d;
+  }
+  // The shape is only a claim of the file: before allocating, it must fit the bytes the file stores for
+  // the dataset (times the best ratio HDF5's deflate filter reaches, for compressed datasets).
+  const double claimed = static_cast<double>(n) * static_cast<double>(sizeof(T));
+  const double stored = static_cast<double>(H5Dget_storage_size(ds));
+  if (overflow || claimed > kMaxCompression * stored + 64.0) {
+    H5Sclose(space);
+    H5Dclose(ds);
+    char what[200];
+    std::snprintf(what, sizeof what, "the shape claims %.4g elements (%.4g bytes) but the file stores %.4g bytes for it",
+                  overflow ? std::numeric_limits<double>::infinity() : static_cast<double>(n), claimed, stored);
+    throw InputError(path, name, what);
+  }
   std::vector<T> out(n);
   herr_t st = n ? H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Sclose(space);

@@ -21,6 +21,7 @@
 
 #include "analysis/fabric.h"
 #include "common/h5_file.h"
+#include "tests/h5_unwritten.h"
 #include "tool_run.h"
 
 namespace {
@@ -235,5 +236,53 @@ TEST_CASE("a duration and time step that make no step or too many are refused na
     CHECK(gw::test::slurp(log).find("allowed") != std::string::npos);
     CHECK(listing(dir) == "log ");
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("stiffness_from_fabric: indices out of range, absurd sizes and layer ranges are bad input (2)", "[cross_model][faults]") {
+  const fs::path dir = scratch("fabric");
+  const std::string log = (dir / "log").string(), good = (dir / "good.h5").string(), bad = (dir / "bad.h5").string();
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig2_walls.toml -o " + good + " -q --set packing.n_x=4 "
+                             "--set packing.n_y=4 --set packing.n_layers=30 --set time.duration=4e-4", log) == 0);
+  /// Copies the good run with entry 0 of `name` set to `value`; returns the exit code on it and checks
+  /// that the one-line message names the file and the dataset.
+  auto run_with = [&](const std::string& name, double value, const std::string& extra = "") {
+    fs::copy_file(good, bad, fs::copy_options::overwrite_existing);
+    {
+      gw::h5::File f(bad, gw::h5::File::Mode::kAppend);
+      std::vector<double> v = f.read_double(name);
+      v.at(0) = value;
+      f.write(name, v, "1");
+      f.close();
+    }
+    const int code = gw::test::run_tool(kStiffness + " " + bad + " -o " + (dir / "st.h5").string() + extra, log);
+    const std::string text = gw::test::slurp(log);
+    INFO(name << " = " << value << ": " << text);
+    CHECK(text.find(bad + ": key '" + name + "'") != std::string::npos);
+    CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+    return code;
+  };
+  CHECK(run_with("fabric/walls/wall", -1) == 2);
+  CHECK(run_with("fabric/walls/wall", 2) == 2);  // the run has two walls
+  CHECK(run_with("fabric/walls/wall", 1e12) == 2);
+  CHECK(run_with("fabric/walls/particle", 1e300) == 2);
+  CHECK(run_with("fabric/i", -1) == 2);
+  CHECK(run_with("fabric/j", 0.5) == 2);
+  SECTION("a dataset claiming 2^40 elements") {
+    fs::copy_file(good, bad, fs::copy_options::overwrite_existing);
+    REQUIRE(gw::test::write_unwritten_dataset(bad, "fabric/walls/overlap", hsize_t(1) << 40));
+    CHECK(gw::test::run_tool(kStiffness + " " + bad + " -o " + (dir / "st.h5").string(), log) == 2);
+    INFO(gw::test::slurp(log));
+    CHECK(gw::test::slurp(log).find(bad + ": key 'fabric/walls/overlap'") != std::string::npos);
+  }
+  SECTION("a layer range beyond the run's layers") {
+    for (const char* spec : {"layers:99999999999..1", "layers:0..99999999999999999999999", "layers:0..30"}) {
+      CHECK(gw::test::run_tool(kStiffness + " " + good + " -o " + (dir / "st.h5").string() + " --volume " + spec, log) == 2);
+      INFO(spec << ": " << gw::test::slurp(log));
+      CHECK(gw::test::slurp(log).find("key '--volume'") != std::string::npos);
+      CHECK(gw::test::slurp(log).find("not in 0..") != std::string::npos);
+    }
+  }
+  CHECK_FALSE(fs::exists(dir / "st.h5"));
   fs::remove_all(dir);
 }

@@ -6,6 +6,7 @@
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
+#include "tests/h5_unwritten.h"
 
 TEST_CASE("HDF5 datasets and attributes round-trip", "[h5]") {
   const std::string path = "test_h5_roundtrip.h5";
@@ -38,4 +39,22 @@ TEST_CASE("opening a missing file is an IoError naming it", "[h5]") {
   } catch (const gw::IoError& e) {
     CHECK(std::string(e.what()).find("/nonexistent/dir/x.h5") != std::string::npos);
   }
+}
+
+TEST_CASE("a dataset whose shape claims more than the file stores is refused before allocating", "[h5]") {
+  const std::string path = "test_h5_claimed.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    f.close();
+  }
+  REQUIRE(gw::test::write_unwritten_dataset(path, "huge", hsize_t(1) << 40));  // 2^40 doubles, none stored
+  gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  try {
+    f.read_double("huge");
+    FAIL("no error");
+  } catch (const gw::InputError& e) {
+    CHECK(std::string(e.what()).find(path) != std::string::npos);
+    CHECK(std::string(e.what()).find("huge") != std::string::npos);
+  }
+  std::remove(path.c_str());
 }

@@ -16,11 +16,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "apps/command_line.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
 #include "common/scene.h"
+#include "common/step_count.h"
+#include "common/temp_output.h"
 #include "continuum/column_setup.h"
 #include "continuum/elastic_wave_solver.h"
 #include "continuum/probe_writer.h"
@@ -71,9 +74,9 @@ std::vector<double> flat(const gc::VoigtStiffness& v) {
 
 void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun& run,
                   const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec) {
-  const std::string tmp = o.output + ".tmp";
+  gw::TempOutput tmp(o.output);  // removed unless committed
   {
-    gw::h5::File f(tmp, gw::h5::File::Mode::kCreate);
+    gw::h5::File f(tmp.path(), gw::h5::File::Mode::kCreate);
     std::string overrides;
     for (const auto& s : scene.overrides()) overrides += s + "\n";
     gw::write_provenance(f, "continuum_wave", scene.file(), scene.text(), overrides);
@@ -92,8 +95,9 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     f.write("continuum/C_voigt", flat(p.stiffness), {6, 6}, "Pa");
     if (p.viscosity) f.write("continuum/eta_voigt", flat(*p.viscosity), {6, 6}, "Pa s");
     rec.write(f);
+    f.close();
   }
-  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
+  tmp.commit();
 }
 
 int run(const Options& o) {
@@ -105,6 +109,7 @@ int run(const Options& o) {
     for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   gc::ElasticWaveSolver solver(run.problem);
+  gw::check_step_count(scene, run.duration, solver.dt(), "continuum.dt", solver.dt_critical());
   if (root && solver.dt_critical() < 0.5 * solver.dt_critical_elastic())
     std::fprintf(stderr, "continuum_wave: warning: Kelvin-Voigt damping limits dt to %.3e s, %.1f times below the "
                  "elastic limit %.3e s (--viscosity none runs undamped)\n", solver.dt_critical(),
@@ -155,6 +160,6 @@ int main(int argc, char** argv) {
   app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
   app.set_version_flag("--version", std::string("continuum_wave ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("continuum_wave", [&] { return run(o); });
 }

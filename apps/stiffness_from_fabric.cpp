@@ -6,6 +6,7 @@
 // optionally writes it as JSON (apps/stiffness_summary.h).
 // Volume: `auto` = `walls` when the run has wall contacts, else `box` (analysis/stiffness_tensor.h).
 // Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <regex>
@@ -17,11 +18,13 @@
 
 #include "analysis/fabric.h"
 #include "analysis/stiffness_file.h"
+#include "apps/command_line.h"
 #include "apps/stiffness_summary.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
+#include "common/temp_output.h"
 
 namespace {
 
@@ -46,8 +49,18 @@ AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, con
     throw gw::InputError("", "--volume", "expected auto, box, walls or layers:i..j, got '" + spec + "'");
   if (!f.exists("probes/layers/z") || !f.exists("probes/layers/thickness"))
     throw gw::InputError(f.path(), "probes/layers", "--volume layers:i..j needs /probes/layers/z and thickness");
-  return slab_from_layers(f.read_double("probes/layers/z"), f.read_double("probes/layers/thickness"),
-                          std::stoi(m[1]), std::stoi(m[2]));
+  const std::vector<double> z = f.read_double("probes/layers/z");
+  if (z.empty()) throw gw::InputError(f.path(), "probes/layers/z", "--volume layers:i..j: the run has no layers");
+  // The indices are checked as numbers of any length before they become ints.
+  const auto index = [&](const std::string& digits) {
+    unsigned long long layer = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), layer);
+    if (ec != std::errc() || end != digits.data() + digits.size() || layer >= z.size())
+      throw gw::InputError(f.path(), "--volume", "layers " + m[1].str() + ".." + m[2].str() + ": layer " + digits +
+                                                     " not in 0.." + std::to_string(z.size() - 1) + " (/probes/layers/z)");
+    return static_cast<int>(layer);
+  };
+  return slab_from_layers(z, f.read_double("probes/layers/thickness"), index(m[1]), index(m[2]));
 }
 
 Eigen::Vector3d scene_axis(const gw::h5::File& f) {
@@ -72,18 +85,16 @@ int run(const Options& o) {
     scene_text = in.get_attr_string_or("/", "scene_text", "");
     overrides = in.get_attr_string_or("/", "overrides", "");
   }
-  const std::string tmp = o.output + ".tmp";
-  try {
-    gw::h5::File out(tmp, gw::h5::File::Mode::kCreate);
+  {
+    gw::TempOutput tmp(o.output);  // removed unless committed
+    gw::h5::File out(tmp.path(), gw::h5::File::Mode::kCreate);
     gw::write_provenance(out, "stiffness_from_fabric", scene_file, scene_text, overrides);
     out.set_attr("/", "input_file", o.input);
     out.set_attr("/", "volume_spec", o.volume == "auto" ? "auto:" + kind : o.volume);
     write_stiffness(out, r);
-  } catch (...) {
-    std::remove(tmp.c_str());  // never leave a half-written file behind
-    throw;
+    out.close();
+    tmp.commit();
   }
-  if (std::rename(tmp.c_str(), o.output.c_str()) != 0) throw gw::IoError("cannot rename " + tmp + " to " + o.output);
   Eigen::Index axis = 2;
   r.scene_direction.cwiseAbs().maxCoeff(&axis);
   gw::apps::MeasuredSpeeds measured = gw::apps::read_measured_speeds(o.speeds, "xyz"[axis]);
@@ -117,6 +128,6 @@ int main(int argc, char** argv) {
   app.add_option("--vs", o.v_s, "measured S speed [m/s] (overrides --speeds)");
   app.set_version_flag("--version",
                        std::string("stiffness_from_fabric ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("stiffness_from_fabric", [&] { return run(o); });
 }

@@ -4,21 +4,30 @@
 //   wave_report RUN.h5 [--stiffness S.h5] [--continuum C.h5] -o DIR [--summary FILE.json] [--no-figures]
 //   wave_report --gallery DIR     (DIR/index.html linking every DIR/*/index.html with its speeds table)
 // Exit codes: 2 input error, 3 I/O error (also: the plotting script failed), 4 numerical failure.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "analysis/fabric.h"
+#include "apps/command_line.h"
 #include "apps/report_sections.h"
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
+#include "common/temp_output.h"
 
 namespace {
 
@@ -31,6 +40,21 @@ struct Options {
   bool no_figures = false;
 };
 
+/// Runs `argv[0]` (looked up on PATH when it has no slash) with exactly these arguments, no shell in
+/// between, so that no character of a path is ever interpreted; returns its exit status, -1 when it
+/// could not be started or did not exit normally.
+int run_program(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 /// The plotting script installed next to this executable, run with Debian's python3 (design.md §7:
 /// the first python3 on PATH may lack matplotlib) unless GW_PYTHON names another.
 void draw(const std::string& mode, const std::string& dir) {
@@ -38,14 +62,24 @@ void draw(const std::string& mode, const std::string& dir) {
   if (!fs::exists(script)) throw gw::IoError(script.string() + ": plotting script not found next to wave_report");
   const char* env = std::getenv("GW_PYTHON");
   const std::string python = env && *env ? env : "/usr/bin/python3";
-  const std::string cmd = "'" + python + "' '" + script.string() + "' " + mode + " '" + dir + "'";
-  if (std::system(cmd.c_str()) != 0)
-    throw gw::IoError(dir + ": drawing the figures failed (" + cmd + "; needs Debian's python3-matplotlib)");
+  if (run_program({python, script.string(), mode, dir}) != 0)
+    throw gw::IoError(dir + ": drawing the figures failed (" + python + " " + script.string() + " " + mode +
+                      "; needs Debian's python3-matplotlib)");
 }
 
 /// Throws gw::InputError naming `option` when `path` is set but not a file.
 void require_file(const std::string& path, const std::string& option) {
   if (!path.empty() && !fs::is_regular_file(path)) throw gw::InputError(path, option, "no such file");
+}
+
+/// Creates the report folder (and its parents); gw::IoError naming it when that is impossible: a file of
+/// that name, a read-only or missing file system.
+void make_output_folder(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw gw::IoError(dir + ": cannot create the report folder: a file of that name exists");
+  fs::create_directories(dir, ec);
+  if (ec) throw gw::IoError(dir + ": cannot create the report folder (" + ec.message() + ")");
 }
 
 json build_report(const Options& o) {
@@ -95,14 +129,15 @@ int run(const Options& o) {
   require_file(o.stiffness, "--stiffness");
   require_file(o.continuum, "--continuum");
   const json report = build_report(o);
-  fs::create_directories(o.output);
-  const std::string path = o.output + "/report.json", tmp = path + ".tmp";
+  make_output_folder(o.output);
   {
-    std::ofstream out(tmp);
+    gw::TempOutput tmp(o.output + "/report.json");
+    std::ofstream out(tmp.path());
     out << report.dump(1) << "\n";
-    if (!out) throw gw::IoError(tmp + ": cannot write");
+    out.close();
+    if (!out) throw gw::IoError(tmp.path() + ": cannot write");
+    tmp.commit();
   }
-  fs::rename(tmp, path);
   if (!o.no_figures) draw("report", o.output);
   if (!o.summary.empty()) gw::write_summary_file(o.summary, json{{"report", o.output}, {"speeds", report["speeds"]}}.dump(1) + "\n");
   std::printf("wave_report: %s/%s (%zu speed estimates)\n", o.output.c_str(), o.no_figures ? "report.json" : "index.html",
@@ -123,6 +158,6 @@ int main(int argc, char** argv) {
   app.add_flag("--no-figures", o.no_figures, "write report.json only");
   app.add_option("--gallery", o.gallery, "write DIR/index.html linking the reports in DIR's subfolders");
   app.set_version_flag("--version", std::string("wave_report ") + gw::version_string() + " (" + gw::git_describe() + ")");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = gw::apps::parse_command_line(app, argc, argv)) return *code;
   return gw::run_reporting_errors("wave_report", [&] { return run(o); });
 }

@@ -2,16 +2,27 @@
 
 #include <hdf5.h>
 
+#include <cstdio>
+#include <limits>
+
 #include "common/errors.h"
 
 namespace gw::h5 {
 namespace {
 
-/// Silences HDF5's own error stack printing; we throw our own messages instead.
+/// Silences HDF5's own error stack printing (we throw our own messages instead), and keeps the library
+/// from closing files at exit: every File closes its own, and HDF5 1.10 crashes when its exit handler
+/// meets a file whose close failed (disk full), turning an I/O error into a segmentation fault.
 struct QuietErrors {
-  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  QuietErrors() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const QuietErrors quiet_errors;
+
+/// deflate's largest compression ratio (zlib's technical details: 1032:1), rounded up.
+constexpr double kMaxCompression = 1100.0;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw IoError("HDF5 file '" + path + "': " + what);
@@ -59,10 +70,16 @@ void write_impl(hid_t file, const std::string& path, const std::string& name, co
     fail(path, "cannot create dataset '" + name + "'");
   }
   herr_t st = n ? H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) : 0;
-  write_string_attr(ds, "units", units, path);
-  H5Dclose(ds);
+  try {
+    write_string_attr(ds, "units", units, path);
+  } catch (...) {
+    H5Dclose(ds);
+    H5Sclose(space);
+    throw;
+  }
+  const herr_t closed = H5Dclose(ds);  // flushes the dataset's buffered data: a failed write may show here
   H5Sclose(space);
-  if (st < 0) fail(path, "cannot write dataset '" + name + "'");
+  if (st < 0 || closed < 0) fail(path, "cannot write dataset '" + name + "'");
 }
 
 template <class T>
@@ -75,7 +92,23 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   std::vector<hsize_t> hd(rank > 0 ? rank : 0);
   if (rank > 0) H5Sget_simple_extent_dims(space, hd.data(), nullptr);
   std::size_t n = 1;
-  for (auto d : hd) n *= d;
+  bool overflow = false;
+  for (auto d : hd) {
+    overflow |= d != 0 && n > std::numeric_limits<std::size_t>::max() / sizeof(T) / d;
+    n *= d;
+  }
+  // The shape is only a claim of the file: before allocating, it must fit the bytes the file stores for
+  // the dataset (times the best ratio HDF5's deflate filter reaches, for compressed datasets).
+  const double claimed = static_cast<double>(n) * static_cast<double>(sizeof(T));
+  const double stored = static_cast<double>(H5Dget_storage_size(ds));
+  if (overflow || claimed > kMaxCompression * stored + 64.0) {
+    H5Sclose(space);
+    H5Dclose(ds);
+    char what[200];
+    std::snprintf(what, sizeof what, "the shape claims %.4g elements (%.4g bytes) but the file stores %.4g bytes for it",
+                  overflow ? std::numeric_limits<double>::infinity() : static_cast<double>(n), claimed, stored);
+    throw InputError(path, name, what);
+  }
   std::vector<T> out(n);
   herr_t st = n ? H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Sclose(space);
@@ -104,6 +137,17 @@ File::File(const std::string& path, Mode mode) : path_(path) {
 
 File::~File() {
   if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+}
+
+void File::close() {
+  if (id_ < 0) return;
+  const hid_t id = static_cast<hid_t>(id_);
+  id_ = -1;
+  // H5Fflush first: it reports a failed write of the cached metadata, and a failed H5Fclose alone can
+  // leave the library holding the half-written file until exit.
+  const herr_t flushed = H5Fflush(id, H5F_SCOPE_LOCAL);
+  const herr_t closed = H5Fclose(id);
+  if (flushed < 0 || closed < 0) fail(path_, "cannot write the file completely (disk full or file-size limit?)");
 }
 
 void File::write(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& dims,

@@ -1,0 +1,288 @@
+// The tools as a hostile user or a failing machine meets them (README: exit 2 for bad input, 3 for I/O;
+// outputs written atomically): file names reach child processes as arguments and never a shell, a
+// failed write is an I/O error that leaves neither a corrupt output nor a temporary file behind, and a
+// stopped run leaves no temporary file. Every case runs the real executables on tiny inputs.
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "analysis/fabric.h"
+#include "common/h5_file.h"
+#include "tests/h5_unwritten.h"
+#include "tool_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = std::string(GW_SOURCE_DIR) + "/data/scenes/";
+const std::string kDemRun = GW_DEM_RUN_EXE, kStiffness = GW_STIFFNESS_EXE, kContinuum = GW_CONTINUUM_WAVE_EXE,
+                  kReport = GW_WAVE_REPORT_EXE;
+
+/// A fresh empty folder for one test case (removed first if a previous run left it).
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::absolute("faults_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The names in `dir` (files and folders), sorted, space-separated: what a failed check prints.
+std::string listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) out += n + " ";
+  return out;
+}
+
+/// A run file holding the fabric of the analysis' small regular packing (what stiffness_from_fabric reads).
+void write_small_run(const fs::path& path) {
+  gw::h5::File f(path.string(), gw::h5::File::Mode::kCreate);
+  gw::analysis::write_fabric(f, gw::analysis::regular_layers_fabric({}));
+  f.close();
+}
+
+/// `command` (one executable and its arguments) run in `dir` with any file it writes limited to `kib`
+/// KiB (prlimit counts bytes; the shells' ulimit -f units differ). SIGXFSZ is ignored, as a write onto a
+/// full disk fails without a signal: the tool sees the failed write.
+std::string limited(const fs::path& dir, int kib, const std::string& command) {
+  const std::string bytes = std::to_string(1024 * kib);
+  return "cd " + dir.string() + " && trap '' XFSZ && prlimit --fsize=" + bytes + ":" + bytes + " " + command;
+}
+
+}  // namespace
+
+TEST_CASE("wave_report: a folder name reaches the plotting script as one argument, never a shell", "[cross_model][faults]") {
+  const fs::path dir = scratch("spawn");
+  const std::string hostile = "g';touch PWNED;'";
+  fs::create_directories(dir / hostile);
+  // A stand-in for python that records its arguments, one per line.
+  const fs::path fake = dir / "fake_python.sh";
+  std::ofstream(fake) << "#!/bin/sh\nprintf '%s\\n' \"$@\" > \"" << (dir / "args.txt").string() << "\"\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::string log = (dir / "log").string();
+  CHECK(gw::test::run_tool("cd " + dir.string() + " && GW_PYTHON=" + fake.string() + " " + kReport + " --gallery \"" +
+                               hostile + "\"", log) == 0);
+  INFO(gw::test::slurp(log));
+  CHECK_FALSE(fs::exists(dir / "PWNED"));
+  const std::string args = gw::test::slurp((dir / "args.txt").string());
+  CHECK(args.find("\ngallery\n" + hostile + "\n") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a failed write is an I/O error (3) and leaves no output and no temporary file", "[cross_model][faults]") {
+  const fs::path dir = scratch("write");
+  write_small_run(dir / "run.h5");
+  const std::string log = (dir / "log").string();
+  SECTION("stiffness_from_fabric, cut at every size below the whole file") {
+    REQUIRE(gw::test::run_tool("cd " + dir.string() + " && " + kStiffness + " run.h5 -o st.h5", log) == 0);
+    const auto kib = static_cast<int>(fs::file_size(dir / "st.h5") / 1024);
+    fs::remove(dir / "st.h5");
+    // Cuts early in the file fail in a dataset; the last few KiB hold the metadata that only the final
+    // flush (the close) writes, so those fail there: both ways must end in exit 3 and a clean folder.
+    std::vector<int> cuts;
+    for (int k = 1; k < kib - 8; k *= 2) cuts.push_back(k);
+    for (int k = std::max(1, kib - 8); k < kib; ++k) cuts.push_back(k);
+    int n_failed_at_close = 0;
+    for (int k : cuts) {
+      INFO("file-size limit " << k << " KiB: " << gw::test::slurp(log));
+      CHECK(gw::test::run_tool(limited(dir, k, kStiffness + " run.h5 -o st.h5"), log) == 3);
+      CHECK(gw::test::slurp(log).find("I/O error") != std::string::npos);
+      n_failed_at_close += gw::test::slurp(log).find("cannot write the file completely") != std::string::npos;
+      CHECK(listing(dir) == "log run.h5 ");
+    }
+    CHECK(n_failed_at_close > 0);
+  }
+  SECTION("dem_run") {
+    const std::string sets = " -q --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=30 --set time.duration=4e-4";
+    CHECK(gw::test::run_tool(limited(dir, 64, kDemRun + " " + kScenes + "seed_fig2_walls.toml -o out.h5" + sets), log) == 3);
+    INFO(gw::test::slurp(log));
+    CHECK(gw::test::slurp(log).find("I/O error") != std::string::npos);
+    CHECK(listing(dir) == "log run.h5 ");
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("concurrent runs onto one output each write their own temporary file", "[cross_model][faults]") {
+  const fs::path dir = scratch("concurrent");
+  write_small_run(dir / "run.h5");
+  std::string cmd = "cd " + dir.string() + " && for k in 1 2 3 4; do (" + kStiffness +
+                    " run.h5 -o st.h5 > log$k 2>&1; echo $? > rc$k) & done; wait";
+  REQUIRE(gw::test::run_tool(cmd) == 0);
+  for (int k = 1; k <= 4; ++k) {
+    INFO("run " << k << ": " << gw::test::slurp((dir / ("log" + std::to_string(k))).string()));
+    CHECK(gw::test::slurp((dir / ("rc" + std::to_string(k))).string()) == "0\n");
+  }
+  CHECK(listing(dir) == "log1 log2 log3 log4 rc1 rc2 rc3 rc4 run.h5 st.h5 ");
+  const gw::h5::File out((dir / "st.h5").string(), gw::h5::File::Mode::kRead);
+  CHECK(out.exists("stiffness/relaxed/C_voigt"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("dem_run stopped by SIGTERM or SIGINT leaves no temporary file", "[cross_model][faults]") {
+  for (int sig : {SIGTERM, SIGINT}) {
+    INFO("signal " << sig);
+    const fs::path dir = scratch("signal");
+    const std::string scene = kScenes + "seed_fig2_walls.toml", out = (dir / "run.h5").string();
+    std::vector<std::string> args = {kDemRun, scene, "-o", out, "-q", "--set", "time.duration=10"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    REQUIRE(posix_spawn(&pid, argv[0], &io, nullptr, argv.data(), environ) == 0);
+    posix_spawn_file_actions_destroy(&io);
+    // The temporary file is created before the scene is prepared: wait for it (bounded), then stop the run.
+    bool seen = false;
+    for (int k = 0; k < 3000 && !seen; ++k) {
+      for (const auto& e : fs::directory_iterator(dir)) seen |= e.path().filename().string().rfind("run.h5.tmp.", 0) == 0;
+      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    CHECK(seen);
+    kill(pid, sig);
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(listing(dir).empty());
+    fs::remove_all(dir);
+  }
+}
+
+TEST_CASE("a bad command line is bad input (2) for every tool, --help exits 0", "[cross_model][faults]") {
+  const std::string log = "faults_cli.log";
+  // continuum_wave starts MPI before parsing (about a second): its --help is left to the others' checks.
+  for (const std::string& exe : {kDemRun, kStiffness, kContinuum, kReport}) {
+    INFO(exe << ": " << gw::test::slurp(log));
+    CHECK(gw::test::run_tool(exe + " --no-such-option x", log) == 2);
+    CHECK(gw::test::slurp(log).find("no-such-option") != std::string::npos);
+    if (exe != kContinuum) CHECK(gw::test::run_tool(exe + " --help", log) == 0);
+  }
+  CHECK(gw::test::run_tool(kDemRun, log) == 2);             // the scene is required
+  CHECK(gw::test::run_tool(kStiffness + " a.h5 b.h5 c.h5", log) == 2);  // one run file only
+  CHECK(gw::test::run_tool(kContinuum + " s.toml --tensor bogus", log) == 2);
+  std::remove(log.c_str());
+}
+
+TEST_CASE("wave_report: an output folder that cannot be made is an I/O error (3) naming it", "[cross_model][faults]") {
+  const fs::path dir = scratch("report_out");
+  const std::string log = (dir / "log").string(), run = (dir / "run.h5").string();
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig2_walls.toml -o " + run + " -q --set packing.n_x=4 "
+                             "--set packing.n_y=4 --set packing.n_layers=30 --set time.duration=4e-4", log) == 0);
+  std::ofstream(dir / "a_file") << "not a folder";
+  // An existing file, a path through a file, a file system that takes no new folders (even for root).
+  for (const std::string& out : {(dir / "a_file").string(), (dir / "a_file/sub").string(), std::string("/proc/gw_report")}) {
+    const int code = gw::test::run_tool(kReport + " " + run + " --no-figures -o " + out, log);
+    INFO(out << ": " << gw::test::slurp(log));
+    CHECK(code == 3);
+    CHECK(gw::test::slurp(log).find(out + ": cannot create the report folder") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("wave_report: a run file without /probes/time is bad input (2) naming the file and dataset", "[cross_model][faults]") {
+  const fs::path dir = scratch("no_time");
+  const std::string run = (dir / "run.h5").string(), log = (dir / "log").string();
+  {
+    gw::h5::File f(run, gw::h5::File::Mode::kCreate);
+    f.write("probes/walls/sigma_n", std::vector<double>(6, 1.0), {3, 2}, "Pa");
+    f.set_attr("probes", "axis", "z");
+    f.close();
+  }
+  CHECK(gw::test::run_tool(kReport + " " + run + " --no-figures -o " + (dir / "report").string(), log) == 2);
+  INFO(gw::test::slurp(log));
+  CHECK(gw::test::slurp(log).find(run) != std::string::npos);
+  CHECK(gw::test::slurp(log).find("probes/time") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a duration and time step that make no step or too many are refused naming the key (2)", "[cross_model][faults]") {
+  const fs::path dir = scratch("steps");
+  const std::string log = (dir / "log").string(), out = " -q -o " + (dir / "out.h5").string();
+  const std::string dem = kDemRun + " " + kScenes + "seed_fig2_walls.toml" + out +
+                          " --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=30";
+  const std::string cont = kContinuum + " " + GW_SOURCE_DIR + "/tests/verification/continuum/column_isotropic.toml" + out +
+                           " --set continuum.degree=2";
+  const std::pair<std::string, std::string> cases[] = {
+      {dem + " --set time.duration=1e308", "key 'time.duration'"},
+      {dem + " --set time.dt=1e-300", "key 'time.dt'"},
+      {dem + " --set time.duration=1e-12", "key 'time.duration'"},  // below dt/2 (the same check in both tools)
+      {cont + " --set time.duration=1e308", "key 'time.duration'"},
+      {cont + " --set continuum.dt=1e-300", "key 'continuum.dt'"},
+  };
+  for (const auto& [command, key] : cases) {
+    const int code = gw::test::run_tool(command, log);
+    INFO(command << ": " << gw::test::slurp(log));
+    CHECK(code == 2);
+    CHECK(gw::test::slurp(log).find(key) != std::string::npos);
+    CHECK(gw::test::slurp(log).find("allowed") != std::string::npos);
+    CHECK(listing(dir) == "log ");
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("stiffness_from_fabric: indices out of range, absurd sizes and layer ranges are bad input (2)", "[cross_model][faults]") {
+  const fs::path dir = scratch("fabric");
+  const std::string log = (dir / "log").string(), good = (dir / "good.h5").string(), bad = (dir / "bad.h5").string();
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig2_walls.toml -o " + good + " -q --set packing.n_x=4 "
+                             "--set packing.n_y=4 --set packing.n_layers=30 --set time.duration=4e-4", log) == 0);
+  /// Copies the good run with entry 0 of `name` set to `value`; returns the exit code on it and checks
+  /// that the one-line message names the file and the dataset.
+  auto run_with = [&](const std::string& name, double value, const std::string& extra = "") {
+    fs::copy_file(good, bad, fs::copy_options::overwrite_existing);
+    {
+      gw::h5::File f(bad, gw::h5::File::Mode::kAppend);
+      std::vector<double> v = f.read_double(name);
+      v.at(0) = value;
+      f.write(name, v, "1");
+      f.close();
+    }
+    const int code = gw::test::run_tool(kStiffness + " " + bad + " -o " + (dir / "st.h5").string() + extra, log);
+    const std::string text = gw::test::slurp(log);
+    INFO(name << " = " << value << ": " << text);
+    CHECK(text.find(bad + ": key '" + name + "'") != std::string::npos);
+    CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+    return code;
+  };
+  CHECK(run_with("fabric/walls/wall", -1) == 2);
+  CHECK(run_with("fabric/walls/wall", 2) == 2);  // the run has two walls
+  CHECK(run_with("fabric/walls/wall", 1e12) == 2);
+  CHECK(run_with("fabric/walls/particle", 1e300) == 2);
+  CHECK(run_with("fabric/i", -1) == 2);
+  CHECK(run_with("fabric/j", 0.5) == 2);
+  SECTION("a dataset claiming 2^40 elements") {
+    fs::copy_file(good, bad, fs::copy_options::overwrite_existing);
+    REQUIRE(gw::test::write_unwritten_dataset(bad, "fabric/walls/overlap", hsize_t(1) << 40));
+    CHECK(gw::test::run_tool(kStiffness + " " + bad + " -o " + (dir / "st.h5").string(), log) == 2);
+    INFO(gw::test::slurp(log));
+    CHECK(gw::test::slurp(log).find(bad + ": key 'fabric/walls/overlap'") != std::string::npos);
+  }
+  SECTION("a layer range beyond the run's layers") {
+    for (const char* spec : {"layers:99999999999..1", "layers:0..99999999999999999999999", "layers:0..30"}) {
+      CHECK(gw::test::run_tool(kStiffness + " " + good + " -o " + (dir / "st.h5").string() + " --volume " + spec, log) == 2);
+      INFO(spec << ": " << gw::test::slurp(log));
+      CHECK(gw::test::slurp(log).find("key '--volume'") != std::string::npos);
+      CHECK(gw::test::slurp(log).find("not in 0..") != std::string::npos);
+    }
+  }
+  CHECK_FALSE(fs::exists(dir / "st.h5"));
+  fs::remove_all(dir);
+}

@@ -29,9 +29,9 @@
 //  2. the law runs on 8 lanes with 1/sqrt from vrsqrt14pd and one third-order correction (rsqrt
 //     below) instead of sqrt and division, and the Coulomb cap only when a lane slides;
 //  3. where fewer than half of the pairs lie in runs (an unsorted random packing) it declines and
-//     the batched kernel runs. A prepared random packing (spatially sorted) has 84 % of its pairs in
-//     runs and patches, in runs of few lanes: there it is 0.94 × the batched kernel's time
-//     (docs/benchmarks.md).
+//     the batched kernel runs. A prepared random packing, renumbered in strip order
+//     (particle_order.h), has 98.7 % of its pairs in runs and patches: there the frictional step
+//     takes 1.12 × the lattice's (docs/benchmarks.md).
 // Without friction the same runs carry the normal force alone: x, u and a per side, three sums.
 // Measured side by side in docs/benchmarks.md (DEM engine).
 

@@ -57,7 +57,9 @@ void for_each_pair_contact(const System& s, Fn&& on_pair) {
     for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::uint32_t j = s.list.partner()[e];
       const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
-      const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
+      const double sum = P.radius[i] + P.radius[j], r2 = norm2(l);
+      if (r2 > 1.000001 * sum * sum) continue;  // surely apart (the skin's pairs): no square root
+      const double r = std::sqrt(r2), delta = sum - r;
       if (delta > 0) on_pair(i, j, e, l, r, delta);
     }
 }
@@ -110,9 +112,11 @@ void affine_stiffness(const System& s, Measure& m) {
   });
 }
 
-/// The engine's list rebuild after an external change of positions or box, then the walls' areas.
+/// After an external change of positions or box: the spheres renumbered in strip order
+/// (particle_order.h; the pair kernel's runs follow the packing as it rearranges), which rebuilds the
+/// lists, then the walls' areas.
 void rebuild_for_new_box(System& s) {
-  rebuild_lists(s);
+  renumber(s, strip_order(s.particles, s.box));
   for (Wall& wall : s.walls) wall.area = s.box.length(0) * s.box.length(1);
 }
 
@@ -156,29 +160,6 @@ private:
   std::unique_ptr<FireMinimiser> fire_;
   double damp_ = 1.0;
 };
-
-/// Renumbers the spheres in cell order (cells of about one diameter, z slowest, x fastest) so that the
-/// partners of a sphere sit near it in memory and the pair loop's loads mostly hit the L1 cache (in the
-/// placement order, largest first, they are scattered over the whole arrays). The compression is nearly
-/// affine, so the order stays spatial. Only before any contact history exists.
-void sort_spatially(System& s) {
-  const Particles& P = s.particles;
-  if (P.size() == 0) return;
-  const double cell = 2.0 * *std::max_element(P.radius.begin(), P.radius.end());
-  long nc[3];
-  for (int a = 0; a < 3; ++a) nc[a] = std::max(1L, static_cast<long>(s.box.length(a) / cell));
-  std::vector<long> key(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    long c[3];
-    for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp(static_cast<long>((P.position[i][a] - s.box.lo[a]) / s.box.length(a) * double(nc[a])), 0L, nc[a] - 1);
-    key[i] = c[0] + nc[0] * (c[1] + nc[1] * c[2]);
-  }
-  std::vector<std::uint32_t> order(P.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key[x] < key[y]; });
-  s.particles.reorder(order);
-}
 
 /// Targets σ_aa [Pa]: P0 ratio_a with the ratios normalised to mean 1.
 Vec3 stress_targets(const PreparationSpec& spec) {
@@ -509,9 +490,11 @@ void cycles(Prep& pr, PreparationReport& rep) {
 PreparationReport prepare_packing(System& s, const PreparationSpec& spec) {
   const auto t0 = std::chrono::steady_clock::now();
   const ContactParams run_params = s.params;
+  const double run_skin = s.list.skin();
+  if (spec.skin > 0) s.list = NeighbourList(spec.skin);
   s.params.mu = spec.mu;
   if (spec.walls && s.walls.empty()) add_walls(s);
-  sort_spatially(s);
+  renumber(s, strip_order(s.particles, s.box));  // memory locality and runs from the start
   PreparationReport rep;
   rep.method = spec.method == PreparationSpec::Method::kFire ? "fire" : "damped";
   Prep pr{s, spec, Stepper(s, spec), stress_targets(spec)};
@@ -524,8 +507,9 @@ PreparationReport prepare_packing(System& s, const PreparationSpec& spec) {
   rep.n_fire_restarts = pr.stepper.restarts();
   rep.kinetic_ratio = pr.kinetic_ratio;
   rep.force_ratio = pr.force_ratio;
-  // The packing leaves numbered for the pair kernel (particle_order.h): the relaxation moved the
-  // spheres away from the order they were given before the compression.
+  // The packing leaves numbered for the pair kernel (particle_order.h; the last relaxation moved the
+  // spheres away from the order of the last rescale), with the run's skin.
+  s.list = NeighbourList(run_skin);
   renumber(s, strip_order(s.particles, s.box));
   rep.stats = packing_stats(s, s.frictional() ? 2 : 4);
   finish(s, run_params);

@@ -22,6 +22,7 @@ struct PreparationSpec {
   Vec3 stress_ratio{1, 1, 1};     ///< target σ_aa ∝ ratio_a, normalised so that the mean is P0
   double mu = 0;                  ///< Coulomb friction during the preparation [1] (the run keeps its own μ)
   double dt = 0;                  ///< MD step [s] (FIRE's initial step)
+  double skin = 0;                ///< neighbour-list skin during the preparation [m] (0: the system's)
   double strain_rate = 0;         ///< loose compression rate [1/s], slowed ∝ (1 − 2P/P0) until P ≥ P0/2
   double background_damping = 0;  ///< η_b [1/s], damped method: v ← v exp(−η_b dt) after each step
   double tol_kinetic = 1e-6;      ///< (E_kin + E_rot)/N below tol × the mean elastic energy per contact ½k⟨δ²⟩

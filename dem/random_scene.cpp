@@ -61,6 +61,7 @@ PreparationSpec read_preparation(Scene& sc, const System& s, double t_c) {
   p.mu = sc.get_double(k + "mu", 0.0, Range::closed(0.0, 100.0), "1");
   if (p.mu > 0 && !(s.params.k_t > 0)) sc.fail(k + "mu", "friction during preparation needs material.k_t > 0");
   p.dt = sc.get_double(k + "dt", t_c / 50.0, kPos, "s");
+  p.skin = sc.get_double(k + "skin", 2.0 * s.list.skin(), kPos, "m");
   p.strain_rate = sc.get_double(k + "strain_rate", 0.01 / t_c, kPos, "1/s");
   p.background_damping = sc.get_double(k + "background_damping", 0.4 / t_c, Range::non_negative(), "1/s");
   p.tol_kinetic = sc.get_double(k + "tol_kinetic", p.tol_kinetic, kPos, "1");
@@ -102,7 +103,7 @@ std::string preparation_inputs(const std::vector<double>& radii, std::uint64_t s
   const ContactParams& c = s.params;
   out += line("material (density, k_n, k_t, gamma_n, gamma_t, tension clip)",
               {s.density, c.k_n, c.k_t, c.gamma_n, c.gamma_t, double(c.tension == DashpotTension::kClip)});
-  out += line("neighbour skin", {s.list.skin()});
+  out += line("neighbour skin (run, preparation)", {s.list.skin(), p.skin});
   out += line("preparation (fire, walls, pressure, volume_fraction, stress_ratio, mu, dt, strain_rate)",
               {double(p.method == PreparationSpec::Method::kFire), double(p.walls), p.pressure, p.volume_fraction,
                p.stress_ratio.x, p.stress_ratio.y, p.stress_ratio.z, p.mu, p.dt, p.strain_rate});
@@ -127,6 +128,8 @@ RandomPackingScene::RandomPackingScene(Scene& sc, double density) {
 double RandomPackingScene::build(Scene& sc, System& s) {
   const double t_c = contact_time(s.params.k_n, s.params.gamma_n, 0.5 * reference_mass_);
   if (!std::isfinite(t_c)) sc.fail("material.gamma_n", "the contact is overdamped (gamma_n^2 >= 4 k_n m_ij): no t_c");
+  const double a_min = *std::min_element(radii_.begin(), radii_.end());
+  s.list = NeighbourList(sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m"));
   const PreparationSpec prep = read_preparation(sc, s, t_c);
   PlacementSpec place;
   place.file = sc.file();
@@ -136,8 +139,6 @@ double RandomPackingScene::build(Scene& sc, System& s) {
   // A stream independent of the radii's (same seed, different sequence): placement does not shift
   // when the radius distribution changes.
   PackingRng rng(seed_ ^ 0x9E3779B97F4A7C15ULL);
-  const double a_min = *std::min_element(radii_.begin(), radii_.end());
-  s.list = NeighbourList(sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m"));
   const std::string save = sc.get_string("packing.save", "");
   const std::string reuse = sc.get_string("packing.reuse", "");
   if (!save.empty() && !reuse.empty())

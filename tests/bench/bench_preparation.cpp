@@ -1,7 +1,8 @@
 // Benchmark (label bench, not in the default test run): preparing and relaxing a random polydisperse
 // packing to P0 = 62 kPa with the seed's parameters (Mouraille & Luding §2.2: a ≈ 1 mm, ρ = 2000 kg/m³,
 // k = 1e5 N/m, γ0 = 0.04 kg/s, k_t = 0.2 k), radii uniform in [0.9, 1.1] mm, fully periodic, loose RSA at
-// φ0 = 0.3, frictionless preparation (μ_prep = 0 unless given), MD step dt = 4e-7 s (t_c/50). Damped
+// φ0 = 0.3, frictionless preparation (μ_prep = 0 unless given), MD step dt = 4e-7 s (t_c/50), skin 0.2 mm
+// (0.4 mm during the preparation, twice the list's, as the scene's default). Damped
 // dynamics and FIRE are interleaved and repeated; the medians of the wall-clock times, their ratio and
 // the packing statistics are printed, single thread. The CPU time of the thread is printed beside the
 // wall-clock time: on a shared machine it leaves out the time spent waiting for a core.
@@ -37,6 +38,7 @@ gw::dem::PreparationReport prepare(std::size_t n, double mu, gw::dem::Preparatio
   spec.pressure = 62e3;
   spec.mu = mu;
   spec.dt = 4e-7;
+  spec.skin = 0.4e-3;  // twice the list's, as the scene's default
   spec.strain_rate = 500;
   spec.background_damping = 2e4;
   return gw::dem::prepare_packing(s, spec);

@@ -42,4 +42,7 @@ if(GW_NATIVE)
     list(APPEND GW_KERNEL_FLAGS -mprefer-vector-width=512)
   endif()
 endif()
-set_source_files_properties(contact_forces.cpp pair_kernel_avx512.cpp engine.cpp neighbour_list.cpp diagnostics.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")
+# FIRE's per-step passes over the particles and the preparation's measurement every few steps are
+# particle loops of the same kind as the kernels'.
+set_source_files_properties(contact_forces.cpp pair_kernel_avx512.cpp engine.cpp neighbour_list.cpp diagnostics.cpp
+                            fire.cpp packing_preparation.cpp PROPERTIES COMPILE_OPTIONS "${GW_KERNEL_FLAGS}")

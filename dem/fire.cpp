@@ -4,6 +4,30 @@
 #include <cmath>
 
 namespace gw::dem {
+namespace {
+
+/// Σ f·v, Σ v², Σ f² over the n spheres' Vec3 (as 3n doubles), in four interleaved partial sums:
+/// independent chains, so that the loop is not bound by the latency of one running sum.
+void power_and_norms(const Vec3* f, const Vec3* v, std::size_t n, double& power, double& v2, double& f2) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat doubles");
+  const double* a = &f[0].x;
+  const double* b = &v[0].x;
+  const std::size_t m = 3 * n;
+  double fv[4] = {0, 0, 0, 0}, vv[4] = {0, 0, 0, 0}, ff[4] = {0, 0, 0, 0};
+  std::size_t k = 0;
+  for (; k + 4 <= m; k += 4)
+    for (int q = 0; q < 4; ++q) {
+      fv[q] += a[k + q] * b[k + q];
+      vv[q] += b[k + q] * b[k + q];
+      ff[q] += a[k + q] * a[k + q];
+    }
+  for (; k < m; ++k) fv[0] += a[k] * b[k], vv[0] += b[k] * b[k], ff[0] += a[k] * a[k];
+  power += (fv[0] + fv[1]) + (fv[2] + fv[3]);
+  v2 += (vv[0] + vv[1]) + (vv[2] + vv[3]);
+  f2 += (ff[0] + ff[1]) + (ff[2] + ff[3]);
+}
+
+}  // namespace
 
 FireMinimiser::FireMinimiser(System& s, double dt_md, const FireParams& p) : s_(&s), p_(p), alpha_(p.alpha_start) {
   const double up = std::log(p.f_inc);
@@ -28,18 +52,15 @@ void FireMinimiser::step() {
   engines_[rung_]->step();  // MD: velocity Verlet with the engine's contact laws
   Particles& P = s_->particles;
   const bool rot = P.has_rotation();
-  double power = 0, v2 = 0, f2 = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    power += dot(P.force[i], P.velocity[i]);  // F1: P = F·v (+ T·ω)
-    v2 += norm2(P.velocity[i]);
-    f2 += norm2(P.force[i]);
-    if (rot) {
+  double power = 0, v2 = 0, f2 = 0;  // F1: P = F·v (+ T·ω)
+  if (P.size()) power_and_norms(P.force.data(), P.velocity.data(), P.size(), power, v2, f2);
+  if (rot)
+    for (std::size_t i = 0; i < P.size(); ++i) {
       const double a = P.radius[i];
       power += dot(P.torque[i], P.omega[i]);
       v2 += a * a * norm2(P.omega[i]);
       f2 += norm2(P.torque[i]) / (a * a);
     }
-  }
   if (power <= 0) {  // F4: uphill: freeze, halve Δt, reset α
     for (auto& v : P.velocity) v = Vec3{};
     for (auto& w : P.omega) w = Vec3{};

@@ -311,50 +311,29 @@ void compress(Prep& pr) {
 /// Largest force imbalance (relative to the mean contact force) at which a relaxation far from the target
 /// stress may stop for a correction.
 constexpr double kLooseForce = 0.05;
-/// A relaxation far from the target stress also stops once its pressure has settled: it moved by less
-/// than kSettleFraction of its distance to P0 over the last kSettleChecks checks.
-constexpr std::size_t kSettleChecks = 10;
-constexpr double kSettleFraction = 0.1;
 
 /// Relaxes at fixed box until the criteria hold (or, with a pressure target, P falls below P0/2, or P is
-/// far from P0 and the forces are balanced well enough for a correction or P has settled: pr.loose);
-/// returns the last measurement.
+/// far from P0 and the forces are balanced well enough for a correction: pr.loose); returns the last
+/// measurement.
 Measure relax(Prep& pr) {
   pr.loose = false;
-  const PreparationSpec& sp = pr.spec;
-  std::vector<double> pressure;  // at each check of this relaxation
   for (;;) {
-    pr.run(sp.check_every);
+    pr.run(pr.spec.check_every);
     const Measure m = measure(pr.s);
     if (pr.relaxed(m) || !pr.budget_left()) return m;
-    if (sp.pressure > 0) {
-      // Far below the target the stress is corrected at once: relaxing near unjamming is slow and useless.
-      if (m.pressure() < 0.5 * sp.pressure) return m;
-      // Far from the target pressure, relaxing to the final tolerance is wasted (the next correction
-      // disturbs the packing again): the relaxation stops once the force imbalance, relative to its
-      // tolerance, is below the pressure error relative to its own (and below kLooseForce). Only the
-      // mean stress is corrected from such a state (cycles()).
-      // Isotropic targets only: with a stress anisotropy the deviator needs corrections that only a
-      // fully relaxed state gives, and mean-only corrections from loose states let it wander (the
-      // anisotropic verification test missed its criteria in 4e6 steps that way in an ASan build).
-      const double err = std::abs(m.pressure() - sp.pressure) / (sp.tol_pressure * sp.pressure);
-      if (pr.isotropic && err > 2.0 && pr.force_ratio < std::min(kLooseForce, sp.tol_force * err))
-        return pr.loose = true, m;
-      // Or once the pressure has settled: over the last kSettleChecks checks it moved by less than
-      // kSettleFraction of its distance to P0, so relaxing on would take ten times as long to get
-      // there, if at all. Waiting for the force criterion instead, a packing creeping towards a
-      // pressure far from P0 (0.61 P0 after a compression from 0.27 P0) relaxed for 46 000 steps.
-      pressure.push_back(m.pressure());
-      const std::size_t n = pressure.size();
-      if (pr.isotropic && err > 2.0 && n > kSettleChecks &&
-          std::abs(pressure[n - 1] - pressure[n - 1 - kSettleChecks]) < kSettleFraction * std::abs(m.pressure() - sp.pressure))
-        return pr.loose = true, m;
-    }
-    // Forces balanced but the spheres still moving: FIRE's inertia would carry the packing on, over
-    // a saddle into a rearrangement, instead of into the minimum at hand (observed: force ratio 6e-4,
-    // kinetic ratio 4e-6, then 20 000 steps of avalanches). Stopped there (a FIRE restart), it is
-    // judged at rest by the next check.
-    if (pr.force_ratio < sp.tol_force) pr.stepper.changed();
+    if (pr.spec.pressure <= 0) continue;
+    // Far below the target the stress is corrected at once: relaxing near unjamming is slow and useless.
+    if (m.pressure() < 0.5 * pr.spec.pressure) return m;
+    // Far from the target pressure, relaxing to the final tolerance is wasted (the next correction
+    // disturbs the packing again): the relaxation stops once the force imbalance, relative to its
+    // tolerance, is below the pressure error relative to its own (and below kLooseForce). Only the mean
+    // stress is corrected from such a state (cycles()).
+    // Isotropic targets only: with a stress anisotropy the deviator needs corrections that only a fully
+    // relaxed state gives, and mean-only corrections from loose states let it wander (the anisotropic
+    // verification test missed its criteria in 4e6 steps that way in an ASan build).
+    const double err = std::abs(m.pressure() - pr.spec.pressure) / (pr.spec.tol_pressure * pr.spec.pressure);
+    if (pr.isotropic && err > 2.0 && pr.force_ratio < std::min(kLooseForce, pr.spec.tol_force * err))
+      return pr.loose = true, m;
   }
 }
 

@@ -32,6 +32,7 @@ if(GW_SANITIZE)
 endif()
 
 include(cmake/GrainwaveDeps.cmake)
+include(cmake/GrainwaveInstall.cmake)
 
 execute_process(COMMAND git describe --always --dirty --tags
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -47,6 +48,7 @@ if(GW_WITH_CONTINUUM)
   add_subdirectory(continuum)
 endif()
 add_subdirectory(apps)
+gw_install()
 
 include(CTest)
 if(BUILD_TESTING)

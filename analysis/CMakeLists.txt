@@ -21,5 +21,6 @@ add_library(gw_analysis STATIC
   speed_table.cpp
 )
 add_library(gw::analysis ALIAS gw_analysis)
-target_include_directories(gw_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gw_analysis PUBLIC gw_common Eigen3::Eigen PRIVATE PkgConfig::FFTW3 gw_flags)
+add_library(grainwave::analysis ALIAS gw_analysis)
+gw_library_interface(gw_analysis analysis)
+target_link_libraries(gw_analysis PUBLIC gw_common Eigen3::Eigen PRIVATE PkgConfig::FFTW3 $<BUILD_INTERFACE:gw_flags>)

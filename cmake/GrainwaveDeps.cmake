@@ -32,7 +32,9 @@ find_package(MPI QUIET COMPONENTS C)
 gw_require(MPI_C_FOUND "MPI (needed by the OpenMPI flavour of HDF5)" "libopenmpi-dev")
 add_library(gw_hdf5 INTERFACE)
 target_include_directories(gw_hdf5 SYSTEM INTERFACE ${GW_HDF5_INCLUDE_DIR})
-target_link_libraries(gw_hdf5 INTERFACE ${GW_HDF5_LIBRARY} MPI::MPI_C)
+# MPI's usage requirements (mpi.h, which this flavour's hdf5.h includes) are for the sources that include
+# hdf5.h; an installed grainwave links libhdf5 alone, which names its libmpi itself.
+target_link_libraries(gw_hdf5 INTERFACE ${GW_HDF5_LIBRARY} $<BUILD_INTERFACE:MPI::MPI_C>)
 
 find_package(tomlplusplus QUIET)
 if(NOT tomlplusplus_FOUND)

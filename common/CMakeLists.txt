@@ -8,7 +8,8 @@ add_library(gw_common STATIC
   step_count.cpp
 )
 add_library(gw::common ALIAS gw_common)
-target_include_directories(gw_common PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(grainwave::common ALIAS gw_common)
+gw_library_interface(gw_common common)
 target_compile_definitions(gw_common PRIVATE GW_GIT_DESCRIBE="${GW_GIT_DESCRIBE}"
                                              GW_VERSION="${PROJECT_VERSION}")
-target_link_libraries(gw_common PRIVATE gw_hdf5 tomlplusplus::tomlplusplus PUBLIC gw_flags)
+target_link_libraries(gw_common PRIVATE gw_hdf5 tomlplusplus::tomlplusplus PUBLIC $<BUILD_INTERFACE:gw_flags>)

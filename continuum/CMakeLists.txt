@@ -10,7 +10,8 @@ add_library(gw_continuum STATIC
   column_setup.cpp
 )
 add_library(gw::continuum ALIAS gw_continuum)
-target_include_directories(gw_continuum PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(grainwave::continuum ALIAS gw_continuum)
+gw_library_interface(gw_continuum continuum)
 # deal.II's imported targets (deal.ii, deal.ii.g) carry its include directories as SYSTEM, so its headers do not trip
 # -Werror; DEAL_II_SETUP_TARGET would add them as ordinary includes.
 # deal.IIConfig.cmake only names its targets file; importing it is up to the consumer.
@@ -38,4 +39,4 @@ endif()
 separate_arguments(GW_DEAL_II_FLAGS UNIX_COMMAND "${GW_DEAL_II_FLAGS}")
 list(FILTER GW_DEAL_II_FLAGS EXCLUDE REGEX "^(-g[a-z0-9]*|-O[0-9sgz]?|-ffile-prefix-map=.*)$")
 target_compile_options(gw_continuum PRIVATE ${GW_DEAL_II_FLAGS})
-target_link_libraries(gw_continuum PUBLIC gw_common PRIVATE gw_flags)
+target_link_libraries(gw_continuum PUBLIC gw_common PRIVATE $<BUILD_INTERFACE:gw_flags>)

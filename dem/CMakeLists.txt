@@ -24,8 +24,9 @@ add_library(gw_dem STATIC
   random_scene.cpp
 )
 add_library(gw::dem ALIAS gw_dem)
-target_include_directories(gw_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gw_dem PUBLIC gw_common PRIVATE gw_flags)
+add_library(grainwave::dem ALIAS gw_dem)
+gw_library_interface(gw_dem dem)
+target_link_libraries(gw_dem PUBLIC gw_common PRIVATE $<BUILD_INTERFACE:gw_flags>)
 
 option(GW_NATIVE "Compile the DEM kernels for this machine's instruction set (-march=native)" ON)
 # The batched contact loop, the integrator's particle loops and the list build are written for the

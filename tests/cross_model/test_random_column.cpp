@@ -14,21 +14,21 @@
 // - DEM long-wave speed (report: mode fit of the slab displacements at k1 = 2π/L and 2 k1, Richardson to
 //   k → 0) vs the relaxed Christoffel speed of the same contact network: 3 %. A disordered column's
 //   standing wave n = 1 is not an eigenmode (the disorder couples it to others) and 2000 spheres sample
-//   the tensor; measured +0.5 % (P) and −0.5 % (S, against the nearer of S1, S2).
-// - The affine tensor, by contrast, is off by > 10 % (measured: P 15 %, S 24 %): the relaxation is the
-//   physics, not a correction. Relaxed shear moduli below 0.8 × affine (measured 0.65–0.67).
+//   the tensor; measured +0.3 % (P) and +0.05 % (S, against the nearer of S1, S2).
+// - The affine tensor, by contrast, is off by > 10 % (measured: P 15 %, S 22 %): the relaxation is the
+//   physics, not a correction. Relaxed shear moduli below 0.8 × affine (measured 0.66–0.67).
 // - The continuum with the relaxed tensor times its pulse at the relaxed speed within 0.5 % (measured
 //   6e-5) and passes every frequency, |H| = 1 within 0.05 (lossless, non-dispersive at 10 nodes per
 //   wavelength; measured 1e-4).
 // - Between walls (second case): a random packing of 1000 spheres compressed by a stress-controlled top
 //   wall (the seed's protocol) carries a pulse from the bottom wall (half-sine of 100 µs: f < 10 kHz,
 //   wavelengths > 8 diameters, where the scattering is weak) to the top wall; its cross-correlation speed
-//   is within 10 % of the relaxed Christoffel speed over the walls' volume (measured −5.5 %: the pulse
+//   is within 10 % of the relaxed Christoffel speed over the walls' volume (measured −4.8 %: the pulse
 //   has a broad band and the wall signal is bipolar, so the estimator is biased a few percent; the
 //   affine speed is 16 % above).
 // - Low-pass: the DEM's |H| receiver/sender of the direct arrival averages 1 within 0.15 for wavelengths
-//   above 20 mean diameters (measured 1.04; the window cut of a ringing coda leaves ~10 % ripple) and below
-//   0.6 for wavelengths of 5–8 diameters (measured 0.27): scattering takes the short waves out of the
+//   above 20 mean diameters (measured 0.96; the window cut of a ringing coda leaves ~10 % ripple) and below
+//   0.6 for wavelengths of 5–8 diameters (measured 0.25): scattering takes the short waves out of the
 //   coherent pulse.
 #include <catch2/catch.hpp>
 

@@ -23,7 +23,15 @@ static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs l
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
+// Graceful stop (request_stop_on_signal): the first SIGINT or SIGTERM is only recorded here.
+volatile std::sig_atomic_t g_stop_mode = 0;
+volatile std::sig_atomic_t g_stop_signal = 0;
+
 extern "C" void remove_outputs_and_reraise(int sig) {
+  if (g_stop_mode && g_stop_signal == 0 && (sig == SIGINT || sig == SIGTERM)) {
+    g_stop_signal = sig;  // the tool stops at its next safe point and writes its output
+    return;
+  }
   const int saved = errno;
   for (int k = 0; k < kSlots; ++k)
     if (g_state[k].load() == 2) unlink(g_paths[k]);  // unlink, signal and raise are async-signal-safe
@@ -65,6 +73,13 @@ void install_output_cleanup() {
   }
   std::signal(SIGXFSZ, SIG_IGN);
 }
+
+void request_stop_on_signal() {
+  g_stop_mode = 1;
+  install_output_cleanup();
+}
+
+int stop_signal() { return static_cast<int>(g_stop_signal); }
 
 TempOutput::TempOutput(const std::string& final_path) : final_(final_path) {
   install_output_cleanup();

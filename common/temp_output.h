@@ -40,4 +40,11 @@ private:
 /// I/O error) rather than a kill. Every TempOutput calls it; tools may call it earlier.
 void install_output_cleanup();
 
+/// Turns the first SIGINT or SIGTERM into a request to stop (read with stop_signal()) instead of the
+/// removal and the end of the process: a tool with a time loop stops at its next step, writes what it
+/// has and exits. A second such signal, and SIGHUP, still remove the temporary files and end the process.
+void request_stop_on_signal();
+/// The signal whose arrival requested a stop (request_stop_on_signal()), 0 while none has.
+int stop_signal();
+
 }  // namespace gw

@@ -14,6 +14,7 @@ add_library(gw_dem STATIC
   stability.cpp
   scene_setup.cpp
   run_driver.cpp
+  checkpoint.cpp
   run_writer.cpp
   perturbation.cpp
   # random packings (issue 7)

@@ -181,7 +181,7 @@ void readonly_forces(System& s, double dt, ContactSample* smp) {
 
 Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   System& s = system;
-  const bool fr = s.frictional(), wl = s.has_walls();
+  const bool fr = s.frictional();
   s.particles.enable_rotation(fr);
   const bool damped = s.params.gamma_n > 0 || (fr && s.params.gamma_t > 0);
   s.particles.velocity_pred.assign(damped ? s.particles.size() : 0, Vec3{});
@@ -192,13 +192,20 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
   rebuild_with(s, fr);
   if (fr) s.pair_spring.edit().assign(s.list.n_pairs(), Vec3{});
+  choose_kernel();
+  evaluate_forces_readonly(s, 0.0);  // F(0) from ξ(0): no spring increment at t = 0
+}
+
+Engine::Engine(System& system, double dt, Resume) : system_(&system), dt_(dt) { choose_kernel(); }
+
+void Engine::choose_kernel() {
+  const bool fr = system_->frictional(), wl = system_->has_walls();
   // The one dispatch point: scene physics -> one of the supported kernels (each in its three sampling
   // levels, contact_sample.h).
   if (fr && wl) set_kernels<true, true>(step_fn_), kernel_name_ = "frictional+walls";
   else if (fr) set_kernels<true, false>(step_fn_), kernel_name_ = "frictional+periodic";
   else if (wl) set_kernels<false, true>(step_fn_), kernel_name_ = "frictionless+walls";
   else set_kernels<false, false>(step_fn_), kernel_name_ = "frictionless+periodic";
-  evaluate_forces_readonly(s, 0.0);  // F(0) from ξ(0): no spring increment at t = 0
 }
 
 void rebuild_lists(System& s) { rebuild_with(s, s.frictional() && s.particles.has_rotation()); }

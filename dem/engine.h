@@ -17,6 +17,12 @@ public:
   /// Prepares `system` (wraps positions, builds the neighbour list, allocates history and rotations as the
   /// scene needs them) and evaluates the forces at t = system.time. `dt` [s].
   Engine(System& system, double dt);
+  /// Tag of the constructor that continues a run (dem/checkpoint.h).
+  struct Resume {};
+  /// Takes `system` as a checkpoint restored it, everything a step carries in place (rotations,
+  /// predicted-velocity arrays, neighbour list, springs, wall candidates, the forces of the last step),
+  /// and only chooses the kernel: the next step is the one the interrupted run would have made.
+  Engine(System& system, double dt, Resume);
 
   /// One time step of length dt.
   void step() { step_fn_[kSampleNone](*system_, dt_, nullptr); }
@@ -33,6 +39,7 @@ public:
   const std::string& kernel_name() const { return kernel_name_; }
 
 private:
+  void choose_kernel();
   using StepFn = void (*)(System&, double, ContactSample*);
   System* system_;
   double dt_;

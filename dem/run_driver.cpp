@@ -53,45 +53,32 @@ bool state_finite(const System& s) {
   return true;
 }
 
-}  // namespace
+/// Sizes of the whole series, so that a long record is not copied as it grows.
+void reserve_series(const System& s, const RunSettings& rs, RunRecord& r) {
+  if (rs.probe_every <= 0) return;
+  const auto n_t = static_cast<std::size_t>(rs.n_steps / rs.probe_every + 1), n_l = rs.slabs.size();
+  r.probe_time.reserve(n_t);
+  r.wall_stress.reserve(n_t * s.walls.size()), r.wall_position.reserve(n_t * s.walls.size());
+  r.layer_stress.reserve(n_t * n_l * 6);
+  for (auto* v : {&r.layer_displacement, &r.layer_velocity, &r.layer_angular_velocity}) v->reserve(n_t * n_l * 3);
+}
 
-RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const ProgressFn& progress) {
-  RunResult res;
-  Engine engine(s, rs.dt);
-  const std::size_t builds_before = s.list.n_builds();
-  r.position0 = s.particles.position;
-  if (rs.probe_every > 0) {  // the series' final sizes, so that a long record is not copied as it grows
-    const auto n_t = static_cast<std::size_t>(rs.n_steps / rs.probe_every + 1), n_l = rs.slabs.size();
-    r.probe_time.reserve(n_t);
-    r.wall_stress.reserve(n_t * s.walls.size()), r.wall_position.reserve(n_t * s.walls.size());
-    r.layer_stress.reserve(n_t * n_l * 6);
-    for (auto* v : {&r.layer_displacement, &r.layer_velocity, &r.layer_angular_velocity}) v->reserve(n_t * n_l * 3);
-  }
-  const double e_static = compute_energies(s).total();  // before the perturbation
-  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone) {
-    const double ratio = opening_ratio(s, rs.slabs, rs.perturbation);
-    if (rs.require_linear && ratio >= 1.0)
-      throw InputError(rs.scene_file, "perturbation.amplitude",
-                       "would open contacts (largest overlap change " + std::to_string(ratio) +
-                           " x the overlap); lower the amplitude or set perturbation.linear = false");
-    apply_perturbation(s, rs.slabs, rs.perturbation);
-    evaluate_forces_readonly(s, 0.0);  // F(0) of the perturbed state; springs stay at zero
-  }
-  res.n_contacts_initial = res.n_contacts_min = res.n_contacts_max = s.counters.n_contacts + s.counters.n_wall_contacts;
+/// Steps k = res.steps_done + 1 .. n_steps with their samples, checks and hooks; `res` carries the
+/// outcome so far in and the outcome out.
+void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& res, const RunHooks& hooks) {
+  System& s = engine.system();
+  const std::size_t rebuilds_before = res.n_rebuilds, builds_before = s.list.n_builds();
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double e_scale = 0.5 * s.params.k_n * std::pow(1e-6 * a_min, 2) * static_cast<double>(s.particles.size());
-  res.energy_initial = compute_energies(s).total();
-  if (rs.energy_every > 0) sample_energy(s, compute_energies(s), r);
-  if (rs.probe_every > 0) sample_probes(s, rs, r, nullptr);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t progress_every = std::max<std::int64_t>(1, rs.n_steps / 200);
   // A sampled step's force pass accumulates what its samples need (contact_sample.h): the energies for
   // the energy series and the blow-up check, each particle's contact stress for the slab probes; the
   // other steps run the plain kernel.
   ContactSample sample;
-  std::vector<int> slab_hint;  // each particle's slab at the previous probe
+  std::vector<int> slab_hint;  // each particle's slab at the previous probe (a search hint only)
   const bool slab_probes = rs.slabs.size() > 0;
-  for (std::int64_t k = 1; k <= rs.n_steps; ++k) {
+  for (std::int64_t k = res.steps_done + 1; k <= rs.n_steps; ++k) {
     const bool check = k % rs.check_every == 0 || k == rs.n_steps;
     const bool energy = rs.energy_every > 0 && k % rs.energy_every == 0;
     const bool probe = rs.probe_every > 0 && k % rs.probe_every == 0;
@@ -108,12 +95,13 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
     res.n_sliding_max = std::max(res.n_sliding_max, c.n_sliding);
     res.n_tension_max = std::max(res.n_tension_max, c.n_tension);
     res.steps_done = k;
+    res.n_rebuilds = rebuilds_before + (s.list.n_builds() - builds_before);
     const Energies e_k = check || energy ? energies_from_sample(s, sample) : Energies{};
     if (check) {
       // Energy created from nothing: dashpots and sliding only remove energy, so E − E0 − W_walls stays at
       // the integrator's O((ω dt)²) error of the wave energy when stable and grows without bound when not.
       const double e = e_k.total();
-      const double e_wave = (res.energy_initial - e_static) + std::abs(s.wall_work) + e_scale;
+      const double e_wave = (res.energy_initial - res.energy_static) + std::abs(s.wall_work) + e_scale;
       const double created = e - res.energy_initial - s.wall_work;
       if (!state_finite(s) || !std::isfinite(e) || created > rs.blowup_factor * e_wave) {
         std::ostringstream m;
@@ -127,11 +115,62 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
     }
     if (energy) sample_energy(s, e_k, r);
     if (probe) sample_probes(s, rs, r, &sample, &slab_hint);
-    if (progress && (k % progress_every == 0 || k == rs.n_steps)) progress(k, rs.n_steps);
+    if (hooks.progress && (k % progress_every == 0 || k == rs.n_steps)) hooks.progress(k, rs.n_steps);
+    if (hooks.stop_requested && k < rs.n_steps)
+      if (const int sig = hooks.stop_requested()) {
+        res.stop_signal = sig;
+        res.message = "stopped by signal " + std::to_string(sig) + " after step " + std::to_string(k) + " of " +
+                      std::to_string(rs.n_steps) + " (t = " + std::to_string(s.time) + " s)";
+        break;
+      }
+    if (hooks.checkpoint && hooks.checkpoint_every > 0 && k % hooks.checkpoint_every == 0 && k < rs.n_steps)
+      hooks.checkpoint(res);
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.n_rebuilds = s.list.n_builds() - builds_before;  // rebuilds during the run, after the initial build
   res.energy_final = compute_energies(s).total();
+}
+
+}  // namespace
+
+RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const RunHooks& hooks) {
+  RunResult res;
+  Engine engine(s, rs.dt);
+  const std::size_t builds_at_start = s.list.n_builds();
+  r.position0 = s.particles.position;
+  reserve_series(s, rs, r);
+  res.energy_static = compute_energies(s).total();  // before the perturbation
+  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone) {
+    const double ratio = opening_ratio(s, rs.slabs, rs.perturbation);
+    if (rs.require_linear && ratio >= 1.0)
+      throw InputError(rs.scene_file, "perturbation.amplitude",
+                       "would open contacts (largest overlap change " + std::to_string(ratio) +
+                           " x the overlap); lower the amplitude or set perturbation.linear = false");
+    apply_perturbation(s, rs.slabs, rs.perturbation);
+    evaluate_forces_readonly(s, 0.0);  // F(0) of the perturbed state; springs stay at zero
+  }
+  res.n_contacts_initial = res.n_contacts_min = res.n_contacts_max = s.counters.n_contacts + s.counters.n_wall_contacts;
+  res.n_rebuilds = s.list.n_builds() - builds_at_start;
+  res.energy_initial = compute_energies(s).total();
+  if (rs.energy_every > 0) sample_energy(s, compute_energies(s), r);
+  if (rs.probe_every > 0) sample_probes(s, rs, r, nullptr);
+  time_loop(engine, rs, r, res, hooks);
+  return res;
+}
+
+RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const ProgressFn& progress) {
+  RunHooks hooks;
+  hooks.progress = progress;
+  return run_simulation(s, rs, r, hooks);
+}
+
+RunResult resume_simulation(System& s, const RunSettings& rs, RunRecord& r, const RunResult& so_far,
+                            const RunHooks& hooks) {
+  RunResult res = so_far;
+  res.stop_signal = 0;
+  res.message.clear();
+  Engine engine(s, rs.dt, Engine::Resume{});
+  reserve_series(s, rs, r);
+  time_loop(engine, rs, r, res, hooks);
   return res;
 }
 

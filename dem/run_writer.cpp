@@ -167,8 +167,8 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
   f.write(p + "energy/dissipated", dissipated, "J");
   f.set_attr(p + "energy/dissipated", "note", "inferred from the energy balance E0 + W_walls - E(t)");
   f.set_attr(root, "steps_done", static_cast<double>(res.steps_done));
-  f.set_attr(root, "completed", res.blew_up ? "false" : "true");
-  if (res.blew_up) f.set_attr(root, "stop_reason", res.message);
+  f.set_attr(root, "completed", res.completed() ? "true" : "false");
+  if (!res.completed()) f.set_attr(root, "stop_reason", res.message);
   if (rs.probe_every > 0) write_probes(f, s, rs, r, p);
 }
 

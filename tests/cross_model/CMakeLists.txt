@@ -19,3 +19,9 @@ if(GW_WITH_CONTINUUM)
     GW_STIFFNESS_EXE="$<TARGET_FILE:stiffness_from_fabric>" GW_CONTINUUM_WAVE_EXE="$<TARGET_FILE:continuum_wave>"
     GW_WAVE_REPORT_EXE="$<TARGET_FILE:wave_report>")
 endif()
+# dem_run stopped (at a checkpoint, by a signal) and restarted: the uninterrupted run's file bit for bit.
+gw_add_test(cross_model_restart LABEL cross_model
+  SOURCES test_checkpoint_restart.cpp
+  LIBS gw_hdf5 nlohmann_json::nlohmann_json)
+add_dependencies(cross_model_restart dem_run)
+target_compile_definitions(cross_model_restart PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <sstream>
 
 #include "common/errors.h"
@@ -119,7 +120,8 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
     if (hooks.stop_requested && k < rs.n_steps)
       if (const int sig = hooks.stop_requested()) {
         res.stop_signal = sig;
-        res.message = "stopped by signal " + std::to_string(sig) + " after step " + std::to_string(k) + " of " +
+        const char* name = sig == SIGINT ? " (SIGINT)" : sig == SIGTERM ? " (SIGTERM)" : "";
+        res.message = "stopped by signal " + std::to_string(sig) + name + " after step " + std::to_string(k) + " of " +
                       std::to_string(rs.n_steps) + " (t = " + std::to_string(s.time) + " s)";
         break;
       }

@@ -152,3 +152,122 @@ TEST_CASE("restart: a random frictional packing continues bit for bit", "[cross_
   const nlohmann::json j = interrupt_and_compare("rs_random", scene, "", 43);
   CHECK(j["n_neighbour_builds"].get<int>() > 0);
 }
+
+namespace {
+
+/// Starts dem_run with `args` (stdout and stderr into `log`); returns its pid.
+pid_t spawn_dem_run(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> argv_s{kDemRun};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, kDemRun.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  REQUIRE(rc == 0);
+  return pid;
+}
+
+/// The number of elements of a dataset (-1 when absent).
+long long n_elements(const std::string& path, const std::string& name) {
+  const Datasets d = datasets(path);
+  return d.count(name) ? static_cast<long long>(d.at(name).size() / sizeof(double)) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM stops dem_run at a step boundary with a valid file and a checkpoint that continues bit for bit",
+          "[cross_model][restart][signal]") {
+  // 5000 steps of a 750-sphere column (a fraction of a second); the signal goes out once the progress
+  // bar has shown the first 0.5 %, so the run is stopped well before its end.
+  const std::string scene = kScenes + "seed_fig4_periodic.toml", log = "rs_signal.log";
+  const std::vector<std::string> sets{"--set", "packing.n_x=5", "--set", "packing.n_y=5", "--set", "packing.n_layers=30",
+                                      "--set", "time.duration=2e-3", "--set", "probes.positions=[0.01485,0.03]"};
+  std::string set_line;
+  for (const auto& s : sets) set_line += " " + s;
+  REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -q" + set_line + " -o rs_sig_full.h5 --summary rs_sig_full.h5.json") == 0);
+  std::vector<std::string> args{scene, "-o", "rs_sig.h5", "--checkpoint", "rs_sig_ck.h5", "--progress", "--summary", "rs_sig.json"};
+  args.insert(args.end(), sets.begin(), sets.end());
+  const pid_t pid = spawn_dem_run(args, log);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (gw::test::slurp(log).find("step ") == std::string::npos && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  REQUIRE(kill(pid, SIGTERM) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  INFO(gw::test::slurp(log));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
+  // The file is complete up to the step at which the run stopped: series lengths from that step.
+  CHECK(root_attr("rs_sig.h5", "completed") == "false");
+  const long long steps = std::stoll(root_attr("rs_sig.h5", "steps_done"));
+  CHECK(steps > 0);
+  CHECK(steps < 5000);
+  CHECK(n_elements("rs_sig.h5", "probes/time") == steps / 4 + 1);
+  CHECK(n_elements("rs_sig.h5", "energy/time") == steps / 10 + 1);
+  const nlohmann::json j = read_json("rs_sig.json");
+  CHECK(j["completed"] == false);
+  CHECK(j["n_steps"] == steps);
+  CHECK(j["stop_signal"] == SIGTERM);
+  REQUIRE(gw::test::run_tool(kDemRun + " --restart rs_sig_ck.h5 -q -o rs_sig_rest.h5 --summary rs_sig_rest.h5.json") == 0);
+  require_same_run("rs_sig_full.h5", "rs_sig_rest.h5");
+}
+
+TEST_CASE("restart: a truncated, mismatched or corrupted checkpoint is a one-line error naming file and dataset",
+          "[cross_model][restart]") {
+  const std::string scene = kScenes + "seed_fig4_periodic.toml", log = "rs_bad.log";
+  const std::string sets = " --set packing.n_x=3 --set packing.n_y=3 --set packing.n_layers=12 --set time.duration=2e-5 "
+                           "--set probes.positions=[0.005,0.01]";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -q" + sets + " -o rs_bad.h5 --checkpoint rs_bad_ck.h5 "
+                                 "--checkpoint-every 7", log) == 0);
+  const std::string good = gw::test::slurp("rs_bad_ck.h5");
+  REQUIRE(good.size() > 1000);
+  auto restart = [&](const std::string& ck) {
+    return gw::test::run_tool(kDemRun + " --restart " + ck + " -q -o rs_bad_out.h5", log);
+  };
+  auto one_line_naming = [&](const std::string& what) {
+    const std::string text = gw::test::slurp(log);
+    INFO(text);
+    CHECK(text.find('\n') == text.size() - 1);
+    CHECK(text.find(what) != std::string::npos);
+  };
+  SECTION("truncated: I/O error") {
+    std::ofstream("rs_trunc_ck.h5", std::ios::binary) << good.substr(0, good.size() / 2);
+    CHECK(restart("rs_trunc_ck.h5") == 3);
+    one_line_naming("rs_trunc_ck.h5");
+  }
+  SECTION("another version") {
+    std::ofstream("rs_ver_ck.h5", std::ios::binary) << good;
+    const hid_t f = H5Fopen("rs_ver_ck.h5", H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t a = H5Aopen(f, "checkpoint_version", H5P_DEFAULT);
+    const double v = 99;
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a), H5Fclose(f);
+    CHECK(restart("rs_ver_ck.h5") == 2);
+    one_line_naming("rs_ver_ck.h5");
+    one_line_naming("checkpoint_version");
+  }
+  SECTION("a dataset of the wrong shape") {
+    std::ofstream("rs_shape_ck.h5", std::ios::binary) << good;
+    const hid_t f = H5Fopen("rs_shape_ck.h5", H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "state/particles/velocity", H5P_DEFAULT);
+    const hsize_t n = 3;
+    const double v[3] = {0, 0, 0};
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t ds = H5Dcreate2(f, "state/particles/velocity", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+    H5Dclose(ds), H5Sclose(space), H5Fclose(f);
+    CHECK(restart("rs_shape_ck.h5") == 2);
+    one_line_naming("rs_shape_ck.h5");
+    one_line_naming("state/particles/velocity");
+  }
+  SECTION("--set on a restart") {
+    CHECK(gw::test::run_tool(kDemRun + " --restart rs_bad_ck.h5 -q -o rs_bad_out.h5 --set time.duration=1", log) == 2);
+    one_line_naming("--set");
+  }
+}

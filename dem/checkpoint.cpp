@@ -262,12 +262,12 @@ void read_walls(const Reader& in, System& s) {
   }
 }
 
-void read_state(const Reader& in, System& s, std::int64_t n_steps) {
+void read_state(const Reader& in, System& s) {
   Particles& P = s.particles;
   const std::size_t n = P.size();
   if (in.doubles(kState + "particles/radius", n) != P.radius || in.doubles(kState + "particles/mass", n) != P.mass)
     in.fail(kState + "particles/radius", "the radii or masses differ from those of the stored scene");
-  s.step = in.count("state", "step", 0, double(n_steps));
+  s.step = in.count("state", "step", 0, 9.0e15);
   s.time = in.attr("state", "time");
   s.wall_work = in.attr("state", "wall_work");
   P.position = in.vectors(kState + "particles/position", n);
@@ -287,7 +287,6 @@ void read_record(const Reader& in, const System& s, const RunSettings& rs, RunRe
                  StabilityReport& st) {
   res = RunResult{};
   res.steps_done = in.count(kRun, "steps_done", 0, double(rs.n_steps));
-  if (res.steps_done != s.step) in.fail("run@steps_done", "differs from state@step");
   for (const CountField& c : kCounts) res.*c.member = std::size_t(in.count(kRun, c.name, 0, 9.0e15));
   res.energy_static = in.attr(kRun, "energy_static");
   res.energy_initial = in.attr(kRun, "energy_initial");
@@ -340,7 +339,7 @@ void read_checkpoint(const std::string& path, System& s, const RunSettings& rs, 
                      StabilityReport& st) {
   const Reader in(path);
   check_header(in);
-  read_state(in, s, rs.n_steps);
+  read_state(in, s);
   read_record(in, s, rs, r, res, st);
 }
 

@@ -54,6 +54,22 @@ bool state_finite(const System& s) {
   return true;
 }
 
+/// The blow-up check after step `k` with the energy `e` [J]: energy created from nothing. Dashpots and
+/// sliding only remove energy, so E − E0 − W_walls stays at the integrator's O((ω dt)²) error of the wave
+/// energy when stable and grows without bound when not. Sets res.blew_up and the message.
+bool blown_up(const System& s, const RunSettings& rs, std::int64_t k, double e, double e_scale, RunResult& res) {
+  const double e_wave = (res.energy_initial - res.energy_static) + std::abs(s.wall_work) + e_scale;
+  const double created = e - res.energy_initial - s.wall_work;
+  if (state_finite(s) && std::isfinite(e) && created <= rs.blowup_factor * e_wave) return false;
+  std::ostringstream m;
+  m << "numerical blow-up detected at step " << k << " (t = " << s.time << " s): the energy grew by "
+    << created << " J without a source, more than " << rs.blowup_factor << " x the wave energy "
+    << e_wave << " J (or became non-finite); dt = " << rs.dt << " s is probably above the stability limit";
+  res.blew_up = true;
+  res.message = m.str();
+  return true;
+}
+
 /// Sizes of the whole series, so that a long record is not copied as it grows.
 void reserve_series(const System& s, const RunSettings& rs, RunRecord& r) {
   if (rs.probe_every <= 0) return;
@@ -98,22 +114,7 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
     res.steps_done = k;
     res.n_rebuilds = rebuilds_before + (s.list.n_builds() - builds_before);
     const Energies e_k = check || energy ? energies_from_sample(s, sample) : Energies{};
-    if (check) {
-      // Energy created from nothing: dashpots and sliding only remove energy, so E − E0 − W_walls stays at
-      // the integrator's O((ω dt)²) error of the wave energy when stable and grows without bound when not.
-      const double e = e_k.total();
-      const double e_wave = (res.energy_initial - res.energy_static) + std::abs(s.wall_work) + e_scale;
-      const double created = e - res.energy_initial - s.wall_work;
-      if (!state_finite(s) || !std::isfinite(e) || created > rs.blowup_factor * e_wave) {
-        std::ostringstream m;
-        m << "numerical blow-up detected at step " << k << " (t = " << s.time << " s): the energy grew by "
-          << created << " J without a source, more than " << rs.blowup_factor << " x the wave energy "
-          << e_wave << " J (or became non-finite); dt = " << rs.dt << " s is probably above the stability limit";
-        res.blew_up = true;
-        res.message = m.str();
-        break;
-      }
-    }
+    if (check && blown_up(s, rs, k, e_k.total(), e_scale, res)) break;
     if (energy) sample_energy(s, e_k, r);
     if (probe) sample_probes(s, rs, r, &sample, &slab_hint);
     if (hooks.progress && (k % progress_every == 0 || k == rs.n_steps)) hooks.progress(k, rs.n_steps);

@@ -6,7 +6,8 @@
 /// what is made again on reading:
 /// - stored: the scene (text, file name, overrides), positions, velocities, angular velocities, forces
 ///   and torques (velocity Verlet carries F(t) into the next step), the tangential springs of the pairs
-///   (in list order) and of the walls, the neighbour list's reference positions and its pairs, the wall
+///   (in list order: PairSprings::list() writes the vectorised kernel's run-order copy back first, and
+///   the kernel makes its copy again from the list on the first step after reading) and of the walls, the neighbour list's reference positions and its pairs, the wall
 ///   candidates, each wall's motion state, time, step, wall work and counters, every series recorded so
 ///   far with the positions at t = 0, the run's counters and energies, the stability figures at start;
 /// - made again: everything the scene fixes (radii, masses, contact law, box, wall kinds and

@@ -114,6 +114,8 @@ nlohmann::json interrupt_and_compare(const std::string& tag, const std::string& 
   REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -q " + sets + " -o " + part + " --checkpoint " + ck +
                                  " --checkpoint-every " + std::to_string(every), log) == 0);
   REQUIRE(gw::test::run_tool(kDemRun + " --restart " + ck + " -q -o " + rest + " --summary " + rest + ".json", log) == 0);
+  const int last = (read_json(full + ".json")["n_steps"].get<int>() - 1) / every * every;  // the last checkpoint
+  CHECK(read_json(rest + ".json")["restarted_after_step"] == last);
   require_same_run(full, rest);
   return read_json(full + ".json");
 }

@@ -1,7 +1,7 @@
 // The tools as a hostile user or a failing machine meets them (README: exit 2 for bad input, 3 for I/O;
 // outputs written atomically): file names reach child processes as arguments and never a shell, a
 // failed write is an I/O error that leaves neither a corrupt output nor a temporary file behind, and a
-// stopped run leaves no temporary file. Every case runs the real executables on tiny inputs.
+// stopped run leaves no temporary file (dem_run: its output up to the stop instead). Every case runs the real executables on tiny inputs.
 #include <catch2/catch.hpp>
 
 #include <fcntl.h>
@@ -135,36 +135,49 @@ TEST_CASE("concurrent runs onto one output each write their own temporary file",
 }
 
 TEST_CASE("dem_run stopped by SIGTERM or SIGINT leaves no temporary file", "[cross_model][faults]") {
-  for (int sig : {SIGTERM, SIGINT}) {
-    INFO("signal " << sig);
-    const fs::path dir = scratch("signal");
-    const std::string scene = kScenes + "seed_fig2_walls.toml", out = (dir / "run.h5").string();
-    std::vector<std::string> args = {kDemRun, scene, "-o", out, "-q", "--set", "time.duration=10"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t io;
-    posix_spawn_file_actions_init(&io);
-    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    REQUIRE(posix_spawn(&pid, argv[0], &io, nullptr, argv.data(), environ) == 0);
-    posix_spawn_file_actions_destroy(&io);
-    // The temporary file is created before the scene is prepared: wait for it (bounded), then stop the run.
-    bool seen = false;
-    for (int k = 0; k < 3000 && !seen; ++k) {
-      for (const auto& e : fs::directory_iterator(dir)) seen |= e.path().filename().string().rfind("run.h5.tmp.", 0) == 0;
-      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // One signal: the run stops after its next step and writes its output (README: exit 128 + signal); a
+  // second one (the other signal: two of one kind may merge while pending) removes the temporary file and
+  // ends the process by that signal, writing nothing.
+  for (const int n_signals : {1, 2})
+    for (int sig : {SIGTERM, SIGINT}) {
+      if (n_signals == 2 && sig == SIGINT) continue;
+      INFO("signal " << sig << " sent, " << n_signals << " signals");
+      const fs::path dir = scratch("signal");
+      const std::string scene = kScenes + "seed_fig2_walls.toml", out = (dir / "run.h5").string();
+      std::vector<std::string> args = {kDemRun, scene, "-o", out, "-q", "--set", "time.duration=10"};
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      posix_spawn_file_actions_t io;
+      posix_spawn_file_actions_init(&io);
+      posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+      posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
+      pid_t pid = 0;
+      REQUIRE(posix_spawn(&pid, argv[0], &io, nullptr, argv.data(), environ) == 0);
+      posix_spawn_file_actions_destroy(&io);
+      // The temporary file is created before the scene is prepared: wait for it (bounded), then stop the run
+      // (the scene's set-up takes far longer than two kill() calls).
+      bool seen = false;
+      for (int k = 0; k < 3000 && !seen; ++k) {
+        for (const auto& e : fs::directory_iterator(dir)) seen |= e.path().filename().string().rfind("run.h5.tmp.", 0) == 0;
+        if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      CHECK(seen);
+      kill(pid, sig);
+      if (n_signals == 2) kill(pid, SIGINT);
+      int status = 0;
+      REQUIRE(waitpid(pid, &status, 0) == pid);
+      if (n_signals == 1) {
+        CHECK(WIFEXITED(status));
+        CHECK(WEXITSTATUS(status) == 128 + sig);
+        CHECK(listing(dir) == "run.h5 ");
+      } else {
+        CHECK(WIFSIGNALED(status));
+        CHECK((WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT));
+        CHECK(listing(dir).empty());
+      }
+      fs::remove_all(dir);
     }
-    CHECK(seen);
-    kill(pid, sig);
-    int status = 0;
-    REQUIRE(waitpid(pid, &status, 0) == pid);
-    CHECK(WIFSIGNALED(status));
-    CHECK(WTERMSIG(status) == sig);
-    CHECK(listing(dir).empty());
-    fs::remove_all(dir);
-  }
 }
 
 TEST_CASE("a bad command line is bad input (2) for every tool, --help exits 0", "[cross_model][faults]") {

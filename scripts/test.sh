@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, configures, builds, runs the default test tiers
-# (unit, verification, cross_model, regression — never bench).
+# (unit, verification, cross_model, regression, install — never bench).
 #   scripts/test.sh               Release build in build/, all default tiers
 #   scripts/test.sh --sanitize    additionally an ASan+UBSan build in build-asan/, unit + verification tiers
 # In CI (CI=true) warnings are errors and the sanitizer pass runs too.

@@ -17,6 +17,7 @@
 #include "common/scene.h"
 #include "common/temp_output.h"
 #include "dem/contact_params.h"
+#include "dem/energy_balance.h"
 #include "dem/engine.h"
 #include "dem/run_driver.h"
 #include "dem/run_writer.h"
@@ -84,6 +85,12 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
                       {"contacts_max_sliding", res.n_sliding_max}, {"energy_initial", res.energy_initial},
                       {"energy_final", res.energy_final}, {"completed", !res.blew_up}, {"kernel", "velocity Verlet"}};
   j["wave_speeds"] = wave_speeds_json(wave_probe_pairs(sys, rs, rec));
+  const gw::dem::EnergyBalance bal = gw::dem::energy_balance(rec, res.energy_static);
+  if (!rec.energy_time.empty())  // E(t) + D(t) − W(t) − E0 (energy_balance.h)
+    j["energy_balance"] = {{"dissipated_dashpot", rec.dissipated_dashpot.back()},
+                           {"dissipated_sliding", rec.dissipated_sliding.back()}, {"input", bal.input},
+                           {"residual_max_abs", bal.max_abs}, {"residual_final", bal.final},
+                           {"residual_relative", bal.relative()}, {"drift", bal.drift}};
   if (res.blew_up) j["stop_reason"] = res.message;
   if (!o.quiet) {
     std::printf("%lld steps in %.3f s: %.1f ns per particle-step; contacts %zu (particle) + %zu (wall); "
@@ -92,6 +99,11 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
                 static_cast<long long>(res.steps_done), res.wall_seconds, ns, sys.counters.n_contacts,
                 sys.counters.n_wall_contacts, res.n_rebuilds, res.n_contacts_initial - res.n_contacts_min,
                 res.n_sliding_max, res.energy_initial, res.energy_final);
+    if (!rec.energy_time.empty())
+      std::printf("energy balance E + D - W - E0: dissipated %.4e J (dashpots %.4e, sliding %.4e); residual max "
+                  "%.3e J = %.2e of the input %.4e J, final %.3e J, drift %.3e J\n",
+                  bal.dissipated, rec.dissipated_dashpot.back(), rec.dissipated_sliding.back(), bal.max_abs,
+                  bal.relative(), bal.input, bal.final, bal.drift);
     for (const auto& w : j["wave_speeds"]) {
       if (w.contains("error")) {
         std::printf("  wave speed %-34s %-18s failed: %s\n", w["signal"].get<std::string>().c_str(),

@@ -15,6 +15,7 @@ add_library(gw_dem STATIC
   scene_setup.cpp
   run_driver.cpp
   run_writer.cpp
+  energy_balance.cpp
   perturbation.cpp
   # random packings (issue 7)
   random_packing.cpp

@@ -8,7 +8,7 @@
 namespace gw::dem {
 namespace {
 
-/// Pairs per batch: the batch arrays (46 × 64 doubles = 23 kB) stay in L1.
+/// Pairs per batch: the batch arrays (51 × 64 doubles = 26 kB) stay in L1.
 constexpr std::size_t kBatch = 64;
 
 /// Per-batch inputs and results, structure of arrays. The gather loop fills the inputs from the
@@ -33,7 +33,20 @@ struct Batch {
   alignas(64) double tx[kBatch], ty[kBatch], tz[kBatch];     // trial tangential force
   alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch];     // tangential velocity the dashpot sees
   alignas(64) double delta[kBatch];                          // overlap, 0 out of contact (sampled passes)
+  // Sampled passes (≥ kSampleDissipation), for batch_dissipation: 1 in contact, δ̇ the normal dashpot saw.
+  alignas(64) double on[kBatch], ddot[kBatch];
 };
+
+/// ξ_r = ξ' − v_t dt of lane k, the old spring rotated into the tangent plane (sliding_loss), with v_t
+/// recomputed from the batch's inputs (contact_point_tangential) rather than kept by the law loop.
+void rotated_spring(const Batch& b, std::size_t k, double dt, double xr[3]) {
+  const double n[3] = {b.nx[k], b.ny[k], b.nz[k]}, dv[3] = {b.vx[k], b.vy[k], b.vz[k]};
+  const double ai = b.arm_i[k], aj = b.arm_j[k];
+  const double ws[3] = {ai * b.wix[k] + aj * b.wjx[k], ai * b.wiy[k] + aj * b.wjy[k], ai * b.wiz[k] + aj * b.wjz[k]};
+  double vt[3];
+  contact_point_tangential(dv, ws, n, vt);
+  xr[0] = b.sx[k] - dt * vt[0], xr[1] = b.sy[k] - dt * vt[1], xr[2] = b.sz[k] - dt * vt[2];
+}
 
 /// Running counts of the law loop (integers: a floating-point sum would be an ordered reduction, which
 /// blocks vectorisation).
@@ -163,7 +176,8 @@ std::size_t batch_law(const ContactParams& p, double dt, std::size_t m, double* 
     }
     const double n[3] = {l[0] * inv_r, l[1] * inv_r, l[2] * inv_r};  // unit normal from j to i
     const double delta = sum - r;                                    // overlap δ
-    const double fn = on * normal_force(p, delta, -b.ul[k] * inv_r);  // δ̇ = −(u_i − u_j)·n
+    const double ddot = -b.ul[k] * inv_r;                             // δ̇ = −(u_i − u_j)·n
+    const double fn = on * normal_force(p, delta, ddot);
     n_contacts += static_cast<std::size_t>(on);
     n_tension += static_cast<std::size_t>(fn < 0.0);
     double fc[3] = {fn * n[0], fn * n[1], fn * n[2]};
@@ -171,10 +185,16 @@ std::size_t batch_law(const ContactParams& p, double dt, std::size_t m, double* 
       n_sliding += static_cast<std::size_t>(
           lane_tangential<kDashpotT, kWriteHistory>(p, dt, k, n, fn, on, delta, sp, sn, rescale, spring, b, fc));
     b.fx[k] = fc[0], b.fy[k] = fc[1], b.fz[k] = fc[2];
+    // Sampled passes keep what batch_dissipation needs. Stores only: a product used a second time here
+    // would change how the compiler fuses the force's multiply–adds, and the force of a sampled pass
+    // must be the same, bit for bit, as an unsampled one's.
+    if constexpr (kSample >= kSampleDissipation) {
+      b.on[k] = on, b.ddot[k] = ddot, b.fn[k] = fn;
+      b.delta[k] = on * delta;
+    }
     if constexpr (kSample >= kSampleEnergy) {
       const double d_on = on * delta;
       e_normal += 0.5 * p.k_n * d_on * d_on;
-      b.delta[k] = d_on;
       if constexpr (!kFriction) b.nx[k] = n[0], b.ny[k] = n[1], b.nz[k] = n[2];
     }
   }
@@ -186,9 +206,11 @@ std::size_t batch_law(const ContactParams& p, double dt, std::size_t m, double* 
 }
 
 /// The Coulomb limit (contact_law.h, coulomb_limit) for the sliding lanes of the batch, which the law
-/// loop left at their trial force: the force, the torque factor and the spring at the cone.
-template <bool kDashpotT, bool kWriteHistory>
-void batch_coulomb(const ContactParams& p, std::size_t m, double* spring, Batch& b) {
+/// loop left at their trial force: the force, the torque factor and the spring at the cone (and, in
+/// sampled passes, the energy the cut took, contact_law.h sliding_loss).
+template <bool kDashpotT, bool kWriteHistory, int kSample>
+double batch_coulomb(const ContactParams& p, double dt, std::size_t m, double* spring, Batch& b) {
+  double loss = 0;
   for (std::size_t k = 0; k < m; ++k) {
     if (b.slide[k] == 0.0) continue;
     const double n[3] = {b.nx[k], b.ny[k], b.nz[k]}, fn = b.fn[k];
@@ -196,6 +218,11 @@ void batch_coulomb(const ContactParams& p, std::size_t m, double* spring, Batch&
     double vt_d[3] = {0.0, 0.0, 0.0}, f[3], s[3];
     if constexpr (kDashpotT) vt_d[0] = b.dx[k], vt_d[1] = b.dy[k], vt_d[2] = b.dz[k];
     coulomb_limit(p, fn, vt_d, xi, ft, f, s);
+    if constexpr (kSample >= kSampleDissipation) {
+      double xr[3];
+      rotated_spring(b, k, dt, xr);
+      loss += sliding_loss(p.k_t, xi, xr, s);
+    }
     if constexpr (kWriteHistory)
       for (int d = 0; d < 3; ++d) spring[3 * k + d] = s[d];
     b.fx[k] = fn * n[0] + f[0], b.fy[k] = fn * n[1] + f[1], b.fz[k] = fn * n[2] + f[2];
@@ -203,6 +230,33 @@ void batch_coulomb(const ContactParams& p, std::size_t m, double* spring, Batch&
     b.cy[k] = n[2] * f[0] - n[0] * f[2];
     b.cz[k] = n[0] * f[1] - n[1] * f[0];
   }
+  return loss;
+}
+
+/// The dashpots' power of the batch (contact_law.h normal_dashpot_power, + γ_t |v_t|² with a tangential
+/// dashpot) and the loss of the springs that opening contacts forgot (sliding_loss with ξ = 0), added
+/// to `smp`; 8 partial sums so that the loop vectorises (an ordered sum would not).
+template <bool kFriction, bool kDashpotT>
+void batch_dissipation(const ContactParams& p, double dt, std::size_t m, const Batch& b, ContactSample* smp) {
+  double pw[8] = {0, 0, 0, 0, 0, 0, 0, 0}, loss[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  auto lane = [&](std::size_t k, int l) {
+    double q = b.on[k] * normal_dashpot_power(p, b.delta[k], b.ddot[k], b.fn[k]);
+    if constexpr (kDashpotT) q += b.on[k] * p.gamma_t * (b.dx[k] * b.dx[k] + b.dy[k] * b.dy[k] + b.dz[k] * b.dz[k]);
+    pw[l] += q;
+    if constexpr (kFriction) {
+      const double xt[3] = {b.sx[k], b.sy[k], b.sz[k]}, zero[3] = {0, 0, 0};
+      double xr[3];
+      rotated_spring(b, k, dt, xr);
+      loss[l] += (1.0 - b.on[k]) * sliding_loss(p.k_t, xt, xr, zero);
+    }
+  };
+  std::size_t k = 0;
+  for (; k + 8 <= m; k += 8)
+    for (int l = 0; l < 8; ++l) lane(k + l, l);
+  for (; k < m; ++k) lane(k, 0);
+  auto sum8 = [](const double a[8]) { return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7])); };
+  smp->dashpot_power += sum8(pw);
+  if constexpr (kFriction) smp->sliding_loss += sum8(loss);
 }
 
 /// Adds the batch's forces and torques into both particles of each pair (Newton's third law). Pairs
@@ -272,7 +326,11 @@ void pair_kernel(System& s, double dt, StepCounters& c, ContactSample* smp) {
     batch_gather<kFriction, kDashpotT>(in, e0, m, b);
     double* batch_spring = spring ? spring + 3 * e0 : nullptr;
     if (batch_law<kFriction, kDashpotT, kWriteHistory, kSample>(p, dt, m, batch_spring, b, cnt, smp) > 0)
-      if constexpr (kFriction) batch_coulomb<kDashpotT, kWriteHistory>(p, m, batch_spring, b);
+      if constexpr (kFriction) {
+        const double loss = batch_coulomb<kDashpotT, kWriteHistory, kSample>(p, dt, m, batch_spring, b);
+        if constexpr (kSample >= kSampleDissipation) smp->sliding_loss += loss;
+      }
+    if constexpr (kSample >= kSampleDissipation) batch_dissipation<kFriction, kDashpotT>(p, dt, m, b, smp);
     if constexpr (kFriction && kSample >= kSampleEnergy)  // the springs as the pass leaves them
       if (batch_spring)
         for (std::size_t k = 0; k < 3 * m; ++k) smp->elastic_tangential += 0.5 * p.k_t * batch_spring[k] * batch_spring[k];
@@ -303,6 +361,29 @@ bool pair_forces(System& s, double dt, StepCounters& c, double half_kick, Contac
   return false;  // the batched kernel leaves the kick to the caller
 }
 
+namespace {
+
+/// A wall contact's dissipation in a sampled pass: the dashpots' power (contact_law.h
+/// normal_dashpot_power, + γ_t |u_t|²) and, with friction, the loss of the spring that went from `old`
+/// (before the pass) to `now` (after it) through the trial spring, recomputed here (sliding_loss).
+/// Out of line so that the force's own arithmetic is compiled as in an unsampled pass (a product
+/// shared with this code would change how its multiply–adds are fused).
+[[gnu::noinline]] void wall_dissipation(const ContactParams& p, double delta, double delta_dot, double f_n,
+                                        const double n[3], const double vt[3], const double ut[3], double dt,
+                                        const double old[3], const double now[3], bool friction, ContactSample* smp) {
+  smp->dashpot_power += normal_dashpot_power(p, delta, delta_dot, f_n);
+  if (!friction) return;
+  smp->dashpot_power += p.gamma_t * (ut[0] * ut[0] + ut[1] * ut[1] + ut[2] * ut[2]);
+  const double s2 = old[0] * old[0] + old[1] * old[1] + old[2] * old[2];
+  const double sn = old[0] * n[0] + old[1] * n[1] + old[2] * n[2];
+  double xi[3], trial_force[3], xr[3];
+  spring_force(p, n, vt, ut, dt, sn, spring_rescale(s2, sn * sn), old, xi, trial_force);
+  for (int d = 0; d < 3; ++d) xr[d] = xi[d] - dt * vt[d];  // ξ_r = ξ' − v_t dt
+  smp->sliding_loss += sliding_loss(p.k_t, xi, xr, now);
+}
+
+}  // namespace
+
 template <bool kFriction, bool kWriteHistory, int kSample>
 void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
   Particles& P = s.particles;
@@ -317,6 +398,8 @@ void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
     for (std::uint32_t i : s.wall_candidates[wi]) {
       const double delta = P.radius[i] - (P.position[i][ax] - wall.position) * wall.inward();
       if (delta <= 0) {
+        if constexpr (kFriction && kSample >= kSampleDissipation)  // the spring an opening contact forgets
+          smp->sliding_loss += 0.5 * p.k_t * norm2(s.wall_spring[wi][i]);
         if constexpr (kFriction && kWriteHistory) s.wall_spring[wi][i] = Vec3{};
         continue;
       }
@@ -334,14 +417,19 @@ void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
         const Vec3 uc = du - cross(arm * (P.omega_pred.size() == P.size() ? P.omega_pred[i] : P.omega[i]), nrm);
         const Vec3 vt = vc - dot(vc, nrm) * nrm, ut = uc - dot(uc, nrm) * nrm;
         const double nn[3] = {nrm.x, nrm.y, nrm.z}, vv[3] = {vt.x, vt.y, vt.z}, uu[3] = {ut.x, ut.y, ut.z};
-        double sp[3] = {s.wall_spring[wi][i].x, s.wall_spring[wi][i].y, s.wall_spring[wi][i].z}, ft[3];
+        const double old[3] = {s.wall_spring[wi][i].x, s.wall_spring[wi][i].y, s.wall_spring[wi][i].z};
+        double sp[3] = {old[0], old[1], old[2]}, ft[3];
         c.n_sliding += tangential_law(p, nn, vv, uu, fn, dt, sp, ft) > 0.5;
+        if constexpr (kSample >= kSampleDissipation)
+          wall_dissipation(p, delta, -dot(du, nrm), fn, nn, vv, uu, dt, old, sp, true, smp);
         if constexpr (kWriteHistory) s.wall_spring[wi][i] = {sp[0], sp[1], sp[2]};
         if constexpr (kSample >= kSampleEnergy) smp->elastic_tangential += 0.5 * p.k_t * norm2(s.wall_spring[wi][i]);
         const Vec3 f_t{ft[0], ft[1], ft[2]};
         fc += f_t;
         P.torque[i] -= arm * cross(nrm, f_t);
       }
+      if constexpr (!kFriction && kSample >= kSampleDissipation)
+        wall_dissipation(p, delta, -dot(du, nrm), fn, nullptr, nullptr, nullptr, dt, nullptr, nullptr, false, smp);
       P.force[i] += fc;
       f_wall -= fc[ax];
       if constexpr (kSample >= kSampleStress) {  // x_i − x^c = (a_i − δ/2) n, as for a pair
@@ -359,6 +447,7 @@ void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
 #define GW_INSTANTIATE_ALL(S) \
   GW_INSTANTIATE(false, false, S) GW_INSTANTIATE(false, true, S) GW_INSTANTIATE(true, false, S) GW_INSTANTIATE(true, true, S)
 GW_INSTANTIATE_ALL(kSampleNone)
+GW_INSTANTIATE_ALL(kSampleDissipation)
 GW_INSTANTIATE_ALL(kSampleEnergy)
 GW_INSTANTIATE_ALL(kSampleStress)
 #undef GW_INSTANTIATE_ALL

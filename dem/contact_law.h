@@ -99,6 +99,31 @@ inline double tangential_law(const ContactParams& p, const double n[3], const do
   return coulomb_limit(p, f_n, vt_d, xi, ft, f, s);
 }
 
+/// Power of the normal dashpot on the relative motion [W]: the force beyond the spring, f_n − k_n δ
+/// (γ_n δ̇, or −k_n δ where DashpotTension::kClip cut f_n to 0), times δ̇; ≥ 0 in both cases. `f_n`
+/// the normal force of normal_force(p, delta, delta_dot), `delta_dot` the one the dashpot saw.
+inline double normal_dashpot_power(const ContactParams& p, double delta, double delta_dot, double f_n) {
+  return (f_n - p.k_n * delta) * delta_dot;
+}
+
+/// Energy the Coulomb limit took from the spring in one step [J], consistent with the integrator.
+/// Over a step the spring goes from ξ_r (the old spring rotated into the tangent plane, spring_force)
+/// to the trial ξ' = ξ_r + Δ (Δ = v_t dt) and is then cut back to ξ on the cone. Velocity Verlet
+/// applies each force over half a step on both sides of its evaluation, so the spring force does the
+/// trapezoidal work ½ k_t (ξ_r + ξ)·Δ on the relative motion while the spring's energy changes by
+/// ½ k_t (|ξ|² − |ξ_r|²); the difference is the energy lost,
+///   D = ½ k_t (ξ_r + ξ)·Δ − ½ k_t (|ξ|² − |ξ_r|²) = ½ k_t (ξ' − ξ)·(ξ_r + ξ),
+/// zero for a sticking contact (ξ = ξ'), μ f_n |Δ| for steady sliding (ξ_r = ξ on the cone, along Δ:
+/// the Coulomb work μ F_n × slip), and ½ k_t (|ξ_r|² + ξ_r·Δ) for a spring forgotten by an opening
+/// contact (ξ = 0). (The bare drop ½ k_t (|ξ'|² − |ξ|²) would add ½ k_t (ξ' − ξ)·Δ, second order per
+/// step and so first order over a run.) With a tangential dashpot the spring on the cone is
+/// −(f_t + γ_t v_t)/k_t, which lies beyond ξ' where the dashpot's force alone exceeds the cone: D < 0
+/// there, and the dashpot's γ_t |v_t|² carries the difference. `xt` = ξ', `xr` = ξ_r, `xn` = ξ.
+inline double sliding_loss(double k_t, const double xt[3], const double xr[3], const double xn[3]) {
+  return 0.5 * k_t * ((xt[0] - xn[0]) * (xr[0] + xn[0]) + (xt[1] - xn[1]) * (xr[1] + xn[1]) +
+                      (xt[2] - xn[2]) * (xr[2] + xn[2]));
+}
+
 /// Result of the tangential law.
 struct TangentialResult {
   Vec3 force;      ///< tangential force on particle i [N]

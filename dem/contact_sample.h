@@ -10,13 +10,24 @@
 namespace gw::dem {
 
 /// How much a force pass accumulates (a template argument of the kernels).
-inline constexpr int kSampleNone = 0;    ///< forces only
-inline constexpr int kSampleEnergy = 1;  ///< + the elastic energies
-inline constexpr int kSampleStress = 2;  ///< + each particle's contact stress sum
+inline constexpr int kSampleNone = 0;         ///< forces only
+inline constexpr int kSampleDissipation = 1;  ///< + the dashpots' power and the sliding loss
+inline constexpr int kSampleEnergy = 2;       ///< + the elastic energies
+inline constexpr int kSampleStress = 3;       ///< + each particle's contact stress sum
+inline constexpr int kSampleLevels = 4;       ///< number of levels
 
 /// Sums of one force pass.
 struct ContactSample {
-  int level = kSampleEnergy;  ///< kSampleEnergy or kSampleStress: what to accumulate
+  int level = kSampleEnergy;  ///< kSampleDissipation, kSampleEnergy or kSampleStress: what to accumulate
+  /// Power of the dashpots in the state of the pass [W]: Σ (f_n − k_n δ) δ̇ + γ_t |v_t|² over closed pair
+  /// and wall contacts, with the velocities the dashpots saw (the predicted ones in a step, engine.h).
+  /// f_n − k_n δ is the normal dashpot's force (γ_n δ̇, or −k_n δ where DashpotTension::kClip cut f_n to
+  /// 0); its power on the relative motion is that force times δ̇, the tangential one's γ_t |v_t|².
+  double dashpot_power = 0;
+  /// Elastic energy the tangential springs lost in the pass [J]: Σ ½ k_t (|ξ'|² − |ξ|²) over the
+  /// contacts the Coulomb limit cut back from the trial spring ξ' to ξ on the cone (the work of sliding,
+  /// contact_law.h), plus ½ k_t |ξ|² of each spring that an opening contact forgot.
+  double sliding_loss = 0;
   double elastic_normal = 0;      ///< Σ ½ k_n δ² over closed pair and wall contacts [J]
   double elastic_tangential = 0;  ///< Σ ½ k_t |ξ|² over the springs after the pass [J]
   /// Per particle p (level kSampleStress), Σ_c f^c ⊗ (x_p − x^c) symmetrised, Voigt xx, yy, zz, yz,
@@ -30,7 +41,7 @@ struct ContactSample {
 
   /// Zeroes the sums for `n` particles (the stress arrays only at level kSampleStress).
   void reset(std::size_t n) {
-    elastic_normal = elastic_tangential = 0;
+    dashpot_power = sliding_loss = elastic_normal = elastic_tangential = 0;
     for (auto& a : stress) a.assign(level >= kSampleStress ? n + kStressPadding : 0, 0.0);
   }
   /// Whether the stress sums are there for `n` particles.

@@ -151,6 +151,12 @@ void step_impl(System& s, double dt, ContactSample* smp) {
   }
   if (kick_predict_drift<kFriction>(P, dt, s.list, s.list.rebuild_limit2(wall_travel))) rebuild_with(s, kFriction);
   const bool kicked = compute_forces<kFriction, kWalls, true, kSample>(s, dt, h, smp);
+  if constexpr (kSample >= kSampleDissipation) {
+    Dissipation& d = s.dissipation;
+    d.dashpot += h * (d.power + smp->dashpot_power);  // trapezoidal rule (system.h)
+    d.power = smp->dashpot_power;
+    d.sliding += smp->sliding_loss;
+  }
   if constexpr (kWalls)
     for (const Wall& w : s.walls) s.wall_work += -0.5 * w.force * (w.position - w.position_before);
   if (!kicked) kick<kFriction>(P, h);
@@ -160,8 +166,9 @@ void step_impl(System& s, double dt, ContactSample* smp) {
 }
 
 template <bool kFriction, bool kWalls>
-void set_kernels(void (*fn[3])(System&, double, ContactSample*)) {
+void set_kernels(void (*fn[kSampleLevels])(System&, double, ContactSample*)) {
   fn[kSampleNone] = step_impl<kFriction, kWalls, kSampleNone>;
+  fn[kSampleDissipation] = step_impl<kFriction, kWalls, kSampleDissipation>;
   fn[kSampleEnergy] = step_impl<kFriction, kWalls, kSampleEnergy>;
   fn[kSampleStress] = step_impl<kFriction, kWalls, kSampleStress>;
 }
@@ -209,9 +216,14 @@ StepCounters evaluate_forces_readonly(System& s, double dt, ContactSample* sampl
   if (P.velocity_pred.size() == P.size()) P.velocity_pred = P.velocity;
   if (P.omega_pred.size() == P.size()) P.omega_pred = P.omega;
   for (Wall& w : s.walls) w.velocity_pred = w.velocity;
-  if (!sample) readonly_forces<kSampleNone>(s, dt, nullptr);
-  else if (sample->level >= kSampleStress) readonly_forces<kSampleStress>(s, dt, sample);
-  else readonly_forces<kSampleEnergy>(s, dt, sample);
+  // At least the dashpot power, which the trapezoidal rule of the next step's dissipation starts from.
+  ContactSample own;
+  own.level = kSampleDissipation;
+  ContactSample* smp = sample ? sample : &own;
+  if (smp->level >= kSampleStress) readonly_forces<kSampleStress>(s, dt, smp);
+  else if (smp->level >= kSampleEnergy) readonly_forces<kSampleEnergy>(s, dt, smp);
+  else readonly_forces<kSampleDissipation>(s, dt, smp);
+  s.dissipation.power = smp->dashpot_power;
   return s.counters;
 }
 

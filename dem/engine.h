@@ -36,7 +36,7 @@ private:
   using StepFn = void (*)(System&, double, ContactSample*);
   System* system_;
   double dt_;
-  StepFn step_fn_[3];  ///< by sampling level
+  StepFn step_fn_[kSampleLevels];  ///< by sampling level
   std::string kernel_name_;
 };
 
@@ -48,7 +48,8 @@ void rebuild_lists(System& system);
 /// Recomputes forces and torques for the current positions and velocities without advancing time
 /// and without changing any contact history (used by probes and tests). With dt = 0 the tangential
 /// force is −k_t ξ − γ_t v_t from the stored springs. Returns the counters. With `sample`, fills it at
-/// its level as a step's force pass does (the springs as stored).
+/// its level as a step's force pass does (the springs as stored). Sets system.dissipation.power (the
+/// dashpot power of this state, where the next step's trapezoidal rule starts) and nothing else of it.
 StepCounters evaluate_forces_readonly(System& system, double dt, ContactSample* sample = nullptr);
 
 }  // namespace gw::dem

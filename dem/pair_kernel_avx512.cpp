@@ -57,7 +57,7 @@ struct State {
 };
 
 /// Inputs and outputs of the law per pair (layout of Law).
-constexpr int kInputs = 17, kOutputs = 12;
+constexpr int kInputs = 17, kOutputs = 14;
 
 /// 8 Vec3 (24 doubles at p) to their x, y and z lanes, and back: element 3 k + d of the 24 sits in
 /// vector (3 k + d) / 8 at (3 k + d) % 8; each output takes two two-source permutes.
@@ -298,15 +298,16 @@ struct Counts {
 /// in[3..5] u_i − u_j (predicted velocities: the normal dashpot), in[6..8] v_i − v_j (mid-step: the
 /// spring), in[9..11] ω_i, in[12..14] ω_j, in[15] a_i, in[16] a_j. Outputs: f on i (3), n × f_t (3),
 /// the lever arms a_i − δ/2 and a_j − δ/2 (torques −arm n × f_t), n (3) and δ (0 out of contact), the
-/// last four for sampled passes only (dead code otherwise). Lanes out of contact give zero force and a
-/// zero spring.
+/// sliding loss over ½ k_t (contact_law.h sliding_loss) and the normal dashpot's power
+/// (normal_dashpot_power), the last six for sampled passes only (dead code otherwise). Lanes out of
+/// contact give zero force and a zero spring.
 struct Law {
   V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
 
   /// The normal part: contact mask (within `mask`), r², 1/r, n, δ and f_n (0 out of contact).
   struct Normal {
     __mmask8 on, tension;
-    V r2, inv_r, nx, ny, nz, delta, fn;
+    V r2, inv_r, nx, ny, nz, delta, fn, power;
   };
   [[gnu::always_inline]] inline Normal normal(const V x[kInputs], __mmask8 mask) const {
     Normal N;
@@ -320,6 +321,7 @@ struct Law {
     const V ul = dot(x[3], x[4], x[5], lx, ly, lz);
     N.fn = keep(N.on, vmax(fnma(gn * N.inv_r, ul, kn * N.delta), floor_n));
     N.tension = _mm512_mask_cmp_pd_mask(N.on, N.fn, _mm512_setzero_pd(), _CMP_LT_OQ);
+    N.power = keep(N.on, fnma(kn, N.delta, N.fn) * (ul * N.inv_r)) * splat(-1.0);  // (f_n − k_n δ) δ̇
     return N;
   }
 
@@ -331,6 +333,7 @@ struct Law {
     const V hd = splat(0.5) * N.delta;
     out[6] = x[15] - hd, out[7] = x[16] - hd;
     out[8] = N.nx, out[9] = N.ny, out[10] = N.nz, out[11] = keep(N.on, N.delta);
+    out[12] = _mm512_setzero_pd(), out[13] = N.power;
     cnt.on += static_cast<std::size_t>(__builtin_popcount(N.on));
     cnt.tension += static_cast<std::size_t>(__builtin_popcount(N.tension));
   }
@@ -364,6 +367,8 @@ struct Law {
     // ξ' = rescale (ξ − (ξ·n) n) + v_t dt, f_t = −k_t ξ' (γ_t = 0; contact_law.h spring_force).
     auto advance = [&](V sp, V nn, V vc) { return fma(rescale, fnma(sn, nn, sp), dt * fnma(vcn, nn, vc)); };
     const V xx = advance(sx, nx, vcx), xy = advance(sy, ny, vcy), xz = advance(sz, nz, vcz);
+    // ξ_r = rescale (ξ − (ξ·n) n), the old spring rotated into the tangent plane (sampled passes only).
+    const V rx = rescale * fnma(sn, nx, sx), ry = rescale * fnma(sn, ny, sy), rz = rescale * fnma(sn, nz, sz);
     // Coulomb: |f_t| = k_t |ξ'| ≤ μ max(f_n, 0); beyond it f_t = −μ f_n ξ'/|ξ'| (on the cone) and
     // ξ = −f_t / k_t.
     const V x2 = dot(xx, xy, xz, xx, xy, xz);
@@ -383,6 +388,8 @@ struct Law {
     out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
     out[6] = arm_i, out[7] = arm_j;
     out[8] = nx, out[9] = ny, out[10] = nz, out[11] = keep(on, N.delta);
+    // (ξ' − ξ)·(ξ_r + ξ): zero where the spring sticks, the cut where it slides, ξ'·ξ_r where it opens.
+    out[12] = keep(mask, dot(xx - sx, xy - sy, xz - sz, rx + sx, ry + sy, rz + sz)), out[13] = N.power;
     cnt.on += static_cast<std::size_t>(__builtin_popcount(on));
     cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide));
     cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension));
@@ -438,9 +445,15 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
   double* const run_xi = kFriction ? springs.run_order(kWriteHistory) : nullptr;
   double* spring = kFriction && !springs.empty() ? &springs.outside_runs()->x : nullptr;  // the groups'
   Counts cnt;
-  // Sampled passes: Σ δ² and Σ |ξ|² per lane (the springs as the pass leaves them in s.pair_spring).
+  // Sampled passes: Σ δ² and Σ |ξ|² per lane (the springs as the pass leaves them in s.pair_spring),
+  // the dashpot power and the sliding loss.
   V e_delta2 = _mm512_setzero_pd(), e_spring2 = _mm512_setzero_pd();
+  V d_power = _mm512_setzero_pd(), d_loss = _mm512_setzero_pd();
   auto add_energies = [&](const V o[kOutputs], V sx, V sy, V sz) {
+    if constexpr (kSample >= kSampleDissipation) {
+      d_power = _mm512_add_pd(d_power, o[13]);
+      if constexpr (kFriction) d_loss = _mm512_add_pd(d_loss, o[12]);
+    }
     if constexpr (kSample >= kSampleEnergy) {
       e_delta2 = fma(o[11], o[11], e_delta2);
       if constexpr (kFriction) e_spring2 = fma(sx, sx, fma(sy, sy, fma(sz, sz, e_spring2)));
@@ -585,6 +598,10 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
     scatter_add(vj, -1.0, o[7]);
   }
   unpack<kFriction>(S, P, half_kick);
+  if constexpr (kSample >= kSampleDissipation) {
+    smp->dashpot_power += _mm512_reduce_add_pd(d_power);
+    if constexpr (kFriction) smp->sliding_loss += 0.5 * p.k_t * _mm512_reduce_add_pd(d_loss);
+  }
   if constexpr (kSample >= kSampleEnergy) {
     smp->elastic_normal += 0.5 * p.k_n * _mm512_reduce_add_pd(e_delta2);
     if constexpr (kFriction) smp->elastic_tangential += 0.5 * p.k_t * _mm512_reduce_add_pd(e_spring2);
@@ -601,6 +618,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
   template bool pair_forces_avx512<true, false, S>(System&, double, StepCounters&, double, ContactSample*);  \
   template bool pair_forces_avx512<true, true, S>(System&, double, StepCounters&, double, ContactSample*);
 GW_INSTANTIATE(kSampleNone)
+GW_INSTANTIATE(kSampleDissipation)
 GW_INSTANTIATE(kSampleEnergy)
 GW_INSTANTIATE(kSampleStress)
 #undef GW_INSTANTIATE

@@ -19,6 +19,8 @@ void sample_energy(const System& s, const Energies& e, RunRecord& r) {
   r.elastic_normal.push_back(e.elastic_normal);
   r.elastic_tangential.push_back(e.elastic_tangential);
   r.wall_work.push_back(s.wall_work);
+  r.dissipated_dashpot.push_back(s.dissipation.dashpot);
+  r.dissipated_sliding.push_back(s.dissipation.sliding);
 }
 
 /// The probes of the current state; `sample` holds the contact stresses of the force pass that ended the
@@ -68,6 +70,7 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
     for (auto* v : {&r.layer_displacement, &r.layer_velocity, &r.layer_angular_velocity}) v->reserve(n_t * n_l * 3);
   }
   const double e_static = compute_energies(s).total();  // before the perturbation
+  res.energy_static = e_static;
   if (rs.perturbation.kind != LayerPerturbation::Kind::kNone) {
     const double ratio = opening_ratio(s, rs.slabs, rs.perturbation);
     if (rs.require_linear && ratio >= 1.0)
@@ -87,8 +90,10 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
   const std::int64_t progress_every = std::max<std::int64_t>(1, rs.n_steps / 200);
   // A sampled step's force pass accumulates what its samples need (contact_sample.h): the energies for
   // the energy series and the blow-up check, each particle's contact stress for the slab probes; the
-  // other steps run the plain kernel.
-  ContactSample sample;
+  // other steps run the plain kernel, or, when the energy series is kept, the dissipation-only one (its
+  // dashpot and sliding work are integrated over every step).
+  ContactSample sample, dissipation_only;
+  dissipation_only.level = kSampleDissipation;
   std::vector<int> slab_hint;  // each particle's slab at the previous probe
   const bool slab_probes = rs.slabs.size() > 0;
   for (std::int64_t k = 1; k <= rs.n_steps; ++k) {
@@ -98,6 +103,8 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const P
     if (check || energy || probe) {
       sample.level = probe && slab_probes ? kSampleStress : kSampleEnergy;
       engine.step(sample);
+    } else if (rs.energy_every > 0) {
+      engine.step(dissipation_only);
     } else {
       engine.step();
     }

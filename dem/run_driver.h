@@ -17,6 +17,7 @@ namespace gw::dem {
 /// Time series collected during a run.
 struct RunRecord {
   std::vector<double> energy_time, kinetic, rotational, elastic_normal, elastic_tangential, wall_work;
+  std::vector<double> dissipated_dashpot, dissipated_sliding;  ///< System::dissipation at the energy samples
   std::vector<double> probe_time;
   std::vector<double> wall_stress, wall_position;  ///< n_t × n_walls, row-major
   std::vector<double> layer_stress;                ///< n_t × n_slabs × 6
@@ -35,6 +36,7 @@ struct RunResult {
   std::size_t n_tension_max = 0;       ///< most contacts with an attractive dashpot force in any step
   std::size_t n_rebuilds = 0;          ///< neighbour-list rebuilds after the initial build
   double energy_initial = 0, energy_final = 0;
+  double energy_static = 0;            ///< total energy before the perturbation [J]
 };
 
 /// Called every `progress_every` steps with (step, n_steps).

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "dem/energy_balance.h"
+
 namespace gw::dem {
 namespace {
 
@@ -161,11 +163,15 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
   f.write(p + "energy/elastic_tangential", r.elastic_tangential, "J");
   f.write(p + "energy/wall_work", r.wall_work, "J");
   std::vector<double> dissipated;
-  const double e0 = r.kinetic.empty() ? 0.0 : r.kinetic[0] + r.rotational[0] + r.elastic_normal[0] + r.elastic_tangential[0];
-  for (std::size_t k = 0; k < r.energy_time.size(); ++k)
-    dissipated.push_back(e0 + r.wall_work[k] - (r.kinetic[k] + r.rotational[k] + r.elastic_normal[k] + r.elastic_tangential[k]));
+  for (std::size_t k = 0; k < r.energy_time.size(); ++k) dissipated.push_back(r.dissipated_dashpot[k] + r.dissipated_sliding[k]);
+  f.write(p + "energy/dissipated_dashpot", r.dissipated_dashpot, "J");
+  f.write(p + "energy/dissipated_sliding", r.dissipated_sliding, "J");
   f.write(p + "energy/dissipated", dissipated, "J");
-  f.set_attr(p + "energy/dissipated", "note", "inferred from the energy balance E0 + W_walls - E(t)");
+  f.set_attr(p + "energy/dissipated", "note", "dissipated_dashpot + dissipated_sliding, measured in the force pass");
+  const EnergyBalance bal = energy_balance(r, res.energy_static);
+  f.write(p + "energy/balance_residual", bal.residual, "J");
+  f.set_attr(p + "energy/balance_residual", "note", "E(t) + D(t) - W_walls(t) - E(0)");
+  f.set_attr(p + "energy/balance_residual", "input", bal.input);
   f.set_attr(root, "steps_done", static_cast<double>(res.steps_done));
   f.set_attr(root, "completed", res.blew_up ? "false" : "true");
   if (res.blew_up) f.set_attr(root, "stop_reason", res.message);

@@ -22,6 +22,16 @@ struct StepCounters {
   std::size_t n_tension = 0;         ///< contacts whose normal force came out attractive (dashpot)
 };
 
+/// The work of the dissipative contact forces since t = 0, integrated by the steps that run at
+/// sampling level kSampleDissipation or above (contact_sample.h; a run that keeps the energy series
+/// runs every step so). The dashpots' power is integrated by the trapezoidal rule over the force passes,
+/// which is how velocity Verlet applies each force (half a step on either side of its evaluation).
+struct Dissipation {
+  double dashpot = 0;  ///< ∫ dashpot power dt [J]
+  double sliding = 0;  ///< Σ sliding loss (contact_law.h, sliding_loss) [J]
+  double power = 0;    ///< dashpot power of the latest force pass (read-only passes included) [W]
+};
+
 /// The complete evolving state of a DEM run.
 struct System {
   Particles particles;
@@ -36,6 +46,7 @@ struct System {
   std::vector<std::vector<Vec3>> wall_spring;    ///< ξ per wall per particle (frictional scenes only)
   std::vector<std::vector<std::uint32_t>> wall_candidates;  ///< particles within reach of each wall
   double wall_work = 0;           ///< cumulative work done on the particles by the walls [J]
+  Dissipation dissipation;        ///< cumulative dashpot and sliding work [J]
   StepCounters counters;          ///< counters of the latest force evaluation
 
   bool frictional() const { return params.frictional(); }

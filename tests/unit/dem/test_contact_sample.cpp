@@ -89,19 +89,30 @@ void check_sampled_pass(double mu, double gamma_t, bool walls) {
   if (walls) CHECK(s.counters.n_wall_contacts > 0);
   // The energy level gives the same energies and no stresses; the state after it is the same as after a
   // plain step (sampling is read-only).
-  System a = s, b = s;
-  Engine ea(a, 4e-7), eb(b, 4e-7);
-  ContactSample e_only;
+  // So does the dissipation-only level (the one a run keeping the energy series steps at), with the
+  // same dashpot power and sliding loss as the energy level.
+  System a = s, b = s, c = s;
+  Engine ea(a, 4e-7), eb(b, 4e-7), ec(c, 4e-7);
+  ContactSample e_only, d_only;
   e_only.level = kSampleEnergy;
+  d_only.level = kSampleDissipation;
   ea.step(e_only);
   eb.step();
+  ec.step(d_only);
   CHECK(e_only.stress[0].empty());
   CHECK(e_only.elastic_normal > 0);
+  CHECK(d_only.elastic_normal == 0.0);
+  CHECK(d_only.dashpot_power > 0);
+  CHECK(d_only.dashpot_power == Approx(e_only.dashpot_power).epsilon(1e-12));
+  CHECK(d_only.sliding_loss == Approx(e_only.sliding_loss).epsilon(1e-12));
+  if (mu > 0) CHECK(d_only.sliding_loss != 0.0);  // the Coulomb cut is exercised (its sign: contact_law.h)
   std::size_t n_differ = 0;
   for (std::size_t i = 0; i < a.particles.size(); ++i)
     for (int d = 0; d < 3; ++d)
-      n_differ += a.particles.position[i][d] != b.particles.position[i][d] ||
-                  a.particles.velocity[i][d] != b.particles.velocity[i][d] || a.particles.force[i][d] != b.particles.force[i][d];
+      for (const System* x : {&a, &c})
+        n_differ += x->particles.position[i][d] != b.particles.position[i][d] ||
+                    x->particles.velocity[i][d] != b.particles.velocity[i][d] ||
+                    x->particles.force[i][d] != b.particles.force[i][d];
   CHECK(n_differ == 0);
 }
 

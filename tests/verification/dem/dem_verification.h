@@ -70,12 +70,52 @@ inline void perturb(System& s, std::uint64_t seed, double v, double w = 0) {
 /// Velocity Verlet with a constant external force on particle 0 (through the centre, no torque):
 /// the force array carries the contact forces F; adding F_ext before the first half kick and
 /// correcting the second half kick by h F_ext / m is exactly velocity Verlet with F + F_ext.
-inline void step_with_external_force(Engine& e, const Vec3& f_ext) {
+/// With `sample`, the step runs at its sampling level (contact_sample.h).
+inline void step_with_external_force(Engine& e, const Vec3& f_ext, ContactSample* sample = nullptr) {
   System& s = e.system();
   const double h = 0.5 * e.dt();
   s.particles.force[0] += f_ext;
-  e.step();
+  if (sample) e.step(*sample);
+  else e.step();
   s.particles.velocity[0] += (h * s.particles.inv_mass[0]) * f_ext;
+}
+
+/// Two spheres (or a sphere and a fixed floor) `gap` apart approaching head-on at relative speed `v_rel`
+/// along z, in a 4 cm box.
+inline System head_on(bool wall, double gap, double v_rel, const ContactParams& p) {
+  System s;
+  s.params = p;
+  s.density = kDensity;
+  s.box.lo = {-0.02, -0.02, -0.02};
+  s.box.hi = {0.02, 0.02, 0.02};
+  const double a = kRadius;
+  if (wall) {
+    s.walls = {floor_wall()};
+    s.particles.add({0, 0, a + gap}, a, kDensity);
+    s.particles.velocity[0] = {0, 0, -v_rel};
+  } else {
+    s.particles.add({0, 0, -(a + 0.5 * gap)}, a, kDensity);
+    s.particles.add({0, 0, a + 0.5 * gap}, a, kDensity);
+    s.particles.velocity[0] = {0, 0, 0.5 * v_rel};
+    s.particles.velocity[1] = {0, 0, -0.5 * v_rel};
+  }
+  s.list = NeighbourList(0.2 * a);
+  return s;
+}
+
+/// One sphere on a fixed floor (periodic in x and y) at the equilibrium overlap δ = F_n / k of a press
+/// force `f_press`, so that the normal direction is at rest.
+inline System sphere_on_wall(const ContactParams& p, double f_press) {
+  System s;
+  s.params = p;
+  s.density = kDensity;
+  s.box.lo = {-0.01, -0.01, -0.01};
+  s.box.hi = {0.01, 0.01, 0.01};
+  s.box.periodic = {true, true, false};
+  s.walls = {floor_wall()};
+  s.particles.add({0, 0, kRadius - f_press / p.k_n}, kRadius, kDensity);
+  s.list = NeighbourList(0.2 * kRadius);
+  return s;
 }
 
 }  // namespace gw::dem::test

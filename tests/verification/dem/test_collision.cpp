@@ -51,25 +51,9 @@ struct Collision {
 
 /// Two spheres (or a sphere and a fixed wall) approaching head-on at relative speed `v_rel`.
 Collision collide(bool wall, double dt, double gamma_n = kGamma, double v_rel = 0.1) {
-  System s;
-  s.params = seed_params(0.0, gamma_n);  // frictionless: normal law only
-  s.density = kDensity;
-  s.box.lo = {-0.02, -0.02, -0.02};
-  s.box.hi = {0.02, 0.02, 0.02};
   const double a = kRadius;
   // Start 3.37 steps of free flight before touching, so the crossing falls inside a step.
-  const double gap = 3.37 * v_rel * dt;
-  if (wall) {
-    s.walls = {floor_wall()};
-    s.particles.add({0, 0, a + gap}, a, kDensity);
-    s.particles.velocity[0] = {0, 0, -v_rel};
-  } else {
-    s.particles.add({0, 0, -(a + 0.5 * gap)}, a, kDensity);
-    s.particles.add({0, 0, a + 0.5 * gap}, a, kDensity);
-    s.particles.velocity[0] = {0, 0, 0.5 * v_rel};
-    s.particles.velocity[1] = {0, 0, -0.5 * v_rel};
-  }
-  s.list = NeighbourList(0.2 * a);
+  System s = head_on(wall, 3.37 * v_rel * dt, v_rel, seed_params(0.0, gamma_n));  // frictionless: normal law only
   Engine e(s, dt);
   auto overlap = [&] {
     return wall ? a - s.particles.position[0].z

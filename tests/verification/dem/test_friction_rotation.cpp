@@ -39,23 +39,6 @@ using namespace gw;
 using namespace gw::dem;
 using namespace gw::dem::test;
 
-namespace {
-
-System sphere_on_wall(const ContactParams& p, double f_press) {
-  System s;
-  s.params = p;
-  s.density = kDensity;
-  s.box.lo = {-0.01, -0.01, -0.01};
-  s.box.hi = {0.01, 0.01, 0.01};
-  s.box.periodic = {true, true, false};
-  s.walls = {floor_wall()};
-  // Start at the equilibrium overlap δ = F_n / k, so the normal direction is at rest.
-  s.particles.add({0, 0, kRadius - f_press / p.k_n}, kRadius, kDensity);
-  s.list = NeighbourList(0.2 * kRadius);
-  return s;
-}
-
-}  // namespace
 
 TEST_CASE("Coulomb: a sphere pressed on a wall sticks below mu f_n and slides at mu f_n", "[verification][dem]") {
   ContactParams p = seed_params(0.5);

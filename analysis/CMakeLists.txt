@@ -14,6 +14,7 @@ add_library(gw_analysis STATIC
   christoffel.cpp
   stiffness_file.cpp
   lattice_dynamics.cpp
+  group_velocity.cpp
   dispersion.cpp
   probe_series.cpp
   probe_pairs.cpp

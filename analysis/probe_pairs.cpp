@@ -99,6 +99,7 @@ std::vector<ProbePair> probe_pairs(const ProbeSeries& pr, const PairSpec& spec) 
       };
       const double d_r = along(p.position1);
       p.extra_path = along(p.position0) <= d_r ? L - 2.0 * d_r : 0.0;
+      p.source_distance = d_r;
     } else {
       p.extra_path = 2.0 * d;
     }

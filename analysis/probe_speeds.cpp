@@ -1,6 +1,8 @@
 #include "analysis/probe_speeds.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace gw::analysis {
@@ -15,12 +17,61 @@ TimeOfFlight direct_arrival(const ProbePair& p) {
   return time_of_flight(p.s0, p.s1, p.sampling, p.position0, p.position1, o);
 }
 
+/// Largest |s − s[0]| over the samples with t ≤ t_end, and its index.
+std::pair<double, std::size_t> window_peak(const std::vector<double>& s, Sampling sm, double t_end) {
+  double a = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < s.size() && sm.t0 + double(i) * sm.dt <= t_end; ++i)
+    if (std::abs(s[i] - s[0]) > a) a = std::abs(s[i] - s[0]), at = i;
+  return {a, at};
+}
+
+/// Why the receiver has no identified arrival before t_u (probe_wave_speeds), or "" when it has one.
+std::string arrival_check(const ProbePair& p, double t_u, double d_r) {
+  const double a0 = window_peak(p.s0, p.sampling, t_u).first;
+  const auto [a1, i1] = window_peak(p.s1, p.sampling, t_u);
+  const auto n_w = static_cast<std::size_t>(std::min<double>(double(p.s1.size()), std::floor((t_u - p.sampling.t0) / p.sampling.dt) + 1));
+  char head[200];
+  std::snprintf(head, sizeof head, "no arrival at z = %.4g m before t = %.4g s, when the pulse that took the long way "
+                "(%.4g m) can first arrive at the largest group velocity %.4g m/s: ", p.position1, t_u,
+                d_r + p.extra_path, p.v_max);
+  char why[200];
+  if (a0 <= 0 || a1 < 0.05 * a0) {
+    std::snprintf(why, sizeof why, "the receiver's largest |signal| there is %.2g of the sender's (< 0.05)", a0 > 0 ? a1 / a0 : 0.0);
+    return head + std::string(why);
+  }
+  if (i1 + 2 >= n_w) return head + std::string("the receiver's signal is still growing when the window closes");
+  return "";
+}
+
 }  // namespace
 
 std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
   std::vector<SpeedResult> out;
   TofOptions base;
-  if (pair.extra_path > 0) {
+  if (pair.extra_path > 0 && pair.v_max > 0) {
+    const double d = std::abs(pair.position1 - pair.position0);
+    const double d_r = std::isfinite(pair.source_distance) ? pair.source_distance : d;
+    const double t_u = pair.sampling.t0 + (d_r + pair.extra_path) / pair.v_max;
+    // The sender's window as long after its pulse as the receiver's after the earliest direct arrival
+    // (d/v_max): both signals windowed alike, the sender's later ringing left out.
+    base.window1 = {pair.sampling.t0, t_u};
+    base.window0 = {pair.sampling.t0, t_u - d / pair.v_max};
+    base.max_delay = t_u - pair.sampling.t0;
+    const std::string why = arrival_check(pair, t_u, d_r);
+    if (!why.empty()) {
+      for (TofMethod m : {TofMethod::kPeak, TofMethod::kThreshold, TofMethod::kCrossCorrelation}) {
+        SpeedResult r;
+        r.signal = pair.signal;
+        r.tof.method = m;
+        r.tof.position0 = pair.position0, r.tof.position1 = pair.position1;
+        r.no_arrival = true;
+        r.reason = why;
+        out.push_back(r);
+      }
+      return out;
+    }
+  } else if (pair.extra_path > 0) {
     try {
       const TimeOfFlight a = direct_arrival(pair);
       const double v = std::abs(pair.position1 - pair.position0) / a.delay;
@@ -43,6 +94,14 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
     try {
       r.tof = time_of_flight(pair.s0, pair.s1, pair.sampling, pair.position0, pair.position1, o);
       r.ok = true;
+      if (pair.v_max > 0 && r.tof.speed - 2.0 * r.tof.speed_uncertainty > pair.v_max) {
+        char why[200];
+        std::snprintf(why, sizeof why, "%.4g m/s is faster than the largest group velocity %.4g m/s of the lattice "
+                      "branches this signal sees: it times a precursor of the dispersed pulse, not a wave",
+                      r.tof.speed, pair.v_max);
+        r.precursor = true;
+        r.reason = why;
+      }
     } catch (const std::exception& e) {
       r.tof.method = m;
       r.error = e.what();

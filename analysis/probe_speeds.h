@@ -3,6 +3,7 @@
 /// Wave speeds from probe series (docs/hdf5_schema.md /probes), the same for DEM and continuum runs:
 /// pick the signal of two probe positions, choose search windows that exclude the later (reflected or
 /// wrapped-around) arrivals, and run every time-of-flight estimator.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ struct ProbePair {
   /// Path length of the first *unwanted* arrival at position1 (a reflection or the periodic image going
   /// the other way) minus the direct distance |position1 − position0| [m]; 0 = no windowing.
   double extra_path = 0;
+  /// Path from the source to position1 the direct way [m]; NaN: the sender is the source, |position1 −
+  /// position0|. The source acts at the first sample's time.
+  double source_distance = std::nan("");
+  /// Largest group velocity of the lattice branches the signal sees [m/s] (group_velocity.h); 0: unknown.
+  double v_max = 0;
   std::string signal;  ///< what the signals are, for summaries ("sigma_zz", "wall sigma_n", ...)
 };
 
@@ -26,13 +32,28 @@ struct SpeedResult {
   TimeOfFlight tof;
   std::string signal;
   bool ok = false;
-  std::string error;
+  std::string error;       ///< why the estimator failed (ok = false)
+  bool no_arrival = false; ///< no identified arrival before the first unwanted one (ok = false, `reason`)
+  bool precursor = false;  ///< ok, but faster than ProbePair::v_max: it times a precursor, not the wave
+  std::string reason;      ///< why there is no arrival, or why the estimate is a precursor
 };
 
-/// Runs peak, threshold (10 %) and cross-correlation estimators on `pair`. The direct arrival is found
-/// first from the threshold crossing at position1; when extra_path > 0 the search window at position1
-/// ends halfway between the direct arrival and the unwanted one (extra_path / v later), and the window at
-/// position0 ends at the direct arrival time at position1.
+/// Runs peak, threshold (10 %) and cross-correlation estimators on `pair`.
+///
+/// With a speed bound (v_max > 0) and an unwanted arrival (extra_path > 0) the windows are fixed before
+/// looking at the signals: nothing that took the long way (the other-way pulse round a periodic column,
+/// the echo between walls) reaches position1 before t_u = t0 + (d_r + extra_path)/v_max, d_r the
+/// source distance: the receiver's search window ends there, the sender's d/v_max earlier (d =
+/// |position1 − position0|, the two windowed alike). The receiver then has an identified arrival
+/// only if its largest baseline-removed |signal| in the window is ≥ 5 % of the sender's and is a
+/// maximum inside it (more than 2 samples before its end, not a signal still growing when the window
+/// closes); otherwise every method returns no_arrival with the reason. An estimate faster than v_max
+/// by more than twice its uncertainty is flagged precursor.
+///
+/// Without a bound, the direct arrival is found first from the threshold crossing at position1; when
+/// extra_path > 0 the search window at position1 ends halfway between the direct arrival and the
+/// unwanted one (extra_path / v later), and the window at position0 ends at the direct arrival time at
+/// position1.
 std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair);
 
 }  // namespace gw::analysis

@@ -17,11 +17,16 @@ std::vector<SpeedRow> measured_speed_rows(const std::vector<ProbePair>& pairs, c
   for (const ProbePair& pair : pairs) {
     const bool wall = pair.signal.rfind("wall", 0) == 0;
     for (const SpeedResult& r : probe_wave_speeds(pair)) {
-      if (!r.ok || r.tof.method == TofMethod::kThreshold) continue;
+      if (r.tof.method == TofMethod::kThreshold || (!r.ok && !r.no_arrival)) continue;
       SpeedRow row;
       row.source = source;
       row.method = method_name(r.tof.method);
       row.wave = wall ? "P" : wave_of(spec.signal, axis);
+      if (r.no_arrival || r.precursor) {  // no speed: the row says why
+        row.detail = pair.signal + ": " + (r.no_arrival ? "" : "precursor, not a speed: ") + r.reason;
+        rows.push_back(row);
+        continue;
+      }
       row.speed = r.tof.speed;
       row.uncertainty = r.tof.speed_uncertainty;
       char buf[160];

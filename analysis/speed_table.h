@@ -30,7 +30,8 @@ std::string wave_of(const LayerSignal& signal, int axis);
 
 /// The peak and cross-correlation estimates of every pair (the threshold estimate times the front of a
 /// dispersed pulse, not the pulse, and is left out), labelled `source`. Wall pairs carry P waves; layer
-/// pairs the wave of `spec.signal`. Failed estimates are skipped.
+/// pairs the wave of `spec.signal`. Failed estimates are skipped; a pair without an identified arrival
+/// and a precursor (probe_speeds.h) give a row with speed NaN and the reason in its detail.
 std::vector<SpeedRow> measured_speed_rows(const std::vector<ProbePair>& pairs, const PairSpec& spec, int axis,
                                           const std::string& source);
 

@@ -105,9 +105,12 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
                   bal.dissipated, rec.dissipated_dashpot.back(), rec.dissipated_sliding.back(), bal.max_abs,
                   bal.relative(), bal.input, bal.final, bal.drift);
     for (const auto& w : j["wave_speeds"]) {
-      if (w.contains("error")) {
-        std::printf("  wave speed %-34s %-18s failed: %s\n", w["signal"].get<std::string>().c_str(),
-                    w["method"].get<std::string>().c_str(), w["error"].get<std::string>().c_str());
+      const char* why = w.contains("error") ? "error" : (w.contains("reason") ? "reason" : nullptr);
+      if (why) {  // failed, no arrival, or a precursor (run_speeds.h)
+        std::printf("  wave speed %-34s %-18s %s: %s\n", w["signal"].get<std::string>().c_str(),
+                    w["method"].get<std::string>().c_str(),
+                    w.contains("error") ? "failed" : (w.value("arrival", true) ? "precursor" : "no speed"),
+                    w[why].get<std::string>().c_str());
         continue;
       }
       std::printf("  wave speed %-34s %-18s z %.4f -> %.4f m, t %.4e -> %.4e s: %.2f +- %.2f m/s\n",

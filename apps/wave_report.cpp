@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/fabric.h"
+#include "analysis/group_velocity.h"
 #include "apps/command_line.h"
 #include "apps/report_sections.h"
 #include "common/app_errors.h"
@@ -93,7 +94,9 @@ json build_report(const Options& o) {
     r["sweep"] = report::sweep_section(o.run, &rows);
     r["scene"] = report::read_model(o.run, "DEM", "sweep/000").scene_name;
   } else {
-    const report::ModelProbes dem = report::read_model(o.run, "DEM");
+    report::ModelProbes dem = report::read_model(o.run, "DEM");
+    const std::optional<an::Fabric> fabric = f.exists("fabric") ? std::optional<an::Fabric>(an::read_fabric(o.run)) : std::nullopt;
+    if (fabric) an::bound_pair_speeds(dem.pairs, *fabric, dem.spec, dem.probes.axis);  // the lattice's speed bound
     r["scene"] = dem.scene_name;
     std::optional<report::ModelProbes> cont;
     if (!o.continuum.empty()) cont = report::read_model(o.continuum, "continuum");
@@ -103,7 +106,6 @@ json build_report(const Options& o) {
     r["walls"] = report::wall_section(models);
     r["layers"] = report::layer_section(models);
     r["spectra"] = report::spectra_section(models);
-    const std::optional<an::Fabric> fabric = f.exists("fabric") ? std::optional<an::Fabric>(an::read_fabric(o.run)) : std::nullopt;
     r["dispersion"] = report::dispersion_section(dem, fabric, stiffness, &rows);
     if (cont)
       for (const an::SpeedRow& row : an::measured_speed_rows(cont->pairs, cont->spec, cont->probes.axis, "continuum"))

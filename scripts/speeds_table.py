@@ -22,6 +22,10 @@ def rows(path):
         for w in speeds:
             if "error" in w:
                 yield label, w["signal"], w["method"], "failed: " + w["error"][:60], r
+            elif not w.get("arrival", True):
+                yield label, w["signal"], w["method"], "no arrival: " + w["reason"], r
+            elif w.get("kind") == "precursor":
+                yield label, w["signal"], w["method"], "precursor, not a speed: " + w["reason"], r
             else:
                 yield label, w["signal"], w["method"], "%8.2f +- %5.2f m/s  (dz = %.4f m)" % (
                     w["speed"], w["speed_uncertainty"], abs(w["position1"] - w["position0"])), r

@@ -8,6 +8,12 @@ gw_add_test(cross_model_stiffness LABEL cross_model
   LIBS gw_dem gw_analysis gw_common)
 add_dependencies(cross_model_stiffness stiffness_from_fabric)
 target_compile_definitions(cross_model_stiffness PRIVATE GW_STIFFNESS_EXE="$<TARGET_FILE:stiffness_from_fabric>")
+# The speeds dem_run reports: an arrival before the wrap-around and the lattice's group velocity bound.
+gw_add_test(cross_model_speeds LABEL cross_model
+  SOURCES test_reported_speeds.cpp
+  LIBS gw_common nlohmann_json::nlohmann_json)
+add_dependencies(cross_model_speeds dem_run)
+target_compile_definitions(cross_model_speeds PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>")
 # The tools chained on one scene: DEM vs continuum arrival times and the report (issue 6); the tools under
 # hostile input and failing I/O (test_tool_faults.cpp).
 if(GW_WITH_CONTINUUM)

@@ -31,12 +31,25 @@ def rows(path):
                     w["speed"], w["speed_uncertainty"], abs(w["position1"] - w["position0"])), r
 
 
+def linearity(r):
+    """Contacts at the Coulomb limit / opened, as counts and as a fraction of the contacts, and the
+    energy the sliding took as a fraction of the energy put in (the summary's energy_balance)."""
+    sl, op = r.get("contacts_max_sliding", 0), r.get("contacts_opened", 0)
+    n = r.get("n_contacts", 0) + r.get("n_wall_contacts", 0)
+    text = "%d/%d" % (sl, op)
+    if n and (sl or op):
+        text += " of %d (%.1e/%.1e)" % (n, sl / n, op / n)
+    bal = r.get("energy_balance")
+    if bal and bal.get("input", 0) > 0 and bal.get("dissipated_sliding", 0) > 0:
+        text += ", sliding work %.1e of the input" % (bal["dissipated_sliding"] / bal["input"])
+    return text
+
+
 def main(paths):
     print("%-40s %-34s %-18s %-36s %s" % ("scene", "signal", "method", "speed", "sliding/opened"))
     for p in paths:
         for label, signal, method, text, r in rows(p):
-            print("%-40s %-34s %-18s %-36s %d/%d" % (label, signal, method, text,
-                                                     r.get("contacts_max_sliding", 0), r.get("contacts_opened", 0)))
+            print("%-40s %-34s %-18s %-36s %s" % (label, signal, method, text, linearity(r)))
 
 
 if __name__ == "__main__":

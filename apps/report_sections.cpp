@@ -199,6 +199,26 @@ json sweep_section(const std::string& path, std::vector<an::SpeedRow>* rows) {
   return {{"key", key}, {"ylabel", "receiver wall stress change / P0"}, {"series", series}};
 }
 
+json energy_section(const gw::h5::File& f) {
+  if (!f.exists("energy/balance_residual") || !f.has_attr("energy/balance_residual", "input")) return json();
+  const double input = f.get_attr_double("energy/balance_residual", "input");
+  const std::vector<double> t = f.read_double("energy/time");
+  if (t.size() < 2 || !(input > 0)) return json();
+  const std::size_t s = stride_for(t.size());
+  json series = json::array();
+  double r_max = 0;
+  for (const auto& [name, label] : {std::pair{"dissipated_dashpot", "dissipated by the dashpots D_d"},
+                                    std::pair{"dissipated_sliding", "dissipated by sliding D_s"},
+                                    std::pair{"balance_residual", "balance E + D - W - E0"}}) {
+    std::vector<double> v = f.read_double(std::string("energy/") + name);
+    for (double& x : v) x /= input;
+    if (std::string(name) == "balance_residual")
+      for (double x : v) r_max = std::max(r_max, std::abs(x));
+    series.push_back({{"model", "DEM"}, {"label", label}, {"time", thin(t, s)}, {"values", thin(v, s)}});
+  }
+  return {{"input", input}, {"residual_relative", r_max}, {"ylabel", "energy / energy put in"}, {"series", series}};
+}
+
 json stiffness_section(const an::StiffnessSummary& s) {
   json t = json::object();
   for (const auto& [name, c] : s.voigt) {

@@ -14,6 +14,7 @@
 #include "analysis/probe_series.h"
 #include "analysis/speed_table.h"
 #include "analysis/stiffness_reader.h"
+#include "common/h5_file.h"
 
 namespace report {
 
@@ -47,6 +48,11 @@ nlohmann::json spectra_section(const std::vector<const ModelProbes*>& models);
 nlohmann::json dispersion_section(const ModelProbes& dem, const std::optional<gw::analysis::Fabric>& fabric,
                                   const std::optional<gw::analysis::StiffnessSummary>& stiffness,
                                   std::vector<gw::analysis::SpeedRow>* rows);
+
+/// The energy balance of a run file (docs/hdf5_schema.md /energy): the dashpot and sliding work and the
+/// residual E + D − W − E0 over time, each as a fraction of the energy put in; null for a file that
+/// has no measured dissipation (written before dem_run measured it) or no energy series.
+nlohmann::json energy_section(const gw::h5::File& run);
 
 /// Voigt forms, density and volume of the stiffness file.
 nlohmann::json stiffness_section(const gw::analysis::StiffnessSummary& s);

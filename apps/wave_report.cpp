@@ -106,6 +106,7 @@ json build_report(const Options& o) {
     r["walls"] = report::wall_section(models);
     r["layers"] = report::layer_section(models);
     r["spectra"] = report::spectra_section(models);
+    r["energy"] = report::energy_section(f);
     r["dispersion"] = report::dispersion_section(dem, fabric, stiffness, &rows);
     if (cont)
       for (const an::SpeedRow& row : an::measured_speed_rows(cont->pairs, cont->spec, cont->probes.axis, "continuum"))

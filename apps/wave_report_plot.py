@@ -153,6 +153,9 @@ def report(folder):
          lambda d: "Layer signals at the sender z0 and receiver z1"),
         ("spectra", spectra_figure, lambda d: f"{scene}: attenuation per frequency",
          lambda d: "Spectra at sender and receiver; attenuation"),
+        ("energy", time_figure, lambda d: f"{scene}: energy balance",
+         lambda d: f"Energy balance: dissipation measured in the force pass; max |E + D - W - E0| = "
+                   f"{fmt(d['residual_relative'], 2)} of the energy put in ({fmt(d['input'], 4)} J)"),
         ("dispersion", dispersion_figure, lambda d: f"{scene}: k-omega map ({d['wave']} wave)",
          lambda d: "k-omega map with lattice branches and the continuum line"),
     ]

@@ -59,6 +59,7 @@ bool state_finite(const System& s) {
 
 RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const ProgressFn& progress) {
   RunResult res;
+  s.dissipation = Dissipation{};  // D(t) counts from the start of the run, like the energy series
   Engine engine(s, rs.dt);
   const std::size_t builds_before = s.list.n_builds();
   r.position0 = s.particles.position;

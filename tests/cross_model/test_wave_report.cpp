@@ -67,7 +67,7 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
   REQUIRE(gw::test::run_tool(kStiffness + " rp.h5 -o rp.st.h5 --summary rp.st.json", log) == 0);
   REQUIRE(gw::test::run_tool(kContinuum + " " + scene + " --stiffness rp.st.h5 -o rp.c.h5 -q" + sets, log) == 0);
   REQUIRE(gw::test::run_tool(kReport + " rp.h5 --stiffness rp.st.h5 --continuum rp.c.h5 -o rp_report", log) == 0);
-  for (const char* png : {"layers.png", "spectra.png", "dispersion.png"}) {
+  for (const char* png : {"layers.png", "spectra.png", "dispersion.png", "energy.png"}) {
     INFO(png);
     CHECK(is_png(std::string("rp_report/") + png));
   }
@@ -101,6 +101,15 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
   CHECK(row(rows, "continuum", "peak", "P") != nullptr);
   CHECK(report["dispersion"]["lattice"]["bands"].size() == 6);  // 6 DOF per particle
   CHECK(report["stiffness"]["voigt"]["relaxed"].size() == 6);
+  // The energy balance is the summary's (the same run file): its residual over the input to 1e-12, and
+  // small, the integrator's second-order error (2.9e-3 of the input for the full scene at the seed's
+  // dt, docs/hdf5_schema.md; 1e-2 leaves room for the narrower column).
+  const nlohmann::json& energy = report["energy"];
+  REQUIRE(energy.is_object());
+  CHECK_THAT(energy["residual_relative"].get<double>(),
+             Catch::Matchers::WithinRel(summary["energy_balance"]["residual_relative"].get<double>(), 1e-12));
+  CHECK(energy["residual_relative"].get<double>() < 1e-2);
+  CHECK(energy["series"].size() == 3);
 
   REQUIRE(gw::test::run_tool(kReport + " --gallery .", log) == 0);
   CHECK(gw::test::slurp("index.html").find("rp_report/index.html") != std::string::npos);

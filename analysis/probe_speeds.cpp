@@ -44,6 +44,21 @@ std::string arrival_check(const ProbePair& p, double t_u, double d_r) {
   return "";
 }
 
+/// One no_arrival result per method, with the reason.
+std::vector<SpeedResult> no_arrival(const ProbePair& pair, const std::string& why) {
+  std::vector<SpeedResult> out;
+  for (TofMethod m : {TofMethod::kPeak, TofMethod::kThreshold, TofMethod::kCrossCorrelation}) {
+    SpeedResult r;
+    r.signal = pair.signal;
+    r.tof.method = m;
+    r.tof.position0 = pair.position0, r.tof.position1 = pair.position1;
+    r.no_arrival = true;
+    r.reason = why;
+    out.push_back(r);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
@@ -59,18 +74,7 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
     base.window0 = {pair.sampling.t0, t_u - d / pair.v_max};
     base.max_delay = t_u - pair.sampling.t0;
     const std::string why = arrival_check(pair, t_u, d_r);
-    if (!why.empty()) {
-      for (TofMethod m : {TofMethod::kPeak, TofMethod::kThreshold, TofMethod::kCrossCorrelation}) {
-        SpeedResult r;
-        r.signal = pair.signal;
-        r.tof.method = m;
-        r.tof.position0 = pair.position0, r.tof.position1 = pair.position1;
-        r.no_arrival = true;
-        r.reason = why;
-        out.push_back(r);
-      }
-      return out;
-    }
+    if (!why.empty()) return no_arrival(pair, why);
   } else if (pair.extra_path > 0) {
     try {
       const TimeOfFlight a = direct_arrival(pair);

@@ -43,6 +43,8 @@ constexpr SeriesField kSeries[] = {
     {"energy/elastic_normal", &RunRecord::elastic_normal, "J", Cadence::kEnergy, Width::kOne},
     {"energy/elastic_tangential", &RunRecord::elastic_tangential, "J", Cadence::kEnergy, Width::kOne},
     {"energy/wall_work", &RunRecord::wall_work, "J", Cadence::kEnergy, Width::kOne},
+    {"energy/dissipated_dashpot", &RunRecord::dissipated_dashpot, "J", Cadence::kEnergy, Width::kOne},
+    {"energy/dissipated_sliding", &RunRecord::dissipated_sliding, "J", Cadence::kEnergy, Width::kOne},
     {"probes/time", &RunRecord::probe_time, "s", Cadence::kProbe, Width::kOne},
     {"probes/wall_stress", &RunRecord::wall_stress, "Pa", Cadence::kProbe, Width::kWalls},
     {"probes/wall_position", &RunRecord::wall_position, "m", Cadence::kProbe, Width::kWalls},
@@ -109,6 +111,10 @@ void write_state(h5::File& f, const System& s) {
   f.set_attr("state", "time", s.time);
   f.set_attr("state", "step", static_cast<double>(s.step));
   f.set_attr("state", "wall_work", s.wall_work);
+  // The dissipation integral and the dashpot power of the last force pass (the trapezoidal rule's left end).
+  f.set_attr("state", "dissipation_dashpot", s.dissipation.dashpot);
+  f.set_attr("state", "dissipation_sliding", s.dissipation.sliding);
+  f.set_attr("state", "dissipation_power", s.dissipation.power);
   f.write(kState + "particles/radius", P.radius, {P.size()}, "m");
   f.write(kState + "particles/mass", P.mass, {P.size()}, "kg");
   write_vectors(f, kState + "particles/position", P.position, "m");
@@ -270,6 +276,8 @@ void read_state(const Reader& in, System& s) {
   s.step = in.count("state", "step", 0, 9.0e15);
   s.time = in.attr("state", "time");
   s.wall_work = in.attr("state", "wall_work");
+  s.dissipation = Dissipation{in.attr("state", "dissipation_dashpot"), in.attr("state", "dissipation_sliding"),
+                              in.attr("state", "dissipation_power")};
   P.position = in.vectors(kState + "particles/position", n);
   P.velocity = in.vectors(kState + "particles/velocity", n);
   P.force = in.vectors(kState + "particles/force", n);

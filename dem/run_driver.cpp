@@ -20,6 +20,8 @@ void sample_energy(const System& s, const Energies& e, RunRecord& r) {
   r.elastic_normal.push_back(e.elastic_normal);
   r.elastic_tangential.push_back(e.elastic_tangential);
   r.wall_work.push_back(s.wall_work);
+  r.dissipated_dashpot.push_back(s.dissipation.dashpot);
+  r.dissipated_sliding.push_back(s.dissipation.sliding);
 }
 
 /// The probes of the current state; `sample` holds the contact stresses of the force pass that ended the
@@ -91,8 +93,10 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
   const std::int64_t progress_every = std::max<std::int64_t>(1, rs.n_steps / 200);
   // A sampled step's force pass accumulates what its samples need (contact_sample.h): the energies for
   // the energy series and the blow-up check, each particle's contact stress for the slab probes; the
-  // other steps run the plain kernel.
-  ContactSample sample;
+  // other steps run the plain kernel, or, when the energy series is kept, the dissipation-only one (its
+  // dashpot and sliding work are integrated over every step).
+  ContactSample sample, dissipation_only;
+  dissipation_only.level = kSampleDissipation;
   std::vector<int> slab_hint;  // each particle's slab at the previous probe (a search hint only)
   const bool slab_probes = rs.slabs.size() > 0;
   for (std::int64_t k = res.steps_done + 1; k <= rs.n_steps; ++k) {
@@ -102,6 +106,8 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
     if (check || energy || probe) {
       sample.level = probe && slab_probes ? kSampleStress : kSampleEnergy;
       engine.step(sample);
+    } else if (rs.energy_every > 0) {
+      engine.step(dissipation_only);
     } else {
       engine.step();
     }
@@ -137,6 +143,7 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
 
 RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const RunHooks& hooks) {
   RunResult res;
+  s.dissipation = Dissipation{};  // D(t) counts from the start of the run, like the energy series
   Engine engine(s, rs.dt);
   const std::size_t builds_at_start = s.list.n_builds();
   r.position0 = s.particles.position;

@@ -17,6 +17,7 @@ namespace gw::dem {
 /// Time series collected during a run.
 struct RunRecord {
   std::vector<double> energy_time, kinetic, rotational, elastic_normal, elastic_tangential, wall_work;
+  std::vector<double> dissipated_dashpot, dissipated_sliding;  ///< System::dissipation at the energy samples
   std::vector<double> probe_time;
   std::vector<double> wall_stress, wall_position;  ///< n_t × n_walls, row-major
   std::vector<double> layer_stress;                ///< n_t × n_slabs × 6

@@ -271,7 +271,12 @@ void validate_fabric(const Fabric& fab, const std::string& source) {
 }
 
 Fabric read_fabric(const std::string& run_h5) {
-  h5::File f(run_h5, h5::File::Mode::kRead);
+  const h5::File f(run_h5, h5::File::Mode::kRead);
+  return read_fabric(f);
+}
+
+Fabric read_fabric(const h5::File& f) {
+  const std::string& run_h5 = f.path();
   if (!f.exists("fabric"))
     throw InputError(run_h5, "fabric", "no /fabric group: this run file has no contact-fabric snapshot");
   Fabric fab;

@@ -89,6 +89,8 @@ void validate_fabric(const Fabric& fabric, const std::string& source);
 /// Throws gw::InputError for a file without /fabric, a packing with no contacts or inconsistent
 /// arrays, gw::IoError when the file cannot be read.
 Fabric read_fabric(const std::string& run_h5);
+/// read_fabric() of an open file (e.g. an in-memory image); messages name f.path().
+Fabric read_fabric(const h5::File& f);
 
 /// Writes the /box, /particles (position and position0 = the current positions, radius, mass), /fabric
 /// and /walls subset of the run.h5 schema (with /fabric/walls including k_n, k_t, sliding, gamma_n,

@@ -91,6 +91,11 @@ std::size_t ProbeSeries::nearest_layer(double position) const {
 
 ProbeSeries read_probe_series(const std::string& path, const std::string& group) {
   const h5::File f(path, h5::File::Mode::kRead);
+  return read_probe_series(f, group);
+}
+
+ProbeSeries read_probe_series(const h5::File& f, const std::string& group) {
+  const std::string& path = f.path();
   const std::string p = group.empty() ? "probes" : group + "/probes";
   const bool has_layers = f.exists(p + "/layers/z"), has_walls = f.exists(p + "/walls/sigma_n");
   if (!has_layers && !has_walls) throw InputError(path, p, "the file has no layer or wall probes");

@@ -11,6 +11,8 @@
 
 #include "analysis/dispersion.h"
 
+namespace gw::h5 { class File; }
+
 namespace gw::analysis {
 
 /// The `/probes/walls` series (DEM and continuum alike).
@@ -56,6 +58,8 @@ struct ProbeSeries {
 /// when the file has neither layer nor wall probes or inconsistent shapes, gw::IoError when it cannot be
 /// read.
 ProbeSeries read_probe_series(const std::string& path, const std::string& group = "");
+/// read_probe_series() of an open file (e.g. an in-memory image); messages name f.path().
+ProbeSeries read_probe_series(const h5::File& f, const std::string& group = "");
 
 /// Which probed field a layer signal comes from.
 enum class ProbeField { kStress, kDisplacement, kVelocity, kAngularVelocity };

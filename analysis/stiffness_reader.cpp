@@ -7,6 +7,11 @@ namespace gw::analysis {
 
 StiffnessSummary read_stiffness_summary(const std::string& path) {
   const h5::File f(path, h5::File::Mode::kRead);
+  return read_stiffness_summary(f);
+}
+
+StiffnessSummary read_stiffness_summary(const h5::File& f) {
+  const std::string& path = f.path();
   if (!f.exists("stiffness")) throw InputError(path, "/stiffness", "not a stiffness.h5 (no /stiffness group)");
   StiffnessSummary s;
   s.rho_bulk = f.get_attr_double("stiffness", "rho_bulk");

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+namespace gw::h5 { class File; }
+
 namespace gw::analysis {
 
 /// The Christoffel waves along one direction: speeds fastest first (P, S1, S2) and polarizations.
@@ -28,5 +30,7 @@ struct StiffnessSummary {
 /// Reads `path`. Throws gw::InputError when the file has no /stiffness group or a tensor without its
 /// Voigt form, gw::IoError when it cannot be read.
 StiffnessSummary read_stiffness_summary(const std::string& path);
+/// read_stiffness_summary() of an open file (e.g. an in-memory image); messages name f.path().
+StiffnessSummary read_stiffness_summary(const h5::File& f);
 
 }  // namespace gw::analysis

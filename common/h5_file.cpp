@@ -135,6 +135,17 @@ File::File(const std::string& path, Mode mode) : path_(path) {
   if (id_ < 0) fail(path, mode == Mode::kCreate ? "cannot create" : "cannot open (missing or not HDF5)");
 }
 
+File::File(const std::string& name, const void* image, std::size_t size) : path_(name) {
+  // The core (memory) driver without a backing store, started from a copy of the image: H5Fopen reads
+  // the image and never opens `name` on disk.
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  const bool ok = fapl >= 0 && H5Pset_fapl_core(fapl, 64 * 1024, 0) >= 0 &&
+                  H5Pset_file_image(fapl, const_cast<void*>(image), size) >= 0;
+  if (ok && size > 0) id_ = H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl);
+  if (fapl >= 0) H5Pclose(fapl);
+  if (id_ < 0) fail(name, "cannot open (not HDF5)");
+}
+
 File::~File() {
   if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
 }

@@ -14,6 +14,9 @@ class File {
 public:
   enum class Mode { kCreate, kRead, kAppend };
   File(const std::string& path, Mode mode);
+  /// Opens an in-memory file image (the bytes of an .h5 file) read-only, touching no disk; `name` stands
+  /// in for the file name in messages. The bytes are copied: `image` need not outlive the File.
+  File(const std::string& name, const void* image, std::size_t size);
   /// Closes the file if close() was not called, ignoring any failure: call close() to learn of one.
   ~File();
   File(const File&) = delete;

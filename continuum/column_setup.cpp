@@ -50,9 +50,9 @@ VoigtStiffness read_voigt(const h5::File& f, const std::string& name) {
 
 /// C, rho, the affine dashpot viscosity (when stored) and the column (/column, else /box, when stored)
 /// from stiffness.h5 (docs/hdf5_schema.md).
-void read_stiffness_file(const std::string& path, const std::string& tensor, ColumnRun& run, bool* has_box,
+void read_stiffness_file(const h5::File& f, const std::string& tensor, ColumnRun& run, bool* has_box,
                          std::optional<VoigtStiffness>* eta) {
-  h5::File f(path, h5::File::Mode::kRead);
+  const std::string& path = f.path();
   const std::string name = "stiffness/" + tensor + "/C_voigt";
   if (!f.exists(name)) throw InputError(path, name, "tensor not found (run stiffness_from_fabric first?)");
   run.problem.stiffness = read_voigt(f, name);
@@ -70,11 +70,12 @@ void read_stiffness_file(const std::string& path, const std::string& tensor, Col
   }
 }
 
-void read_material(Scene& scene, const std::string& stiffness_file, const std::string& tensor, ColumnRun& run,
+void read_material(Scene& scene, const h5::File* stiffness, const std::string& tensor, ColumnRun& run,
                    std::optional<VoigtStiffness>* eta) {
   bool has_box = false;
-  if (!stiffness_file.empty()) {
-    read_stiffness_file(stiffness_file, tensor, run, &has_box, eta);
+  const std::string stiffness_file = stiffness ? stiffness->path() : "";
+  if (stiffness) {
+    read_stiffness_file(*stiffness, tensor, run, &has_box, eta);
   } else {
     if (!scene.has("continuum.isotropic.lambda"))
       scene.fail("continuum.isotropic", "no material: pass --stiffness stiffness.h5 or set [continuum.isotropic]");
@@ -271,9 +272,17 @@ ViscositySource parse_viscosity_source(const std::string& name) {
 
 ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor,
                             ViscositySource viscosity) {
+  if (stiffness_file.empty()) return column_from_scene(scene, nullptr, tensor, viscosity);
+  const h5::File f(stiffness_file, h5::File::Mode::kRead);
+  return column_from_scene(scene, &f, tensor, viscosity);
+}
+
+ColumnRun column_from_scene(Scene& scene, const h5::File* stiffness, const std::string& tensor,
+                            ViscositySource viscosity) {
   ColumnRun run;
   std::optional<VoigtStiffness> eta_file;
-  read_material(scene, stiffness_file, tensor, run, &eta_file);
+  const std::string stiffness_file = stiffness ? stiffness->path() : "";
+  read_material(scene, stiffness, tensor, run, &eta_file);
   select_viscosity(scene, viscosity, stiffness_file, eta_file, run);
   // Periodic: boundary.z of a regular (or list) packing; a random or file packing with a layer
   // perturbation, which dem_run only accepts on a periodic column.

@@ -29,6 +29,7 @@
 #include "continuum/elastic_wave_solver.h"
 
 namespace gw { class Scene; }
+namespace gw::h5 { class File; }
 
 namespace gw::continuum {
 
@@ -71,6 +72,9 @@ struct ColumnRun {
 /// chosen source, probe outside the column) and gw::IoError (unreadable file); a mesh below 5 nodes per
 /// wavelength and an ignored [continuum.viscosity] are warnings in ColumnRun::warnings.
 ColumnRun column_from_scene(Scene& scene, const std::string& stiffness_file, const std::string& tensor,
+                            ViscositySource viscosity = ViscositySource::kAuto);
+/// column_from_scene() with stiffness.h5 already open (e.g. an in-memory image); nullptr: no stiffness file.
+ColumnRun column_from_scene(Scene& scene, const h5::File* stiffness, const std::string& tensor,
                             ViscositySource viscosity = ViscositySource::kAuto);
 
 /// Reports unknown keys inside `[continuum]` only: the DEM's tables share the scene file.

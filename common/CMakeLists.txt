@@ -6,6 +6,7 @@ add_library(gw_common STATIC
   pulse.cpp
   temp_output.cpp
   step_count.cpp
+  memory_limit.cpp
 )
 add_library(gw::common ALIAS gw_common)
 target_include_directories(gw_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -420,19 +420,6 @@ void update_ratios(const Measure& m, const Measure& prev, const Vec3& predicted,
   if (!mean_only && std::sqrt(den) > floor) rho[1] = num > 0 ? std::clamp(num / den, 0.1, 1.0) : 1.0;
 }
 
-/// Walls "bottom" (fixed) and "top" at the ends of the box along z.
-void add_walls(System& s) {
-  for (int side : {-1, 1}) {
-    Wall w;
-    w.name = side < 0 ? "bottom" : "top";
-    w.axis = 2;
-    w.side = side;
-    w.position = w.position0 = side < 0 ? s.box.lo.z : s.box.hi.z;
-    w.area = s.box.length(0) * s.box.length(1);
-    s.walls.push_back(w);
-  }
-}
-
 /// Turns the top wall into a stress-controlled one with the target σ_zz, its mass (one layer of spheres
 /// unless given) and a critical dashpot for the wall on its contacts, 2 sqrt(n_w k_n M).
 void release_top_wall(System& s, const PreparationSpec& spec, double sigma_zz) {
@@ -505,6 +492,18 @@ void cycles(Prep& pr, PreparationReport& rep) {
 }
 
 }  // namespace
+
+void add_walls(System& s) {
+  for (int side : {-1, 1}) {
+    Wall w;
+    w.name = side < 0 ? "bottom" : "top";
+    w.axis = 2;
+    w.side = side;
+    w.position = w.position0 = side < 0 ? s.box.lo.z : s.box.hi.z;
+    w.area = s.box.length(0) * s.box.length(1);
+    s.walls.push_back(w);
+  }
+}
 
 PreparationReport prepare_packing(System& s, const PreparationSpec& spec) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -76,4 +76,8 @@ PackingStats packing_stats(const System& s, int min_contacts);
 /// report.converged = false (the caller decides).
 PreparationReport prepare_packing(System& s, const PreparationSpec& spec);
 
+/// Adds the walls of a preparation between walls: "bottom" (fixed) and "top" at the ends of the box along
+/// z (prepare_packing() adds them when `s` has none).
+void add_walls(System& s);
+
 }  // namespace gw::dem

@@ -10,6 +10,7 @@
 #include "common/provenance.h"
 #include "dem/contact_params.h"
 #include "dem/packing_file.h"
+#include "dem/scene_setup.h"
 
 namespace gw::dem {
 namespace {
@@ -115,8 +116,10 @@ std::string preparation_inputs(const std::vector<double>& radii, std::uint64_t s
 
 }  // namespace
 
-RandomPackingScene::RandomPackingScene(Scene& sc, double density) {
+RandomPackingScene::RandomPackingScene(Scene& sc, double density, double memory_bytes) {
   const std::size_t n = static_cast<std::size_t>(sc.require_int("packing.n_particles", 1, 100000000));
+  check_memory(sc.file(), "packing.n_particles", double(n) * kBytesPerParticle, memory_bytes,
+               std::to_string(n) + " spheres x " + std::to_string(int(kBytesPerParticle)) + " B");
   seed_ = static_cast<std::uint64_t>(sc.get_int("packing.seed", 1, 0, (1LL << 62)));
   PackingRng rng(seed_);
   radii_ = sample_radii(read_radii(sc), n, rng);
@@ -124,7 +127,7 @@ RandomPackingScene::RandomPackingScene(Scene& sc, double density) {
   reference_mass_ = density * (4.0 / 3.0) * M_PI * a_min * a_min * a_min;
 }
 
-double RandomPackingScene::build(Scene& sc, System& s) {
+double RandomPackingScene::build(Scene& sc, System& s, bool prepare) {
   const double t_c = contact_time(s.params.k_n, s.params.gamma_n, 0.5 * reference_mass_);
   if (!std::isfinite(t_c)) sc.fail("material.gamma_n", "the contact is overdamped (gamma_n^2 >= 4 k_n m_ij): no t_c");
   const PreparationSpec prep = read_preparation(sc, s, t_c);
@@ -142,6 +145,11 @@ double RandomPackingScene::build(Scene& sc, System& s) {
   const std::string reuse = sc.get_string("packing.reuse", "");
   if (!save.empty() && !reuse.empty())
     sc.fail("packing.reuse", "give packing.save or packing.reuse, not both (packing.reuse writes the packing it prepares)");
+  if (!prepare) {
+    place_random(radii_, place, s.density, rng, s);
+    if (prep.walls) add_walls(s);
+    return prep.pressure;
+  }
   const std::string inputs = preparation_inputs(radii_, seed_, place, prep, s);
   if (!reuse.empty() && std::ifstream(reuse).good()) {
     const PackingOrigin stored = read_packing_origin(reuse, sc.file(), "packing.reuse");

@@ -16,10 +16,13 @@ namespace gw::dem {
 /// depends on them), then placement and preparation once the contact law is known.
 class RandomPackingScene {
 public:
-  /// Reads [packing] n_particles, seed and [packing.radii] and samples the radii.
-  RandomPackingScene(Scene& sc, double density);
+  /// Reads [packing] n_particles, seed and [packing.radii] and samples the radii; refuses (naming
+  /// packing.n_particles) spheres whose memory estimate exceeds `memory_bytes`, before allocating them.
+  RandomPackingScene(Scene& sc, double density, double memory_bytes);
   /// Mass of the smallest sphere [kg] (the reference for t_c and the default dt).
   double reference_mass() const { return reference_mass_; }
+  /// The sampled radii [m].
+  const std::vector<double>& radii() const { return radii_; }
   /// Places, compresses and relaxes into `s` (whose params and density are set); saves it when
   /// packing.save is given; keeps the summary (summary()). Returns the target pressure P0 (0 for a φ target).
   /// With packing.reuse, a packing stored there from the same inputs (placement, preparation, material,
@@ -27,7 +30,9 @@ public:
   /// the packing is prepared, written there and read back, so that both cases start the run from the
   /// same stored numbers. A file there that is not a grainwave packing is a gw::InputError.
   /// A preparation that misses its criteria within max_steps is a gw::InputError naming the numbers.
-  double build(Scene& sc, System& s);
+  /// With `prepare` false (validation only) every key is read and checked, the spheres are placed (and
+  /// the preparation's walls added) but neither compressed nor relaxed, and no file is read or written.
+  double build(Scene& sc, System& s, bool prepare = true);
   /// preparation_summary() of the last build (empty before).
   const std::string& summary() const { return summary_; }
 

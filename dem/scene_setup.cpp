@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "common/pulse.h"
 #include "common/step_count.h"
@@ -14,6 +15,12 @@ namespace {
 
 const Range kPos = Range::positive();
 const Range kNonNeg = Range::non_negative();
+
+std::string fmt_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 /// [material]: (k_n, k_t | k_t_ratio, gamma_n, gamma_t, mu) or (t_c, restitution, k_t_ratio, mu).
 ContactParams read_contact(Scene& sc, double reference_mass) {
@@ -87,12 +94,29 @@ void read_walls(Scene& sc, System& s) {
   }
 }
 
-void check_particles(Scene& sc, const System& s, double skin) {
+/// The key that sets sphere `i`'s radius in a packing of `type`.
+std::string radius_key(const std::string& type, std::size_t i) {
+  if (type == "list") return "packing.particles[" + std::to_string(i) + "].radius";
+  if (type == "random") return "packing.radii";
+  return type == "file" ? "packing.file" : "packing.radius";
+}
+
+/// A radius must give a finite, positive sphere volume 4/3 π a³ (else the fault is the radius, not the
+/// density that multiplies it) and, with the density, a finite positive mass.
+void check_radius(Scene& sc, const std::string& key, double density, double a) {
+  const double volume = (4.0 / 3.0) * M_PI * a * a * a;
+  if (!(a > 0) || !(volume > 0) || !std::isfinite(volume))
+    sc.fail(key, "radius " + fmt_number(a) + " m gives no finite positive sphere volume 4/3 pi a^3 (" +
+                     fmt_number(volume) + " m^3); radii must lie in about [1e-100, 1e100] m");
+  const double mass = density * volume;
+  if (!(mass > 0) || !std::isfinite(mass))
+    sc.fail("material.density", "density " + fmt_number(density) + " kg/m^3 times the sphere volume " +
+                                    fmt_number(volume) + " m^3 gives no finite positive mass");
+}
+
+void check_particles(Scene& sc, const System& s, const std::string& type, double skin) {
   const Particles& P = s.particles;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!(P.radius[i] > 0)) sc.fail("packing.radius", "radii must be > 0");
-    if (!(P.mass[i] > 0)) sc.fail("material.density", "masses must be > 0");
-  }
+  for (std::size_t i = 0; i < P.size(); ++i) check_radius(sc, radius_key(type, i), s.density, P.radius[i]);
   const double a_max = *std::max_element(P.radius.begin(), P.radius.end());
   for (int a = 0; a < 3; ++a) {
     const double need = s.box.periodic[a] ? 2.0 * (2.0 * a_max + skin) : 2.0 * a_max;
@@ -181,63 +205,78 @@ void read_perturbation_and_probes(Scene& sc, const System& s, RunSettings& rs) {
                                    "omega_z"});
 }
 
+/// [packing] type = "regular": the FCC column of n_x × n_y × n_layers spheres and its layer slabs.
+void read_regular_packing(Scene& sc, System& s, RunSettings& rs, double a_ref, const SetupLimits& limits) {
+  RegularPackingSpec spec;
+  spec.radius = a_ref;
+  spec.density = s.density;
+  spec.n_x = static_cast<int>(sc.get_int("packing.n_x", 10, 3, 100000));
+  spec.n_y = static_cast<int>(sc.get_int("packing.n_y", 10, 3, 100000));
+  spec.n_layers = static_cast<int>(sc.get_int("packing.n_layers", 60, 2, 1000000));
+  spec.pressure = sc.get_double("packing.pressure", 0.0, kNonNeg, "Pa");
+  const std::string bz = sc.get_string("boundary.z", "walls", {"walls", "periodic"});
+  spec.periodic_z = bz == "periodic";
+  if (spec.periodic_z && spec.n_layers % 2) sc.fail("packing.n_layers", "must be even with periodic z (ABAB stacking)");
+  const double n = double(spec.n_x) * double(spec.n_y) * double(spec.n_layers);
+  check_memory(sc.file(), "packing.n_x", n * kBytesPerParticle, limits.memory_bytes,
+               fmt_number(n) + " spheres, packing.n_x x n_y x n_layers, x " + fmt_number(kBytesPerParticle) + " B");
+  build_regular_packing(spec, s.params.k_n, s);
+  read_walls(sc, s);
+  rs.pressure = spec.pressure;
+  const double h = (2.0 * spec.radius - regular_packing_overlap(spec.radius, s.params.k_n, spec.pressure)) /
+                   std::sqrt(2.0);  // layer height d/√2
+  rs.slabs.axis = 2;
+  rs.slabs.cross_section = s.box.length(0) * s.box.length(1);
+  for (int l = 0; l <= spec.n_layers; ++l) rs.slabs.edges.push_back(s.particles.position[0].z + (l - 0.5) * h);
+}
+
+/// The records the run keeps in memory (run_driver.h RunRecord) [bytes]: per probe sample the time, two
+/// numbers per wall and 6 + 3 × 3 per slab; per energy sample 6 numbers.
+double record_bytes(const System& s, const RunSettings& rs) {
+  const double n_probe = rs.probe_every ? double(rs.n_steps) / double(rs.probe_every) + 1.0 : 0.0;
+  const double n_energy = rs.energy_every ? double(rs.n_steps) / double(rs.energy_every) + 1.0 : 0.0;
+  return 8.0 * (n_probe * (1.0 + 2.0 * double(s.walls.size()) + 15.0 * double(rs.slabs.size())) + 6.0 * n_energy);
+}
+
 }  // namespace
 
-void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
+void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& limits) {
   rs.name = sc.get_string("scene.name", "unnamed");
   rs.scene_file = sc.file();
   sc.declare("scene.description");
   s.density = sc.require_double("material.density", kPos, "kg/m^3");
   const std::string type = sc.get_string("packing.type", "regular", {"regular", "list", "random", "file"});
   const double a_ref = type == "regular" ? sc.require_double("packing.radius", kPos, "m") : 0.0;
+  if (type == "regular") check_radius(sc, "packing.radius", s.density, a_ref);
   double ref_mass = s.density * (4.0 / 3.0) * M_PI * a_ref * a_ref * a_ref;
-  if (type == "list") {
-    read_list_packing(sc, s);
-    ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
-  }
+  if (type == "list") read_list_packing(sc, s);
   // Random packings are prepared here (after the contact law is known), saved ones loaded.
   std::optional<RandomPackingScene> random;
   if (type == "random") {
-    random.emplace(sc, s.density);
+    random.emplace(sc, s.density, limits.memory_bytes);
+    const auto [a_lo, a_hi] = std::minmax_element(random->radii().begin(), random->radii().end());
+    for (const double a : {*a_lo, *a_hi}) check_radius(sc, "packing.radii", s.density, a);
     ref_mass = random->reference_mass();
   }
-  if (type == "file") {
-    load_packing_from_scene(sc, s);
+  if (type == "file") load_packing_from_scene(sc, s);
+  if (type == "list" || type == "file") {
+    check_particles(sc, s, type, 0.0);
     ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
   }
   s.params = read_contact(sc, ref_mass);
   if (random) {
-    rs.pressure = random->build(sc, s);
+    rs.pressure = random->build(sc, s, limits.prepare);
     rs.preparation = random->summary();
   }
   if (type == "random" || type == "file") read_walls(sc, s);
-  if (type == "regular") {
-    RegularPackingSpec spec;
-    spec.radius = a_ref;
-    spec.density = s.density;
-    spec.n_x = static_cast<int>(sc.get_int("packing.n_x", 10, 3, 100000));
-    spec.n_y = static_cast<int>(sc.get_int("packing.n_y", 10, 3, 100000));
-    spec.n_layers = static_cast<int>(sc.get_int("packing.n_layers", 60, 2, 1000000));
-    spec.pressure = sc.get_double("packing.pressure", 0.0, kNonNeg, "Pa");
-    const std::string bz = sc.get_string("boundary.z", "walls", {"walls", "periodic"});
-    spec.periodic_z = bz == "periodic";
-    if (spec.periodic_z && spec.n_layers % 2) sc.fail("packing.n_layers", "must be even with periodic z (ABAB stacking)");
-    build_regular_packing(spec, s.params.k_n, s);
-    read_walls(sc, s);
-    rs.pressure = spec.pressure;
-    const double h = (2.0 * spec.radius - regular_packing_overlap(spec.radius, s.params.k_n, spec.pressure)) /
-                     std::sqrt(2.0);  // layer height d/√2
-    rs.slabs.axis = 2;
-    rs.slabs.cross_section = s.box.length(0) * s.box.length(1);
-    for (int l = 0; l <= spec.n_layers; ++l) rs.slabs.edges.push_back(s.particles.position[0].z + (l - 0.5) * h);
-  }
+  if (type == "regular") read_regular_packing(sc, s, rs, a_ref, limits);
   if (type != "regular") layerless_slabs(sc, s, type, rs);
   if (type == "regular" && sc.has("probes.n_slabs"))
     sc.fail("probes.n_slabs", "only for random, file and list packings: a regular packing's slabs are its layers (packing.n_layers)");
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double skin = sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m");
   s.list = NeighbourList(skin);
-  check_particles(sc, s, skin);
+  check_particles(sc, s, type, skin);
   check_overlaps(sc, s, sc.get_double("packing.max_initial_overlap", 0.05, Range::closed(0.0, 1.0), "radii"));
 
   const double m_ij = 0.5 * ref_mass;
@@ -260,6 +299,10 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs) {
   const bool perturbed = rs.perturbation.kind != LayerPerturbation::Kind::kNone;
   rs.probe_every = sc.get_int("output.probe_every", perturbed ? 5 : 0, 0, 1LL << 40);
   sc.check_unknown_keys();
+  const double n = double(s.particles.size()), records = record_bytes(s, rs);
+  check_memory(sc.file(), "output.probe_every", n * kBytesPerParticle + records, limits.memory_bytes,
+               fmt_number(n) + " spheres x " + fmt_number(kBytesPerParticle) + " B, and " + fmt_number(records) +
+                   " B of probe and energy records over " + std::to_string(rs.n_steps) + " steps");
 }
 
 }  // namespace gw::dem

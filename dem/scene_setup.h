@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "common/memory_limit.h"
 #include "common/scene.h"
 #include "dem/diagnostics.h"
 #include "dem/perturbation.h"
@@ -38,10 +39,27 @@ struct RunSettings {
   }
 };
 
+/// How far setup_from_scene() goes and how much memory the scene may ask for.
+struct SetupLimits {
+  /// The largest estimated memory of the run (particles, contacts, probe records) [bytes]; a scene that
+  /// needs more is refused, naming the key that sets its size, before anything is allocated.
+  double memory_bytes = machine_memory_bytes();
+  /// false: validation only — every key is read and checked, but a random packing is placed without
+  /// being compressed or relaxed (its box and slabs are the loose placement's), and no packing file is
+  /// read back from packing.reuse or written to packing.save / packing.reuse.
+  bool prepare = true;
+};
+
+/// Memory of the run per sphere [bytes]: state, neighbour list, springs and kernel workspace (an upper
+/// estimate, see memory_limit.h and docs/benchmarks.md).
+constexpr double kBytesPerParticle = 2048.0;
+
 /// Reads `scene` into `system` (particles, box, walls, contact parameters) and `settings`.
 /// Throws gw::InputError naming the file and key for every invalid value, including overlapping
 /// particles beyond `packing.max_initial_overlap`, non-positive radii or masses, a box too small for the
 /// neighbour cutoff, and unknown keys (with the closest valid name).
-void setup_from_scene(Scene& scene, System& system, RunSettings& settings);
+/// The memory estimate is checked against `limits.memory_bytes` twice: when the number of spheres is
+/// known (before placing them) and at the end, with the probe and energy records of n_steps.
+void setup_from_scene(Scene& scene, System& system, RunSettings& settings, const SetupLimits& limits = {});
 
 }  // namespace gw::dem

@@ -13,6 +13,14 @@ option(GW_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(GW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GW_WITH_CONTINUUM "Build the deal.II continuum solver" ON)
 option(GW_BUILD_BENCH "Build the benchmarks in tests/bench (label bench)" OFF)
+option(GW_BUILD_FUZZERS "Build the libFuzzer binaries of tests/fuzz (clang; implies GW_SANITIZE, docs/fuzzing.md)" OFF)
+if(GW_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GW_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang (Debian package 'clang')")
+  endif()
+  set(GW_SANITIZE ON)
+endif()
 
 # One interface target carries the project's warning/sanitizer flags; every target links it.
 add_library(gw_flags INTERFACE)
@@ -26,7 +34,13 @@ if(GW_SANITIZE)
   target_link_options(gw_flags INTERFACE -fsanitize=address,undefined)
   # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ (std::regex, std::function)
   # once ASan instruments the code; the warning stays on (and an error in CI) in the normal build.
-  target_compile_options(gw_flags INTERFACE -Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(gw_flags INTERFACE -Wno-maybe-uninitialized)
+  endif()
+  if(GW_BUILD_FUZZERS)
+    # Coverage instrumentation for libFuzzer in every library; only the fuzz binaries link its main.
+    target_compile_options(gw_flags INTERFACE -fsanitize=fuzzer-no-link)
+  endif()
   # The deal.II solver is not part of the sanitizer tiers (deal.II itself is not instrumented).
   set(GW_WITH_CONTINUUM OFF)
 endif()

@@ -21,7 +21,22 @@ private:
     std::string s;
     if (!file.empty()) s += file + ": ";
     if (!key.empty()) s += "key '" + key + "': ";
-    return s + what;
+    return one_line(s + what);
+  }
+  /// The message on one line: control characters (the newlines of a multi-line TOML string, a tab)
+  /// as C escapes ("\n", "\t", "\x1b").
+  static std::string one_line(const std::string& text) {
+    static const char* hex = "0123456789abcdef";
+    std::string out;
+    for (const char c : text) {
+      const auto u = static_cast<unsigned char>(c);
+      if (c == '\n') out += "\\n";
+      else if (c == '\r') out += "\\r";
+      else if (c == '\t') out += "\\t";
+      else if (u < 0x20 || u == 0x7f) out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+      else out += c;
+    }
+    return out;
   }
   std::string file_, key_;
 };

@@ -246,6 +246,14 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
   sc.declare("scene.description");
   s.density = sc.require_double("material.density", kPos, "kg/m^3");
   const std::string type = sc.get_string("packing.type", "regular", {"regular", "list", "random", "file"});
+  // A random packing's preparation can take many seconds: first every key is read and checked (unknown
+  // keys included) by a validation pass over a copy of the scene, the same reads without the preparation.
+  if (type == "random" && limits.prepare) {
+    Scene copy = Scene::from_string(sc.text(), sc.file(), sc.overrides());
+    System s_check;
+    RunSettings rs_check;
+    setup_from_scene(copy, s_check, rs_check, SetupLimits{limits.memory_bytes, false});
+  }
   const double a_ref = type == "regular" ? sc.require_double("packing.radius", kPos, "m") : 0.0;
   if (type == "regular") check_radius(sc, "packing.radius", s.density, a_ref);
   double ref_mass = s.density * (4.0 / 3.0) * M_PI * a_ref * a_ref * a_ref;

@@ -50,9 +50,10 @@ struct SetupLimits {
   bool prepare = true;
 };
 
-/// Memory of the run per sphere [bytes]: state, neighbour list, springs and kernel workspace (an upper
-/// estimate, see memory_limit.h and docs/benchmarks.md).
-constexpr double kBytesPerParticle = 2048.0;
+/// Memory of a run per sphere [bytes]: state, neighbour list, springs, kernel workspace and the fabric
+/// written at the end; dem_run's peak resident size grows by 2.7 kB per sphere (docs/benchmarks.md),
+/// rounded up.
+constexpr double kBytesPerParticle = 3072.0;
 
 /// Reads `scene` into `system` (particles, box, walls, contact parameters) and `settings`.
 /// Throws gw::InputError naming the file and key for every invalid value, including overlapping

@@ -144,8 +144,8 @@ std::vector<double> spectral_peaks(const std::vector<std::vector<double>>& serie
   std::vector<double> chosen;
   for (const auto& [pw, omega] : peaks) {
     if (static_cast<int>(chosen.size()) >= opt.n_components || pw < opt.min_relative_power * peaks.front().first) break;
-    const double w = omega;  // a structured binding cannot be captured before C++20 (clang refuses it)
-    const bool apart = std::all_of(chosen.begin(), chosen.end(), [&](double o) { return std::abs(o - w) >= separation; });
+    const double peak_omega = omega;  // a structured binding cannot be captured before C++20 (clang refuses it)
+    const bool apart = std::all_of(chosen.begin(), chosen.end(), [&](double o) { return std::abs(o - peak_omega) >= separation; });
     if (apart) chosen.push_back(omega);
   }
   return chosen;

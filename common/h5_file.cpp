@@ -128,7 +128,13 @@ hid_t open_object(hid_t file, const std::string& path, const std::string& object
 
 File::File(const std::string& path, Mode mode) : path_(path) {
   if (mode == Mode::kCreate) {
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    // The 1.8 file format at least: an attribute too large for an object header (64 KB, e.g. the
+    // scene text of a long list packing) then moves to the object's dense attribute storage instead of
+    // failing. HDF5 1.8 and later read such files.
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
   } else {
     id_ = H5Fopen(path.c_str(), mode == Mode::kRead ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
   }

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -56,5 +58,29 @@ TEST_CASE("a dataset whose shape claims more than the file stores is refused bef
     CHECK(std::string(e.what()).find(path) != std::string::npos);
     CHECK(std::string(e.what()).find("huge") != std::string::npos);
   }
+  std::remove(path.c_str());
+}
+
+// A scene above 64 KB (the limit of an attribute stored in the object header) must be stored in full:
+// a 1500-sphere list scene is ~ 100 KB. The text is compared byte for byte; the file opened from its
+// bytes in memory (the fuzzers' path) reads the same.
+TEST_CASE("provenance keeps a scene text above 64 KB", "[h5]") {
+  std::string scene = "[packing]\ntype = \"list\"\n";
+  for (int i = 0; i < 1500; ++i)
+    scene += "[[packing.particles]]\nposition = [" + std::to_string(i) + "e-3, 0.0, 0.0]\nradius = 0.5e-3\n";
+  REQUIRE(scene.size() > 90000);
+  const std::string path = "test_h5_large_scene.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    gw::write_provenance(f, "test", "big.toml", scene, "material.mu=0.1\n");
+    f.close();
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  CHECK(f.get_attr_string("/", "scene_text") == scene);
+  CHECK(f.get_attr_string("/", "overrides") == "material.mu=0.1\n");
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const gw::h5::File image("memory.h5", bytes.data(), bytes.size());
+  CHECK(image.get_attr_string("/", "scene_text") == scene);
   std::remove(path.c_str());
 }

@@ -1,5 +1,9 @@
 #include "tests/fuzz/fuzz_targets.h"
 
+#include <hdf5.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -18,6 +22,11 @@ namespace {
 /// Memory a fuzzed scene may ask for [bytes]: 1000 spheres at the estimate of dem/scene_setup.h, so that
 /// one execution stays within milliseconds and far below libFuzzer's 2 GB RSS limit.
 constexpr double kSceneMemory = 1000.0 * dem::kBytesPerParticle;
+
+/// HDF5 keeps freed blocks on free lists, up to 1 MB per list by default; larger blocks (the metadata
+/// cache of every opened file) go back to malloc and come fresh from the kernel at the next open, which
+/// under ASan costs a page fault per page. Unlimited lists reuse them: the same work, several times faster.
+const bool kFreeListsKept = H5set_free_list_limits(-1, -1, -1, -1, -1, -1) >= 0;
 
 /// Runs `f`; the project's reported errors are the expected outcome of bad input, anything else escapes.
 template <class F>
@@ -51,6 +60,17 @@ perturbation.amplitude = 1e-8
 time.duration = 1e-4
 )";
 
+/// Every HDF5 object an entry function opened must be closed when it returns: the project's own handle
+/// leaks are caught here, since the leak checker is told to ignore allocations made inside libhdf5
+/// (tests/fuzz/lsan.supp: HDF5 1.10 loses a block when H5Fopen fails on a corrupt file).
+void expect_all_closed(const char* target) {
+  const ssize_t open = H5Fget_obj_count(static_cast<hid_t>(H5F_OBJ_ALL), H5F_OBJ_ALL);
+  if (open != 0) {
+    std::fprintf(stderr, "fuzz target %s left %zd HDF5 objects open\n", target, open);
+    std::abort();
+  }
+}
+
 }  // namespace
 
 int scene(const std::uint8_t* data, std::size_t size) {
@@ -81,6 +101,7 @@ int run_h5(const std::uint8_t* data, std::size_t size) {
     expect_reported([&] { analysis::read_probe_series(f, "sweep/000"); });
     expect_reported([&] { analysis::read_fabric(f); });
   });
+  expect_all_closed("run_h5");
   return 0;
 }
 
@@ -94,6 +115,7 @@ int stiffness_h5(const std::uint8_t* data, std::size_t size) {
         continuum::column_from_scene(sc, &f, tensor, continuum::ViscositySource::kFromStiffness);
       });
   });
+  expect_all_closed("stiffness_h5");
   return 0;
 }
 
@@ -104,6 +126,7 @@ int continuum_h5(const std::uint8_t* data, std::size_t size) {
     for (auto field : {analysis::ProbeField::kStress, analysis::ProbeField::kDisplacement})
       expect_reported([&] { analysis::layer_signals(p, field, p.axis); });
   });
+  expect_all_closed("continuum_h5");
   return 0;
 }
 

@@ -15,7 +15,10 @@ target_link_libraries(fuzz_replay PRIVATE gw_fuzz_targets)
 foreach(t ${GW_FUZZ_TARGETS})
   add_test(NAME fuzz_replay:${t}
            COMMAND fuzz_replay ${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${t})
-  set_tests_properties(fuzz_replay:${t} PROPERTIES LABELS unit TIMEOUT 120)
+  # Under the sanitizers (GW_SANITIZE), the replay uses the fuzz runs' options (docs/fuzzing.md): libhdf5's own
+  # faults on corrupt files are not the project's.
+  set_tests_properties(fuzz_replay:${t} PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT
+    "ASAN_OPTIONS=allocator_may_return_null=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan.supp;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
 
 if(GW_BUILD_FUZZERS)

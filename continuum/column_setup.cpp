@@ -20,11 +20,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
+#include "common/memory_limit.h"
 #include "common/pulse.h"
 #include "common/scene.h"
 
@@ -68,6 +70,26 @@ void read_stiffness_file(const h5::File& f, const std::string& tensor, ColumnRun
     std::copy(hi.begin(), hi.end(), run.problem.hi.begin());
     run.column_source = path + ":/" + group;
   }
+}
+
+/// Refuses a mesh whose memory cannot fit the machine, before it is built: the explicit scheme keeps at
+/// least four vectors of one double per DoF (displacement, velocity, right-hand side, the diagonal mass),
+/// a lower bound of what the solver allocates. DoFs: 3 (p n_z + 1) for the uniform column, times
+/// (p n_lateral)^2 nodes across the periodic lateral faces of the resolved mesh. Blames n_lateral when the
+/// lateral nodes outnumber those along z, else the key that set n_z.
+void check_mesh_memory(Scene& scene, bool uniform, unsigned degree, unsigned n_lat, double nz) {
+  const double across = uniform ? 1.0 : std::pow(double(degree) * double(n_lat), 2.0);
+  const double along = double(degree) * nz + 1.0;
+  const double dofs = 3.0 * across * along;
+  const std::string key = across > along ? "continuum.n_lateral"
+                          : scene.has("continuum.elements_per_length") ? "continuum.elements_per_length"
+                                                                       : "continuum.nodes_per_wavelength";
+  std::ostringstream what;
+  what << dofs << " DoFs (" << nz << " elements along z, " << (uniform ? 1 : n_lat) << "^2 across, degree "
+       << degree << ") x 4 vectors x 8 B, a lower bound";
+  check_memory(scene.file(), key, 32.0 * dofs, machine_memory_bytes(), what.str());
+  if (nz > double(std::numeric_limits<unsigned>::max()))
+    scene.fail(key, "more elements along z than the mesh can count (" + std::to_string(nz) + ")");
 }
 
 void read_material(Scene& scene, const h5::File* stiffness, const std::string& tensor, ColumnRun& run,
@@ -250,6 +272,7 @@ void read_discretization(Scene& scene, ColumnRun& run) {
     const double n_layers = std::round(length / run.layer_height);
     nz = n_layers * std::ceil(std::max(1.0, nz) / n_layers);
   }
+  check_mesh_memory(scene, uniform, p.degree, n_lat, std::max(1.0, nz));
   p.n_cells = {{n_lat, n_lat, static_cast<unsigned>(std::max(1.0, nz))}};
   run.nodes_per_wavelength = p.degree * run.speeds[0] / (run.max_frequency * length / p.n_cells[2]);
   if (run.nodes_per_wavelength < 5.0) {

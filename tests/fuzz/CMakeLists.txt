@@ -10,6 +10,9 @@ target_link_libraries(gw_fuzz_targets PUBLIC gw_dem gw_analysis gw_common gw_fla
 
 set(GW_FUZZ_TARGETS scene run_h5 stiffness_h5 continuum_h5)
 
+# continuum_wave's scene checks, testable without deal.II through the same deal.II-free sources.
+gw_add_test(unit_column_limits LABEL unit SOURCES test_column_limits.cpp LIBS gw_fuzz_targets)
+
 add_executable(fuzz_replay fuzz_replay.cpp)
 target_link_libraries(fuzz_replay PRIVATE gw_fuzz_targets)
 foreach(t ${GW_FUZZ_TARGETS})

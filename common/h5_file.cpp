@@ -244,7 +244,23 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
     fail(path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t type = H5Aget_type(attr);
-  std::string out(H5Tget_size(type), '\0');
+  // One string of the stored size: a file may claim another shape or a size larger than it stores, and
+  // H5Aread would then write past the buffer (or the buffer alone would exhaust the memory).
+  hid_t space = H5Aget_space(attr);
+  const hssize_t n_points = H5Sget_simple_extent_npoints(space);
+  H5Sclose(space);
+  const std::size_t size = type < 0 ? 0 : H5Tget_size(type);
+  const hsize_t stored = H5Aget_storage_size(attr);
+  if (n_points != 1 || size == 0 || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
+      size > stored) {
+    if (type >= 0) H5Tclose(type);
+    H5Aclose(attr);
+    H5Oclose(obj);
+    throw InputError(path_, object + "." + name,
+                     "expected one fixed-length string, found " + std::to_string(n_points) + " element(s) of " +
+                         std::to_string(size) + " bytes with " + std::to_string(stored) + " bytes stored");
+  }
+  std::string out(size, '\0');
   hid_t mem = H5Tcopy(H5T_C_S1);
   H5Tset_size(mem, out.size());
   herr_t st = H5Aread(attr, mem, out.data());

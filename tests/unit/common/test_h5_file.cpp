@@ -1,5 +1,6 @@
 // Unit tests of the HDF5 wrapper: round trips of datasets and attributes, clear errors.
 #include <catch2/catch.hpp>
+#include <hdf5.h>
 
 #include <cstdio>
 #include <fstream>
@@ -82,5 +83,41 @@ TEST_CASE("provenance keeps a scene text above 64 KB", "[h5]") {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const gw::h5::File image("memory.h5", bytes.data(), bytes.size());
   CHECK(image.get_attr_string("/", "scene_text") == scene);
+  std::remove(path.c_str());
+}
+
+// A string attribute read into one string must hold one string: a file (hostile or not written by
+// grainwave) whose attribute has three 40-byte strings would make H5Aread write 120 bytes into a
+// 40-byte buffer. Expect an InputError naming the attribute instead.
+TEST_CASE("a string attribute of another shape is refused, not read past its buffer", "[h5]") {
+  const std::string path = "test_h5_attr_shape.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    f.set_attr("/", "tool", "test");
+    f.close();
+  }
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 40);
+    const hsize_t three = 3;
+    const hid_t space = H5Screate_simple(1, &three, nullptr);
+    const hid_t attr = H5Acreate2(file, "names", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const std::string text(120, 'x');
+    REQUIRE(H5Awrite(attr, type, text.data()) >= 0);
+    H5Aclose(attr);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  CHECK(f.get_attr_string("/", "tool") == "test");
+  try {
+    f.get_attr_string("/", "names");
+    FAIL("no InputError");
+  } catch (const gw::InputError& e) {
+    CHECK(e.key() == "/.names");
+    CHECK(e.file() == path);
+  }
   std::remove(path.c_str());
 }

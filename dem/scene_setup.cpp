@@ -238,6 +238,28 @@ double record_bytes(const System& s, const RunSettings& rs) {
   return 8.0 * (n_probe * (1.0 + 2.0 * double(s.walls.size()) + 15.0 * double(rs.slabs.size())) + 6.0 * n_energy);
 }
 
+/// [time]: dt (default t_c/50), duration or n_steps, allow_unstable_dt.
+void read_time(Scene& sc, double t_c, RunSettings& rs) {
+  rs.dt = sc.get_double("time.dt", t_c / 50.0, kPos, "s");
+  const auto duration = sc.find_double("time.duration", kPos, "s");
+  const auto n_steps = sc.has("time.n_steps") ? std::optional<long long>(sc.require_int("time.n_steps", 0, 1LL << 40))
+                                              : std::nullopt;
+  if (duration && n_steps) sc.fail("time.n_steps", "give either time.duration or time.n_steps, not both");
+  if (!duration && !n_steps) sc.fail("time.duration", "required key is missing (s, > 0), or give time.n_steps");
+  if (duration) check_step_count(sc, *duration, rs.dt, "time.dt", t_c / 50.0);
+  rs.n_steps = n_steps ? *n_steps : static_cast<std::int64_t>(std::llround(*duration / rs.dt));
+  rs.allow_unstable_dt = sc.get_bool("time.allow_unstable_dt", false);
+}
+
+/// The validation pass (SetupLimits::prepare = false) over a fresh copy of `sc`, whose errors are the
+/// scene's: every key is checked before any expensive work on `sc` starts.
+void validate_copy(const Scene& sc, const SetupLimits& limits) {
+  Scene copy = Scene::from_string(sc.text(), sc.file(), sc.overrides());
+  System s_check;
+  RunSettings rs_check;
+  setup_from_scene(copy, s_check, rs_check, SetupLimits{limits.memory_bytes, false});
+}
+
 }  // namespace
 
 void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& limits) {
@@ -248,12 +270,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
   const std::string type = sc.get_string("packing.type", "regular", {"regular", "list", "random", "file"});
   // A random packing's preparation can take many seconds: first every key is read and checked (unknown
   // keys included) by a validation pass over a copy of the scene, the same reads without the preparation.
-  if (type == "random" && limits.prepare) {
-    Scene copy = Scene::from_string(sc.text(), sc.file(), sc.overrides());
-    System s_check;
-    RunSettings rs_check;
-    setup_from_scene(copy, s_check, rs_check, SetupLimits{limits.memory_bytes, false});
-  }
+  if (type == "random" && limits.prepare) validate_copy(sc, limits);
   const double a_ref = type == "regular" ? sc.require_double("packing.radius", kPos, "m") : 0.0;
   if (type == "regular") check_radius(sc, "packing.radius", s.density, a_ref);
   double ref_mass = s.density * (4.0 / 3.0) * M_PI * a_ref * a_ref * a_ref;
@@ -290,15 +307,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
   const double m_ij = 0.5 * ref_mass;
   const double t_c = contact_time(s.params.k_n, s.params.gamma_n, m_ij);
   if (!std::isfinite(t_c)) sc.fail("material.gamma_n", "the contact is overdamped (gamma_n^2 >= 4 k_n m_ij): no t_c");
-  rs.dt = sc.get_double("time.dt", t_c / 50.0, kPos, "s");
-  const auto duration = sc.find_double("time.duration", kPos, "s");
-  const auto n_steps = sc.has("time.n_steps") ? std::optional<long long>(sc.require_int("time.n_steps", 0, 1LL << 40))
-                                              : std::nullopt;
-  if (duration && n_steps) sc.fail("time.n_steps", "give either time.duration or time.n_steps, not both");
-  if (!duration && !n_steps) sc.fail("time.duration", "required key is missing (s, > 0), or give time.n_steps");
-  if (duration) check_step_count(sc, *duration, rs.dt, "time.dt", t_c / 50.0);
-  rs.n_steps = n_steps ? *n_steps : static_cast<std::int64_t>(std::llround(*duration / rs.dt));
-  rs.allow_unstable_dt = sc.get_bool("time.allow_unstable_dt", false);
+  read_time(sc, t_c, rs);
   rs.energy_every = sc.get_int("output.energy_every", 100, 0, 1LL << 40);
   rs.check_every = sc.get_int("checks.every", 100, 1, 1LL << 40);
   rs.blowup_factor = sc.get_double("checks.blowup_factor", 1.0, {1.0, 1e300, true, false}, "1");

@@ -87,6 +87,18 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
                          std::vector<std::size_t>* dims) {
   hid_t ds = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (ds < 0) fail(path, "missing dataset '" + name + "'");
+  // Numbers of at most 8 bytes, as every grainwave file stores them: HDF5 converts any other float or
+  // integer width, allocating a conversion buffer of at least one element (a corrupt type can claim
+  // hundreds of MB per element).
+  const hid_t ftype = H5Dget_type(ds);
+  const H5T_class_t cls = ftype < 0 ? H5T_NO_CLASS : H5Tget_class(ftype);
+  const std::size_t width = ftype < 0 ? 0 : H5Tget_size(ftype);
+  if (ftype >= 0) H5Tclose(ftype);
+  if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || width == 0 || width > 8) {
+    H5Dclose(ds);
+    throw InputError(path, name, "expected numbers of at most 8 bytes, found a type of class " +
+                                     std::to_string(static_cast<int>(cls)) + " and " + std::to_string(width) + " bytes");
+  }
   hid_t space = H5Dget_space(ds);
   int rank = H5Sget_simple_extent_ndims(space);
   std::vector<hsize_t> hd(rank > 0 ? rank : 0);

@@ -121,3 +121,38 @@ TEST_CASE("a string attribute of another shape is refused, not read past its buf
   }
   std::remove(path.c_str());
 }
+
+// A dataset read as numbers must store numbers of at most 8 bytes: a float type padded to 1 MB per
+// element (a corrupt file claimed 364 MB) makes HDF5 allocate a conversion buffer per element and take
+// seconds on a file of kilobytes. Expect an InputError naming the dataset.
+TEST_CASE("a dataset of numbers wider than 8 bytes is refused", "[h5]") {
+  const std::string path = "test_h5_wide_type.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    f.write("ok", std::vector<double>{1, 2}, "m");
+    f.close();
+  }
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t wide = H5Tcopy(H5T_IEEE_F64LE);
+    REQUIRE(H5Tset_size(wide, 1 << 20) >= 0);  // 64-bit precision in a 1 MB element
+    const hsize_t two = 2;
+    const hid_t space = H5Screate_simple(1, &two, nullptr);
+    const hid_t ds = H5Dcreate2(file, "wide", wide, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::vector<unsigned char> zeros(2u << 20, 0);  // two elements of the wide type, value 0
+    REQUIRE(H5Dwrite(ds, wide, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros.data()) >= 0);
+    H5Dclose(ds);
+    H5Sclose(space);
+    H5Tclose(wide);
+    H5Fclose(file);
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  CHECK(f.read_double("ok") == std::vector<double>{1, 2});
+  try {
+    f.read_double("wide");
+    FAIL("no InputError");
+  } catch (const gw::InputError& e) {
+    CHECK(e.key() == "wide");
+  }
+  std::remove(path.c_str());
+}

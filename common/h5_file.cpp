@@ -87,6 +87,18 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
                          std::vector<std::size_t>* dims) {
   hid_t ds = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (ds < 0) fail(path, "missing dataset '" + name + "'");
+  // Numbers of at most 8 bytes, as every grainwave file stores them: HDF5 converts any other float or
+  // integer width, allocating a conversion buffer of at least one element (a corrupt type can claim
+  // hundreds of MB per element).
+  const hid_t ftype = H5Dget_type(ds);
+  const H5T_class_t cls = ftype < 0 ? H5T_NO_CLASS : H5Tget_class(ftype);
+  const std::size_t width = ftype < 0 ? 0 : H5Tget_size(ftype);
+  if (ftype >= 0) H5Tclose(ftype);
+  if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || width == 0 || width > 8) {
+    H5Dclose(ds);
+    throw InputError(path, name, "expected numbers of at most 8 bytes, found a type of class " +
+                                     std::to_string(static_cast<int>(cls)) + " and " + std::to_string(width) + " bytes");
+  }
   hid_t space = H5Dget_space(ds);
   int rank = H5Sget_simple_extent_ndims(space);
   std::vector<hsize_t> hd(rank > 0 ? rank : 0);
@@ -128,11 +140,28 @@ hid_t open_object(hid_t file, const std::string& path, const std::string& object
 
 File::File(const std::string& path, Mode mode) : path_(path) {
   if (mode == Mode::kCreate) {
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    // The 1.8 file format at least: an attribute too large for an object header (64 KB, e.g. the
+    // scene text of a long list packing) then moves to the object's dense attribute storage instead of
+    // failing. HDF5 1.8 and later read such files.
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
   } else {
     id_ = H5Fopen(path.c_str(), mode == Mode::kRead ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
   }
   if (id_ < 0) fail(path, mode == Mode::kCreate ? "cannot create" : "cannot open (missing or not HDF5)");
+}
+
+File::File(const std::string& name, const void* image, std::size_t size) : path_(name) {
+  // The core (memory) driver without a backing store, started from a copy of the image: H5Fopen reads
+  // the image and never opens `name` on disk.
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  const bool ok = fapl >= 0 && H5Pset_fapl_core(fapl, 64 * 1024, 0) >= 0 &&
+                  H5Pset_file_image(fapl, const_cast<void*>(image), size) >= 0;
+  if (ok && size > 0) id_ = H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl);
+  if (fapl >= 0) H5Pclose(fapl);
+  if (id_ < 0) fail(name, "cannot open (not HDF5)");
 }
 
 File::~File() {
@@ -227,7 +256,23 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
     fail(path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t type = H5Aget_type(attr);
-  std::string out(H5Tget_size(type), '\0');
+  // One string of the stored size: a file may claim another shape or a size larger than it stores, and
+  // H5Aread would then write past the buffer (or the buffer alone would exhaust the memory).
+  hid_t space = H5Aget_space(attr);
+  const hssize_t n_points = H5Sget_simple_extent_npoints(space);
+  H5Sclose(space);
+  const std::size_t size = type < 0 ? 0 : H5Tget_size(type);
+  const hsize_t stored = H5Aget_storage_size(attr);
+  if (n_points != 1 || size == 0 || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) != 0 ||
+      size > stored) {
+    if (type >= 0) H5Tclose(type);
+    H5Aclose(attr);
+    H5Oclose(obj);
+    throw InputError(path_, object + "." + name,
+                     "expected one fixed-length string, found " + std::to_string(n_points) + " element(s) of " +
+                         std::to_string(size) + " bytes with " + std::to_string(stored) + " bytes stored");
+  }
+  std::string out(size, '\0');
   hid_t mem = H5Tcopy(H5T_C_S1);
   H5Tset_size(mem, out.size());
   herr_t st = H5Aread(attr, mem, out.data());

@@ -1,7 +1,10 @@
 // Unit tests of the HDF5 wrapper: round trips of datasets and attributes, clear errors.
 #include <catch2/catch.hpp>
+#include <hdf5.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -55,6 +58,101 @@ TEST_CASE("a dataset whose shape claims more than the file stores is refused bef
   } catch (const gw::InputError& e) {
     CHECK(std::string(e.what()).find(path) != std::string::npos);
     CHECK(std::string(e.what()).find("huge") != std::string::npos);
+  }
+  std::remove(path.c_str());
+}
+
+// A scene above 64 KB (the limit of an attribute stored in the object header) must be stored in full:
+// a 1500-sphere list scene is ~ 100 KB. The text is compared byte for byte; the file opened from its
+// bytes in memory (the fuzzers' path) reads the same.
+TEST_CASE("provenance keeps a scene text above 64 KB", "[h5]") {
+  std::string scene = "[packing]\ntype = \"list\"\n";
+  for (int i = 0; i < 1500; ++i)
+    scene += "[[packing.particles]]\nposition = [" + std::to_string(i) + "e-3, 0.0, 0.0]\nradius = 0.5e-3\n";
+  REQUIRE(scene.size() > 90000);
+  const std::string path = "test_h5_large_scene.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    gw::write_provenance(f, "test", "big.toml", scene, "material.mu=0.1\n");
+    f.close();
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  CHECK(f.get_attr_string("/", "scene_text") == scene);
+  CHECK(f.get_attr_string("/", "overrides") == "material.mu=0.1\n");
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const gw::h5::File image("memory.h5", bytes.data(), bytes.size());
+  CHECK(image.get_attr_string("/", "scene_text") == scene);
+  std::remove(path.c_str());
+}
+
+// A string attribute read into one string must hold one string: a file (hostile or not written by
+// grainwave) whose attribute has three 40-byte strings would make H5Aread write 120 bytes into a
+// 40-byte buffer. Expect an InputError naming the attribute instead.
+TEST_CASE("a string attribute of another shape is refused, not read past its buffer", "[h5]") {
+  const std::string path = "test_h5_attr_shape.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    f.set_attr("/", "tool", "test");
+    f.close();
+  }
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 40);
+    const hsize_t three = 3;
+    const hid_t space = H5Screate_simple(1, &three, nullptr);
+    const hid_t attr = H5Acreate2(file, "names", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const std::string text(120, 'x');
+    REQUIRE(H5Awrite(attr, type, text.data()) >= 0);
+    H5Aclose(attr);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  CHECK(f.get_attr_string("/", "tool") == "test");
+  try {
+    f.get_attr_string("/", "names");
+    FAIL("no InputError");
+  } catch (const gw::InputError& e) {
+    CHECK(e.key() == "/.names");
+    CHECK(e.file() == path);
+  }
+  std::remove(path.c_str());
+}
+
+// A dataset read as numbers must store numbers of at most 8 bytes: a float type padded to 1 MB per
+// element (a corrupt file claimed 364 MB) makes HDF5 allocate a conversion buffer per element and take
+// seconds on a file of kilobytes. Expect an InputError naming the dataset.
+TEST_CASE("a dataset of numbers wider than 8 bytes is refused", "[h5]") {
+  const std::string path = "test_h5_wide_type.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    f.write("ok", std::vector<double>{1, 2}, "m");
+    f.close();
+  }
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t wide = H5Tcopy(H5T_IEEE_F64LE);
+    REQUIRE(H5Tset_size(wide, 1 << 20) >= 0);  // 64-bit precision in a 1 MB element
+    const hsize_t two = 2;
+    const hid_t space = H5Screate_simple(1, &two, nullptr);
+    const hid_t ds = H5Dcreate2(file, "wide", wide, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::vector<unsigned char> zeros(2u << 20, 0);  // two elements of the wide type, value 0
+    REQUIRE(H5Dwrite(ds, wide, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros.data()) >= 0);
+    H5Dclose(ds);
+    H5Sclose(space);
+    H5Tclose(wide);
+    H5Fclose(file);
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  CHECK(f.read_double("ok") == std::vector<double>{1, 2});
+  try {
+    f.read_double("wide");
+    FAIL("no InputError");
+  } catch (const gw::InputError& e) {
+    CHECK(e.key() == "wide");
   }
   std::remove(path.c_str());
 }

@@ -57,6 +57,19 @@ def time_figure(section, path, title):
     finish(fig, ax, path, title)
 
 
+def energy_figure(section, path, title):
+    # The balance is a residual a few orders below the dissipation: on its own axes, or it would sit on zero.
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
+    balance = [s for s in section["series"] if s["label"].startswith("balance")]
+    time_axes(a0, {**section, "series": [s for s in section["series"] if s not in balance]})
+    a0.set_title("dissipation measured in the force pass", fontsize=10)
+    a0.grid(alpha=0.3)
+    a0.legend(fontsize=8)
+    time_axes(a1, {**section, "series": balance})
+    a1.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
+    finish(fig, a1, path, title)
+
+
 def layers_figure(section, path, title):
     fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
     time_axes(a0, section["timed"])
@@ -153,7 +166,7 @@ def report(folder):
          lambda d: "Layer signals at the sender z0 and receiver z1"),
         ("spectra", spectra_figure, lambda d: f"{scene}: attenuation per frequency",
          lambda d: "Spectra at sender and receiver; attenuation"),
-        ("energy", time_figure, lambda d: f"{scene}: energy balance",
+        ("energy", energy_figure, lambda d: f"{scene}: energy balance E + D - W - E0",
          lambda d: f"Energy balance: dissipation measured in the force pass; max |E + D - W - E0| = "
                    f"{fmt(d['residual_relative'], 2)} of the energy put in ({fmt(d['input'], 4)} J)"),
         ("dispersion", dispersion_figure, lambda d: f"{scene}: k-omega map ({d['wave']} wave)",

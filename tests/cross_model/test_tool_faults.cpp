@@ -144,7 +144,7 @@ TEST_CASE("dem_run stopped by SIGTERM or SIGINT leaves no temporary file", "[cro
       INFO("signal " << sig << " sent, " << n_signals << " signals");
       const fs::path dir = scratch("signal");
       const std::string scene = kScenes + "seed_fig2_walls.toml", out = (dir / "run.h5").string();
-      std::vector<std::string> args = {kDemRun, scene, "-o", out, "-q", "--set", "time.duration=10"};
+      std::vector<std::string> args = {kDemRun, scene, "-o", out, "-q", "--set", "time.duration=0.2"};  // ≈ 3 min of run, records within the memory check
       std::vector<char*> argv;
       for (auto& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);

@@ -231,11 +231,12 @@ void read_regular_packing(Scene& sc, System& s, RunSettings& rs, double a_ref, c
 }
 
 /// The records the run keeps in memory (run_driver.h RunRecord) [bytes]: per probe sample the time, two
-/// numbers per wall and 6 + 3 × 3 per slab; per energy sample 6 numbers.
+/// numbers per wall and 6 + 3 × 3 per slab; per energy sample 8 numbers (time, four energies, wall work,
+/// the two dissipation integrals).
 double record_bytes(const System& s, const RunSettings& rs) {
   const double n_probe = rs.probe_every ? double(rs.n_steps) / double(rs.probe_every) + 1.0 : 0.0;
   const double n_energy = rs.energy_every ? double(rs.n_steps) / double(rs.energy_every) + 1.0 : 0.0;
-  return 8.0 * (n_probe * (1.0 + 2.0 * double(s.walls.size()) + 15.0 * double(rs.slabs.size())) + 6.0 * n_energy);
+  return 8.0 * (n_probe * (1.0 + 2.0 * double(s.walls.size()) + 15.0 * double(rs.slabs.size())) + 8.0 * n_energy);
 }
 
 /// [time]: dt (default t_c/50), duration or n_steps, allow_unstable_dt.

@@ -15,6 +15,8 @@ add_library(gw_analysis STATIC
   stiffness_file.cpp
   lattice_dynamics.cpp
   group_velocity.cpp
+  damped_waves.cpp
+  attenuation.cpp
   dispersion.cpp
   probe_series.cpp
   probe_pairs.cpp

@@ -15,7 +15,8 @@ using Shape = Pulse::Shape;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-const Shape kShapes[] = {Shape::kStep, Shape::kHalfSine, Shape::kRaisedCosine, Shape::kRicker};
+const Shape kShapes[] = {Shape::kStep, Shape::kHalfSine, Shape::kRaisedCosine, Shape::kRicker, Shape::kToneBurst};
+constexpr int kCycles = 5;  ///< the tone burst's n in the loops over kShapes (ignored by the other shapes)
 
 /// |G(f)| of g (or of dg/dt when `use_derivative`) by the trapezoid rule on [start, end_time].
 double spectrum(const Pulse& p, double f, bool use_derivative) {
@@ -58,15 +59,16 @@ TEST_CASE("pulse values at known points", "[pulse]") {
 TEST_CASE("pulse derivative matches central finite differences", "[pulse]") {
   const double A = 1.5, T = 2e-3;
   for (Shape s : kShapes) {
-    Pulse p(s, A, T, 1e-3);
-    // Central difference error h^2 |g'''| / 6 <= (1e-5)^2 (3 pi)^3 A / T / 6 ~ 5e-10 A/T for these shapes;
+    Pulse p(s, A, T, 1e-3, kCycles);
+    // Central difference error h^2 |g'''| / 6 <= (1e-5)^2 (3 pi)^3 A / T / 6 ~ 5e-10 A/T for these shapes
+    // (the tone burst's |g'''| <= (2 pi (n + 1))^3 A / T^3 with n = 5 gives 9e-7 A/T: 2e-6 for it);
     // rounding adds ~1e-16 A / (1e-5 T); tolerance 1e-7 A/T is safe but catches any wrong factor.
     const double h = 1e-5 * T;
     for (int i = 1; i < 300; ++i) {
       const double t = p.start() + (p.end_time() - p.start()) * i / 300.0;
       const double fd = (p.value(t + h) - p.value(t - h)) / (2 * h);
       INFO("shape " << static_cast<int>(s) << " t " << t);
-      CHECK(std::abs(p.derivative(t) - fd) < 1e-7 * A / T);
+      CHECK(std::abs(p.derivative(t) - fd) < (s == Shape::kToneBurst ? 2e-6 : 1e-7) * A / T);
     }
   }
 }
@@ -74,7 +76,7 @@ TEST_CASE("pulse derivative matches central finite differences", "[pulse]") {
 TEST_CASE("pulse continuity at start and end", "[pulse]") {
   const double A = 1.0, T = 1.0, eps = 1e-9;
   for (Shape s : kShapes) {
-    Pulse p(s, A, T, 0.5);
+    Pulse p(s, A, T, 0.5, kCycles);
     INFO("shape " << static_cast<int>(s));
     // g is continuous for all shapes: jumps below 1e-8 A (Ricker truncation bound; others ~ pi eps).
     for (double te : {p.start(), p.end_time()}) CHECK(std::abs(p.value(te + eps) - p.value(te - eps)) < 1e-8 * A);
@@ -90,10 +92,12 @@ TEST_CASE("pulse continuity at start and end", "[pulse]") {
 TEST_CASE("max_frequency is the last crossing of 1 % of the spectral peak", "[pulse]") {
   for (Shape s : kShapes) {
     const double T = 1e-4;
-    Pulse p(s, 1.0, T, 0.0);
+    Pulse p(s, 1.0, T, 0.0, kCycles);
     const bool deriv = (s == Shape::kStep);  // the step's criterion is on dg/dt (documented)
-    // Peak of |G|: at f = 0 for the compact pulses, at f_p = 1/T for the Ricker.
-    const double peak = spectrum(p, s == Shape::kRicker ? 1.0 / T : 0.0, deriv);
+    // Peak of |G|: at f = 0 for the compact pulses, at f_p = 1/T for the Ricker, at the carrier n / T
+    // for the tone burst (to O(1/n^3): the other lobe's tail at 2n).
+    const double f_peak = s == Shape::kRicker ? 1.0 / T : (s == Shape::kToneBurst ? kCycles / T : 0.0);
+    const double peak = spectrum(p, f_peak, deriv);
     const double fm = p.max_frequency();
     INFO("shape " << static_cast<int>(s) << " f_max T = " << fm * T);
     // Trapezoid error (4000 intervals; Euler-Maclaurin h^2/12 [F']) is <= 1e-6 of the peak, while 0.1 %
@@ -104,6 +108,30 @@ TEST_CASE("max_frequency is the last crossing of 1 % of the spectral peak", "[pu
     for (double f = 1.001 * fm; f < 4.0 * fm; f += 0.005 * fm) worst = std::max(worst, spectrum(p, f, deriv));
     CHECK(worst < 0.01 * peak);
   }
+}
+
+TEST_CASE("tone burst: Hann envelope times n cycles of the carrier", "[pulse]") {
+  const double A = 3e-8, T = 4e-4, t0 = 1e-5;
+  const double tol = 1e-12 * A;  // closed-form values: rounding only
+  for (int n : {1, 4, 7}) {
+    Pulse p(Shape::kToneBurst, A, T, t0, n);
+    INFO("cycles " << n);
+    CHECK(p.carrier_frequency() == Approx(n / T).epsilon(1e-15));
+    CHECK(p.end_time() == Approx(t0 + T).epsilon(1e-15));
+    // A quarter carrier period past the envelope's centre: h = (1 + cos(pi/(2n)))/2, sin = (-1)^n.
+    const double tq = t0 + 0.5 * T + 0.25 * T / n;
+    const double expect = A * (n % 2 ? -1.0 : 1.0) * 0.5 * (1.0 + std::cos(kPi / (2.0 * n)));
+    CHECK(std::abs(p.value(tq) - expect) < tol);
+    CHECK(std::abs(p.value(t0 + 0.5 * T)) < tol);  // a carrier zero at the envelope's centre
+    CHECK(p.value(t0 - 1e-9) == 0.0);
+    CHECK(p.value(t0 + 1.5 * T) == 0.0);
+    // Zero mean (no net wall displacement): the integral is A T/4 (W(-n) - W(n)) e^{..} = 0 at f = 0.
+    CHECK(spectrum(p, 0.0, false) < 1e-9 * A * T);
+  }
+  CHECK_THROWS_AS(Pulse(Shape::kToneBurst, 1.0, 1.0, 0.0, 0), std::invalid_argument);
+  // max_frequency sits above the carrier by the Hann main lobe's half width 2/T and its first side lobes
+  // (raised cosine alone: 2.796/T): n + 2.796 within 0.05 for n = 5 (the other lobe adds < 1e-3).
+  CHECK(Pulse(Shape::kToneBurst, 1.0, 1.0, 0.0, 5).max_frequency() == Approx(5.0 + 2.796).margin(0.05));
 }
 
 TEST_CASE("pulse from scene reads keys and reports errors", "[pulse]") {

@@ -17,6 +17,7 @@ add_library(gw_analysis STATIC
   group_velocity.cpp
   damped_waves.cpp
   attenuation.cpp
+  wall_burst.cpp
   dispersion.cpp
   probe_series.cpp
   probe_pairs.cpp

@@ -49,4 +49,13 @@ struct WallBurstResult {
 WallBurstResult measure_wall_burst(const ProbeSeries& probes, const WallBurstSetup& setup,
                                    const std::vector<double>& frequencies);
 
+/// The same for a periodic column started by a layer perturbation at `probes.source` (z_s): receivers
+/// are the layers from position0 to position1, both downstream of z_s (0 < z_a − z_s < z_b − z_s, taken
+/// along the shorter way round), the first unwanted arrival at z_b is the pulse that went the other way,
+/// after the path L − (z_b − z_s), so T0 = (L − 2 (z_b − z_s)) / c_ref with L = n_l Δz the period.
+/// setup.source_time is the perturbation's time (the first sample). Throws gw::InputError when the file
+/// records no source, the receivers are not both downstream, or T0 <= 0 (the other-way pulse overtakes).
+WallBurstResult measure_periodic_pulse(const ProbeSeries& probes, const WallBurstSetup& setup,
+                                       const std::vector<double>& frequencies);
+
 }  // namespace gw::analysis

@@ -40,8 +40,32 @@ nlohmann::json sweep_section(const std::string& path, std::vector<gw::analysis::
 /// The timed layer signal and the layer stress of the wave at sender and receiver (seed Fig. 4).
 nlohmann::json layer_section(const std::vector<const ModelProbes*>& models);
 
-/// Power spectra at sender and receiver (direct arrival only), transfer function and attenuation.
+/// Power spectra at the two probes (direct arrival only) and their ratio |H|. The first probe of a
+/// periodic column is the perturbed layer itself, so |H| is a transfer from the source, not an
+/// attenuation (attenuation_section() measures that).
 nlohmann::json spectra_section(const std::vector<const ModelProbes*>& models);
+
+/// A continuum's plane-wave material along the propagation axis (report_attenuation.cpp).
+struct KelvinVoigt {
+  double modulus = 0;    ///< C_{acac} [Pa]
+  double viscosity = 0;  ///< eta_{acac} [Pa s] (0: undamped)
+  double rho = 0;        ///< [kg/m^3]
+};
+
+/// C, eta and rho a continuum.h5 ran with (/continuum) for a wave along `axis` polarized along
+/// `component`; nullopt for a file without them.
+std::optional<KelvinVoigt> continuum_material(const gw::h5::File& continuum, int axis, int component);
+
+/// Attenuation alpha(f) and phase and group velocities of each model from the layers between two receivers
+/// downstream of the source (the driven wall, or the perturbed layer of a periodic column), windowed
+/// alike from the first possible arrival to the first unwanted one (analysis/wall_burst.h), on the band
+/// where the first receiver has >= 3e-2 of its peak amplitude; with the exact references: the layer chain
+/// of `fabric` (a regular packing along its layers) and the Kelvin–Voigt continuum `continuum`.
+/// `bound_speed` [m/s] bounds the pulse's speed where no lattice does (0: none; e.g. the affine
+/// Christoffel speed of a random packing, above its long-wave speeds), enlarged by 10 %.
+nlohmann::json attenuation_section(const std::vector<const ModelProbes*>& models,
+                                   const std::optional<gw::analysis::Fabric>& fabric,
+                                   const std::optional<KelvinVoigt>& continuum, double bound_speed = 0);
 
 /// k–ω map of the wave's layer field, DEM mode fits, lattice branches and the continuum line ω = c k.
 /// Appends the DEM long-wave and lattice long-wave speeds to `rows`.

@@ -4,6 +4,7 @@
 //   wave_report RUN.h5 [--stiffness S.h5] [--continuum C.h5] -o DIR [--summary FILE.json] [--no-figures]
 //   wave_report --gallery DIR     (DIR/index.html linking every DIR/*/index.html with its speeds table)
 // Exit codes: 2 input error, 3 I/O error (also: the plotting script failed), 4 numerical failure.
+#include <algorithm>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -106,6 +107,16 @@ json build_report(const Options& o) {
     r["walls"] = report::wall_section(models);
     r["layers"] = report::layer_section(models);
     r["spectra"] = report::spectra_section(models);
+    std::optional<report::KelvinVoigt> kv;
+    if (cont) {
+      const int component = dem.spec.signal.field == an::ProbeField::kVelocity ? dem.spec.signal.component : dem.probes.axis;
+      kv = report::continuum_material(gw::h5::File(o.continuum, gw::h5::File::Mode::kRead), dem.probes.axis, component);
+    }
+    // Where no lattice bounds the pulse (a random packing): the affine Christoffel P speed along the axis,
+    // an upper bound of the long-wave speeds (the affine tensor bounds the relaxed one from above).
+    double bound = 0;
+    if (stiffness && stiffness->scene_speeds.count("affine")) bound = *std::max_element(stiffness->scene_speeds.at("affine").speed.begin(), stiffness->scene_speeds.at("affine").speed.end());
+    r["attenuation"] = report::attenuation_section(models, fabric, kv, bound);
     r["energy"] = report::energy_section(f);
     r["dispersion"] = report::dispersion_section(dem, fabric, stiffness, &rows);
     if (cont)

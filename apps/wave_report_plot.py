@@ -81,26 +81,64 @@ def layers_figure(section, path, title):
 
 
 def spectra_figure(spectra, path, title):
-    fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
+    fig, a0 = plt.subplots(figsize=(8, 4.2))
     f_max = spectra[0]["frequency"][-1]  # the DEM's band (the first model): beyond it the lattice passes nothing
     for s in spectra:
         keep = [i for i, f in enumerate(s["frequency"]) if f <= f_max]
         s = {key: ([s[key][i] for i in keep] if isinstance(s[key], list) else s[key]) for key in s}
         f_khz = [f * 1e-3 for f in s["frequency"]]
         ls = STYLE.get(s["model"], "-")
-        a0.semilogy(f_khz, s["sender_amplitude"], ls, label=f"{s['model']} sender")
-        a0.semilogy(f_khz, s["receiver_amplitude"], ls, label=f"{s['model']} receiver")
-        att = [(f, a) for f, a in zip(f_khz, s["attenuation"]) if a is not None]
-        if att:
-            a1.plot([f for f, _ in att], [a for _, a in att], ls, label=f"{s['model']} over {s['distance']:.4g} m")
+        a0.semilogy(f_khz, s["sender_amplitude"], ls, label=f"{s['model']} first probe")
+        a0.semilogy(f_khz, s["receiver_amplitude"], ls, label=f"{s['model']} second probe")
     a0.set_xlabel("frequency f [kHz]")
     a0.set_ylabel(f"amplitude spectrum [signal unit] ({spectra[0]['signal']})")
-    a0.set_title("spectra of the direct arrival", fontsize=10)
+    a0.set_title("spectra of the direct arrival at the two probes", fontsize=10)
+    a0.grid(alpha=0.3)
+    finish(fig, a0, path, title)
+
+
+def attenuation_figure(att, path, title):
+    fig, (a0, a1, a2) = plt.subplots(1, 3, figsize=(15, 4.4))
+    for m in att["models"]:
+        f_khz = [f * 1e-3 for f in m["frequency"]]
+        ls = STYLE.get(m["model"], "-")
+        a0.semilogy(f_khz, m["sender_amplitude"], ls, label=f"{m['model']}")
+        a1.plot(f_khz, m["alpha"], ls, marker=".", ms=3,
+                label=f"{m['model']}: {m['receivers']} receivers over {m['distance']:.4g} m")
+        vp = [(f, v) for f, v in zip(f_khz, m["phase_velocity"]) if v is not None]
+        vg = [(f, v) for f, v in zip(f_khz, m["group_velocity"]) if v is not None]
+        a2.plot([f for f, _ in vp], [v for _, v in vp], ls, marker=".", ms=3, label=f"{m['model']} phase v_p")
+        a2.plot([f for f, _ in vg], [v for _, v in vg], ls, marker="x", ms=3, alpha=0.6, label=f"{m['model']} group v_g")
+    for k, r in enumerate(att["references"]):
+        f_khz = [f * 1e-3 for f in r["frequency"]]
+        col = ["k", "tab:red", "tab:green"][k % 3]
+        a1.plot(f_khz, r["alpha"], "-", color=col, lw=1, alpha=0.8, label=r["label"])
+        a2.plot(f_khz, r["phase_velocity"], "-", color=col, lw=1, alpha=0.8, label=r["label"] + " v_p")
+    a0.set_xlabel("frequency f [kHz]")
+    a0.set_ylabel("first receiver's amplitude spectrum")
+    a0.set_title("the band shown (>= 3 % of the peak)", fontsize=10)
     a0.grid(alpha=0.3)
     a0.legend(fontsize=8)
     a1.set_xlabel("frequency f [kHz]")
     a1.set_ylabel("attenuation alpha(f) = -ln|H| / d [Np/m]")
-    finish(fig, a1, path, title)
+    a1.grid(alpha=0.3)
+    a1.legend(fontsize=7)
+    a2.set_xlabel("frequency f [kHz]")
+    a2.set_ylabel("velocity [m/s]")
+    a2.legend(fontsize=7)
+    finish(fig, a2, path, title)
+
+
+def attenuation_caption(att):
+    parts = []
+    for m in att["models"]:
+        parts.append(f"{m['model']}: {m['receivers']} receivers downstream of the {m['source']}, "
+                     f"{m['distance']:.4g} m apart, windows of {m['window_seconds'] * 1e6:.4g} us from the first "
+                     f"possible arrival (at {m['reference_speed']:.4g} m/s) to before the first unwanted one")
+    text = "Attenuation and velocities of the direct wave: " + "; ".join(parts)
+    if att.get("notes"):
+        text += ". " + "; ".join(att["notes"])
+    return text
 
 
 def dispersion_figure(d, path, title):
@@ -164,8 +202,11 @@ def report(folder):
          lambda d: f"Receiver wall stress for each {d['key']}"),
         ("layers", layers_figure, lambda d: f"{scene}: layers at z0 and z1 (seed Fig. 4)",
          lambda d: "Layer signals at the sender z0 and receiver z1"),
-        ("spectra", spectra_figure, lambda d: f"{scene}: attenuation per frequency",
-         lambda d: "Spectra at sender and receiver; attenuation"),
+        ("spectra", spectra_figure, lambda d: f"{scene}: spectra at the two probes",
+         lambda d: "Spectra of the direct arrival at the two probes (in a periodic column the first is the "
+                   "perturbed layer itself: their ratio is not an attenuation)"),
+        ("attenuation", attenuation_figure, lambda d: f"{scene}: attenuation and velocities per frequency",
+         attenuation_caption),
         ("energy", energy_figure, lambda d: f"{scene}: energy balance E + D - W - E0",
          lambda d: f"Energy balance: dissipation measured in the force pass; max |E + D - W - E0| = "
                    f"{fmt(d['residual_relative'], 2)} of the energy put in ({fmt(d['input'], 4)} J)"),
@@ -174,7 +215,7 @@ def report(folder):
     ]
     figures = []
     for key, draw, title, caption in kinds:
-        if r.get(key):
+        if r.get(key) and (key != "attenuation" or r[key].get("models")):
             draw(r[key], os.path.join(folder, key + ".png"), title(r[key]))
             figures.append((key + ".png", caption(r[key])))
     body = [f"<h1>{esc(scene)}</h1>", "<p>Inputs: " + ", ".join(

@@ -64,6 +64,19 @@ fig4_P() { dem_only="--set time.duration=1.6e-3" chain fig4_P seed_fig4_periodic
 fig4_S() { dem_only="--set time.duration=1.6e-3" chain fig4_S seed_fig4_periodic yes --set 'perturbation.direction="x"'; }
 rotational() { dem_only="--set time.duration=1.6e-3" chain rotational seed_rotational no; }
 fig4_band_limited() { chain fig4_band_limited fig4_band_limited yes; }
+# A 20 kHz tone burst from the bottom wall through the frictional column with the seed's dashpots
+# (data/scenes/tone_burst_walls.toml): attenuation and velocities per frequency of the DEM against the
+# exact layer chain and the Kelvin–Voigt continuum with the dashpots' affine viscosity (the affine tensor
+# is exact for this Bravais lattice; the bulk, layers 20..160, away from the walls' contacts).
+tone_burst() {
+  "$bin/dem_run" "$scenes/tone_burst_walls.toml" -o "$out/tone_burst.h5" --summary "$out/tone_burst.json" -q
+  "$bin/stiffness_from_fabric" "$out/tone_burst.h5" -o "$out/tone_burst.stiffness.h5" --volume layers:20..160 \
+    --summary "$out/tone_burst.stiffness.json" >/dev/null
+  "$bin/continuum_wave" "$scenes/tone_burst_walls.toml" --stiffness "$out/tone_burst.stiffness.h5" --tensor affine \
+    --viscosity from-stiffness -o "$out/tone_burst.continuum.h5" --summary "$out/tone_burst.continuum.json" -q
+  "$bin/wave_report" "$out/tone_burst.h5" --stiffness "$out/tone_burst.stiffness.h5" \
+    --continuum "$out/tone_burst.continuum.h5" -o "$out/report/tone_burst" >/dev/null
+}
 # The same kick in a random polydisperse column: DEM long waves at the relaxed tensor's speeds, short
 # waves scattered. P and S share one packing: the P run prepares it (compression and FIRE) and writes it
 # to packing.reuse, the S run, after it, reads it back (the same inputs; a run that prepared and one that
@@ -79,7 +92,7 @@ random_PS() {
 }
 
 # The job pool: at most jobs_max groups at a time, the longest first.
-groups=(random_PS fig4_band_limited fig3_friction fig4_P fig4_S rotational fig2_walls)
+groups=(random_PS fig4_band_limited fig3_friction fig4_P fig4_S tone_burst rotational fig2_walls)
 pids=()
 for g in "${groups[@]}"; do
   while (($(jobs -rp | wc -l) >= jobs_max)); do wait -n || true; done
@@ -90,7 +103,7 @@ failed=0
 for p in "${pids[@]}"; do wait "$p" || failed=1; done
 
 echo "main job: stage times ($jobs_max chains at a time, each stage's own wall time)"
-stages=(fig2_walls fig3_friction fig4_P fig4_S rotational fig4_band_limited random_P random_S)
+stages=(fig2_walls fig3_friction fig4_P fig4_S rotational fig4_band_limited tone_burst random_P random_S)
 for s in "${stages[@]}"; do
   label=$s
   [ "$s" = fig3_friction ] && label="fig3_friction (5 runs)"
@@ -111,7 +124,7 @@ done
 "$bin/wave_report" --gallery "$out/report" >/dev/null
 t1=$(date +%s.%N)
 /usr/bin/python3 "$here/scripts/speeds_table.py" "$out"/fig2_walls.json "$out"/fig3_friction.json \
-  "$out"/fig4_P.json "$out"/fig4_S.json "$out"/fig4_band_limited.json "$out"/rotational.json \
+  "$out"/fig4_P.json "$out"/fig4_S.json "$out"/fig4_band_limited.json "$out"/rotational.json "$out"/tone_burst.json \
   "$out"/random_P.json "$out"/random_S.json
 printf 'whole chain in %.1f s; run files and JSON summaries in %s\n' "$(echo "$t1 - $t0" | bc)" "$out"
 printf 'report: %s/report/index.html (opens offline in a browser)\n' "$out"

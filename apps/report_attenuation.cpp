@@ -66,6 +66,13 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
     // A periodic column's first probe is the perturbed layer: the first receiver is a third of the way
     // to the second, downstream of the source (the source's own motion is not a travelling wave).
     setup.position0 = walls ? m->spec.positions[0] : p.source + (m->spec.positions[1] - p.source) / 3.0;
+    // Tukey taper: 10 % for a wall burst, whose windows (up to the echo) are long beside the pulse; 60 %
+    // for a periodic column's pulse, whose windows (up to the other-way pulse) are short and whose
+    // single-layer start rings at frequencies a mesh does not resolve: their leakage through a 10 % taper
+    // showed as |alpha| up to 50 Np/m in the undamped continuum of seed_fig4_periodic, 4 Np/m at 60 %
+    // (the DEM's alpha there is 8–120 Np/m). The pulse then lies partly in the tapers, weighed a little
+    // differently at near and far receivers where it spreads (the lattice's dispersion).
+    setup.taper = walls ? 0.1 : 0.6;
     if (freqs.empty()) {
       f_top = 0.25 / dt;
       for (int i = 1; i <= 300; ++i) freqs.push_back(f_top * i / 300.0);
@@ -90,8 +97,14 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
       f.push_back(q.frequency), amp.push_back(q.sender_amplitude), alpha.push_back(q.alpha);
       vp.push_back(q.phase_velocity), vg.push_back(q.group_velocity);
     }
+    // The first model's band (the DEM: beyond it the lattice passes nothing) bounds the others'.
+    if (!out["models"].empty()) {
+      const double f_cap = out["models"].front()["frequency"].back().get<double>();
+      while (!f.empty() && f.back() > f_cap) f.pop_back(), amp.pop_back(), alpha.pop_back(), vp.pop_back(), vg.pop_back();
+    }
     if (f.empty()) continue;
     out["models"].push_back({{"model", m->label}, {"source", walls ? "driven wall" : "perturbed layer"},
+                             {"taper", setup.taper},
                              {"receivers", r.receivers.size()}, {"first_receiver", r.receivers.front()},
                              {"distance", r.distance}, {"window_seconds", r.window_length},
                              {"record_limited", r.record_limited}, {"reference_speed", c_ref}, {"frequency", f},
@@ -105,27 +118,29 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
     f_lo = std::min(f_lo, m["frequency"].front().get<double>());
     f_hi = std::max(f_hi, m["frequency"].back().get<double>());
   }
-  double k_limit = 0;  // the chain's layer spacing h: its references stop at k h = 0.9 pi (the zone edge is pi)
+  // The chain's reference stops at 0.95 of its zone-edge frequency (above, the wave is evanescent).
+  double omega_limit = 1e300;
   const auto curve = [&](const std::string& label, const auto& wave_of) {
     std::vector<double> f, alpha, vp;
     for (int i = 0; i <= 200; ++i) {
       const double fi = f_lo + (f_hi - f_lo) * i / 200.0;
-      const an::DampedWave w = wave_of(2 * kPi * fi);
-      if (!(w.wavenumber > 0) || w.wavenumber * k_limit > 0.9 * kPi) continue;  // only propagating waves
-      f.push_back(fi), alpha.push_back(w.alpha), vp.push_back(w.phase_velocity);
+      const an::DampedWave wv = wave_of(2 * kPi * fi);
+      const double w = 2 * kPi * fi;
+      if (!(wv.wavenumber > 0) || w > omega_limit) continue;  // only propagating waves
+      f.push_back(fi), alpha.push_back(wv.alpha), vp.push_back(wv.phase_velocity);
     }
     out["references"].push_back({{"label", label}, {"frequency", f}, {"alpha", alpha}, {"phase_velocity", vp}});
   };
   if (fabric && fabric->n_particles() > 0) {
     try {
       const an::LayerChain chain = an::layer_chain(*fabric, fabric->n_particles() / 2, models.front()->probes.axis);
-      k_limit = chain.spacing;
+      omega_limit = 0.95 * chain.omega_max();
       curve("layer chain of the DEM contacts (exact for the lattice)", [&](double w) { return an::chain_wave(chain, w); });
     } catch (const gw::InputError&) {
       out["notes"].push_back("not a layered lattice along the axis: no exact chain reference");
     }
   }
-  k_limit = 0;
+  omega_limit = 1e300;
   if (continuum)
     curve(continuum->viscosity > 0 ? "Kelvin–Voigt continuum (its C, eta, rho)" : "elastic continuum (no viscosity: alpha = 0)",
           [&](double w) { return an::kelvin_voigt_wave(continuum->modulus, continuum->viscosity, continuum->rho, w); });

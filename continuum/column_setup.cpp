@@ -333,6 +333,21 @@ ColumnRun column_from_scene(Scene& scene, const h5::File* stiffness, const std::
       scene.fail("probes.positions[" + std::to_string(k) + "]", msg.str());
     }
   }
+  // A periodic DEM column records every layer; the continuum then samples the plane at every layer
+  // centre too (after the scene's own planes, which keep their positions): the attenuation estimate needs
+  // receivers downstream of the source (apps/report_attenuation.cpp), and the first probe plane of such a
+  // scene is the perturbed layer itself. continuum.probe_layers = false keeps only probes.positions.
+  if (run.layer_height > 0.0 && scene.get_bool("continuum.probe_layers", true)) {
+    const double h = run.layer_height, lo = run.problem.lo[2];
+    const auto n_layers = static_cast<long long>(std::llround((run.problem.hi[2] - lo) / h));
+    std::vector<double>& planes = run.problem.probe_z;
+    for (long long l = 0; l < n_layers; ++l) {
+      const double z = lo + (static_cast<double>(l) + 0.5) * h;
+      const bool present = std::any_of(planes.begin(), planes.end(), [&](double q) { return std::abs(q - z) < 1e-6 * h; });
+      if (!present) planes.push_back(z);
+    }
+    std::sort(planes.begin(), planes.end());
+  }
   run.duration = scene.require_double("time.duration", Range::positive(), "s");
   run.probe_interval = scene.get_double("continuum.probe_interval", 0.0, Range::non_negative(), "s");
   return run;

@@ -9,6 +9,7 @@
 // round-off of the JSON text, 1e-12), index.html prints them, and bad input gets a clear error.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -67,7 +68,7 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
   REQUIRE(gw::test::run_tool(kStiffness + " rp.h5 -o rp.st.h5 --summary rp.st.json", log) == 0);
   REQUIRE(gw::test::run_tool(kContinuum + " " + scene + " --stiffness rp.st.h5 -o rp.c.h5 -q" + sets, log) == 0);
   REQUIRE(gw::test::run_tool(kReport + " rp.h5 --stiffness rp.st.h5 --continuum rp.c.h5 -o rp_report", log) == 0);
-  for (const char* png : {"layers.png", "spectra.png", "dispersion.png", "energy.png"}) {
+  for (const char* png : {"layers.png", "spectra.png", "attenuation.png", "dispersion.png", "energy.png"}) {
     INFO(png);
     CHECK(is_png(std::string("rp_report/") + png));
   }
@@ -110,6 +111,44 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
              Catch::Matchers::WithinRel(summary["energy_balance"]["residual_relative"].get<double>(), 1e-12));
   CHECK(energy["residual_relative"].get<double>() < 1e-2);
   CHECK(energy["series"].size() == 3);
+
+  // Attenuation (issue 19 item 3: the undamped continuum showed 112 Np/m at 2.6 kHz when the sender was the
+  // perturbed layer). Receivers downstream of it, windowed alike up to the other-way pulse: the undamped
+  // continuum's |alpha| stays within the estimate's noise, 6 Np/m (measured <= 4.3: leakage of the mesh's
+  // unresolved ringing; 6 Np/m over the 0.02 m between receivers is |H| within 13 %, against the 112 Np/m
+  // that was shown); the DEM's alpha ripples about the exact layer chain's (dashpots gamma_n) from 15 to
+  // 35 kHz within 30 % (measured -17 % .. +21 %: the 0.12 ms windows of a 60-layer column end while the
+  // dispersed pulse's slow tail still passes, and their 60 % tapers weigh it differently at the near and
+  // far receivers; the precise check is the tone burst's, tests/cross_model/test_tone_burst.cpp, 1e-3).
+  const nlohmann::json& att = report["attenuation"];
+  REQUIRE(att["models"].size() == 2);
+  const nlohmann::json* chain = nullptr;
+  for (const auto& r : att["references"])
+    if (r["label"].get<std::string>().rfind("layer chain", 0) == 0) chain = &r;
+  REQUIRE(chain != nullptr);
+  const auto chain_alpha = [&](double f) {  // linear interpolation of the reference
+    const auto& fr = (*chain)["frequency"];
+    for (std::size_t i = 1; i < fr.size(); ++i)
+      if (fr[i].get<double>() >= f) {
+        const double t = (f - fr[i - 1].get<double>()) / (fr[i].get<double>() - fr[i - 1].get<double>());
+        return (1 - t) * (*chain)["alpha"][i - 1].get<double>() + t * (*chain)["alpha"][i].get<double>();
+      }
+    return std::nan("");
+  };
+  int n_dem = 0;
+  for (const auto& m : att["models"]) {
+    REQUIRE(m["receivers"].get<int>() >= 10);
+    for (std::size_t i = 0; i < m["frequency"].size(); ++i) {
+      const double f = m["frequency"][i].get<double>(), a = m["alpha"][i].get<double>();
+      INFO(m["model"].get<std::string>() << " f = " << f << ": alpha " << a << ", chain " << chain_alpha(f));
+      if (m["model"] == "continuum") CHECK(std::abs(a) < 6.0);
+      if (m["model"] == "DEM" && f >= 15e3 && f <= 35e3) {
+        CHECK(std::abs(a / chain_alpha(f) - 1) < 0.30);
+        ++n_dem;
+      }
+    }
+  }
+  CHECK(n_dem >= 20);
 
   REQUIRE(gw::test::run_tool(kReport + " --gallery .", log) == 0);
   CHECK(gw::test::slurp("index.html").find("rp_report/index.html") != std::string::npos);

@@ -26,6 +26,7 @@ std::string periodic_scene(const std::string& type, const std::string& direction
          "amplitude = 1.0e-6\n"
          "[probes]\npositions = [0.175, 0.425]\n[time]\nduration = 1.0\n"
          "[continuum]\ndegree = 4\nscheme = \"fourth_order\"\nnodes_per_wavelength = 8\n"
+         "probe_layers = false\n"  // only the two planes of probes.positions (indexed below)
          "[continuum.isotropic]\nlambda = 2.0\nmu = 1.0\nrho = 1.0\n"
          "[continuum.box]\nlo = [0.0, 0.0, 0.0]\nhi = [0.1, 0.1, 1.0]\n";
 }

@@ -1,13 +1,14 @@
 // continuum_wave: the elastic-continuum comparator of a grainwave scene (issue 5, design.md §4).
 //   continuum_wave SCENE.toml [--stiffness stiffness.h5 [--tensor affine|relaxed]] -o continuum.h5
 //                  [--viscosity auto|from-stiffness|scene|none] [--summary FILE.json] [--set key=value ...]
-//                  [--progress] [--quiet]
+//                  [--allow-unstable-dt] [--progress] [--quiet]
 // Drives a periodic column with the scene's wall pulse (or its layer perturbation) and writes the shared
 // /probes schema. Kelvin–Voigt damping (default auto): the scene's [continuum.viscosity] when set, else
 // none; from-stiffness takes the stiffness file's affine dashpot viscosity (opt-in, as it can shrink the
 // explicit step many-fold: continuum/column_setup.h). Runs under
 // mpirun too (as root: OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1); rank 0 writes.
-// Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up.
+// Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up (a non-finite probe sample or state: the
+// output is written with the samples before it and completed = "false", as dem_run's run.h5).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -27,6 +28,7 @@
 #include "continuum/column_setup.h"
 #include "continuum/elastic_wave_solver.h"
 #include "continuum/probe_writer.h"
+#include "continuum/time_loop.h"
 
 namespace {
 
@@ -35,35 +37,13 @@ namespace gc = gw::continuum;
 struct Options {
   std::string scene, stiffness, tensor = "relaxed", output = "continuum.h5", summary, viscosity = "auto";
   std::vector<std::string> sets;
-  bool progress = false, quiet = false;
+  bool progress = false, quiet = false, allow_unstable = false;
 };
 
 void print_progress(std::size_t k, std::size_t n, double t) {
   const int width = 40, done = static_cast<int>(width * k / std::max<std::size_t>(n, 1));
   std::fprintf(stderr, "\r[%-*s] %5.1f %%  t = %.4e s", width, std::string(done, '#').c_str(), 100.0 * k / n, t);
   if (k == n) std::fprintf(stderr, "\n");
-}
-
-/// Runs all steps, sampling the probes every probe_interval; returns the recorder.
-gc::ProbeRecorder integrate(gc::ElasticWaveSolver& solver, const gc::ColumnRun& run, bool progress) {
-  gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names(), run.source);
-  const auto n_steps = static_cast<std::size_t>(std::ceil(run.duration / solver.dt() - 1e-9));
-  double next_probe = 0.0;
-  gc::ProbeSample sample;
-  for (std::size_t k = 0; k < n_steps; ++k) {
-    const bool probe = solver.time() >= next_probe - 0.5 * solver.dt();
-    solver.step(probe ? &sample : nullptr);
-    if (probe) {
-      const double probe_value = sample.wall_sigma_n.empty() ? sample.stress.empty() ? 0.0 : sample.stress[0][2]
-                                                               : sample.wall_sigma_n[0];
-      if (!std::isfinite(probe_value))
-        throw gw::NumericalError("non-finite probe stress at t = " + std::to_string(sample.time) + " s");
-      rec.add(sample);
-      next_probe += run.probe_interval;
-    }
-    if (progress && (k % 200 == 0 || k + 1 == n_steps)) print_progress(k + 1, n_steps, solver.time());
-  }
-  return rec;
 }
 
 std::vector<double> flat(const gc::VoigtStiffness& v) {
@@ -73,7 +53,7 @@ std::vector<double> flat(const gc::VoigtStiffness& v) {
 }
 
 void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun& run,
-                  const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec) {
+                  const gc::ElasticWaveSolver& solver, const gc::ProbeRecorder& rec, const gc::LoopOutcome& outcome) {
   gw::TempOutput tmp(o.output);  // removed unless committed
   {
     gw::h5::File f(tmp.path(), gw::h5::File::Mode::kCreate);
@@ -95,30 +75,29 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     f.write("continuum/C_voigt", flat(p.stiffness), {6, 6}, "Pa");
     if (p.viscosity) f.write("continuum/eta_voigt", flat(*p.viscosity), {6, 6}, "Pa s");
     rec.write(f);
+    // As run.h5 (docs/hdf5_schema.md): after a blow-up the file holds the samples up to the last finite one.
+    f.set_attr("/", "steps_done", static_cast<double>(outcome.steps_done));
+    f.set_attr("/", "completed", outcome.completed() ? "true" : "false");
+    if (!outcome.completed()) f.set_attr("/", "stop_reason", outcome.stop_reason);
     f.close();
   }
   tmp.commit();
 }
 
-int run(const Options& o) {
-  const bool root = gc::MpiSession::rank() == 0;
-  gw::Scene scene = gw::Scene::from_file(o.scene, o.sets);
-  gc::ColumnRun run = gc::column_from_scene(scene, o.stiffness, o.tensor, gc::parse_viscosity_source(o.viscosity));
-  gc::check_continuum_keys(scene);
-  if (root)
-    for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
-  const auto t0 = std::chrono::steady_clock::now();
-  gc::ElasticWaveSolver solver(run.problem);
-  gw::check_step_count(scene, run.duration, solver.dt(), "continuum.dt", solver.dt_critical());
-  if (root && solver.dt_critical() < 0.5 * solver.dt_critical_elastic())
+/// The warnings about the time step: above the stability limit (insisted on), or shrunk by the damping.
+void warn_about_dt(const gc::ElasticWaveSolver& solver) {
+  if (solver.dt() > solver.dt_critical())
+    std::fprintf(stderr, "continuum_wave: warning: dt = %.4e s exceeds the stability limit %.4e s (allowed by "
+                 "continuum.allow_unstable_dt or --allow-unstable-dt): the run will blow up\n", solver.dt(), solver.dt_critical());
+  if (solver.dt_critical() < 0.5 * solver.dt_critical_elastic())
     std::fprintf(stderr, "continuum_wave: warning: Kelvin-Voigt damping limits dt to %.3e s, %.1f times below the "
                  "elastic limit %.3e s (--viscosity none runs undamped)\n", solver.dt_critical(),
                  solver.dt_critical_elastic() / solver.dt_critical(), solver.dt_critical_elastic());
-  const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));
-  const gc::ProbeRecorder rec = integrate(solver, run, progress);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!root) return gw::kExitOk;
-  write_output(o, scene, run, solver, rec);
+}
+
+/// The run's summary (printed, and written with --summary).
+nlohmann::json summary(const Options& o, const gc::ColumnRun& run, const gc::ElasticWaveSolver& solver,
+                       const gc::ProbeRecorder& rec, const gc::LoopOutcome& outcome, double seconds) {
   nlohmann::json j;
   j["dt"] = solver.dt();
   j["dt_critical"] = solver.dt_critical();
@@ -135,10 +114,41 @@ int run(const Options& o) {
   if (run.problem.viscosity) j["eta_voigt"] = run.problem.viscosity->c;
   j["damping_max"] = solver.damping_max();
   j["n_probe_samples"] = rec.size();
+  j["n_steps"] = outcome.n_steps;
+  j["steps_done"] = outcome.steps_done;
+  j["completed"] = outcome.completed();
+  if (!outcome.completed()) j["stop_reason"] = outcome.stop_reason;
   j["output"] = o.output;
+  return j;
+}
+
+int run(const Options& o) {
+  const bool root = gc::MpiSession::rank() == 0;
+  gw::Scene scene = gw::Scene::from_file(o.scene, o.sets);
+  gc::ColumnRun run = gc::column_from_scene(scene, o.stiffness, o.tensor, gc::parse_viscosity_source(o.viscosity));
+  gc::check_continuum_keys(scene);
+  if (o.allow_unstable) run.problem.allow_unstable_dt = true;
+  if (root)
+    for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
+  const auto t0 = std::chrono::steady_clock::now();
+  gc::ElasticWaveSolver solver(run.problem);
+  gw::check_step_count(scene, run.duration, solver.dt(), "continuum.dt", solver.dt_critical());
+  if (root) warn_about_dt(solver);
+  const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));
+  gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names(), run.source);
+  const gc::LoopOutcome outcome = gc::run_time_loop(solver, run, rec, progress ? print_progress : nullptr);
+  if (progress && !outcome.completed()) std::fprintf(stderr, "\n");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int code = outcome.completed() ? gw::kExitOk : gw::kExitNumerical;
+  if (!root) return code;
+  write_output(o, scene, run, solver, rec, outcome);
+  const nlohmann::json j = summary(o, run, solver, rec, outcome, seconds);
   if (!o.summary.empty()) gw::write_summary_file(o.summary, j.dump(2));
   if (!o.quiet) std::printf("%s\n", j.dump(2).c_str());
-  return gw::kExitOk;
+  if (!outcome.completed())
+    std::fprintf(stderr, "continuum_wave: numerical blow-up: %s; %s holds the %zu probe samples before it (completed = false)\n",
+                 outcome.stop_reason.c_str(), o.output.c_str(), rec.size());
+  return code;
 }
 
 }  // namespace
@@ -157,6 +167,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output HDF5 file (written atomically)");
   app.add_option("--set", o.sets, "override a scene key: key=value (TOML value), repeatable");
   app.add_option("--summary", o.summary, "write the summary as JSON to this file");
+  app.add_flag("--allow-unstable-dt", o.allow_unstable, "run a prescribed continuum.dt even above the stability limit");
   app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
   app.set_version_flag("--version", std::string("continuum_wave ") + gw::version_string() + " (" + gw::git_describe() + ")");

@@ -8,6 +8,7 @@ add_library(gw_continuum STATIC
   solver_fields.cpp
   probe_writer.cpp
   column_setup.cpp
+  time_loop.cpp
 )
 add_library(gw::continuum ALIAS gw_continuum)
 add_library(grainwave::continuum ALIAS gw_continuum)

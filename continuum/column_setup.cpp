@@ -4,6 +4,7 @@
 ///     nodes_per_wavelength (default 10) or elements_per_length [1/m], lateral ("uniform"|"resolved",
 ///     default uniform unless n_lateral is set; see read_discretization), n_lateral (elements across x, y
 ///     of the resolved column, default 1), cfl_safety (default 0.5), dt [s] (default from the CFL estimate),
+///     allow_unstable_dt (default false: a dt above the stability limit is refused),
 ///     far_end ("fixed"|"free", default fixed), drive (pulse table, default "perturbation.pulse",
 ///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
 ///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
@@ -240,6 +241,7 @@ void read_discretization(Scene& scene, ColumnRun& run) {
                  : TimeScheme::kFourthOrder;
   p.cfl_safety = scene.get_double("continuum.cfl_safety", 0.5, {0.0, 1.0, true, false}, "1");
   p.dt = scene.get_double("continuum.dt", 0.0, Range::non_negative(), "s");
+  p.allow_unstable_dt = scene.get_bool("continuum.allow_unstable_dt", false);
   p.far_end = scene.get_string("continuum.far_end", "fixed", {"fixed", "free"}) == "free" ? FarEnd::kFree : FarEnd::kFixed;
   // The lateral resolution (Lateral, elastic_wave_solver.h). Every source this reader builds is uniform
   // across the column (a layer perturbation moves whole slabs, the wall drive the whole z = lo face) and

@@ -135,10 +135,11 @@ void ElasticWaveSolver::Impl::choose_dt() {
   // 1 - x + x^2/2, x = dt d, stable for x <= 2; we keep x <= 1 (d <= lambda_d, 5 % margin as above).
   if (visc) dt_crit = std::min(dt_crit, 1.0 / (1.05 * lambda_d));
   if (problem.dt > 0.0) {
-    if (problem.dt > dt_crit) {
+    if (problem.dt > dt_crit && !problem.allow_unstable_dt) {
       std::ostringstream msg;
       msg << "dt = " << problem.dt << " s exceeds the stability limit " << dt_crit
           << " s (lambda_max(M^-1 K) ~ " << lambda << " 1/s^2, lambda_max(M^-1 D) ~ " << lambda_d << " 1/s)";
+      msg << "; set continuum.allow_unstable_dt = true or pass --allow-unstable-dt to insist";
       throw InputError("", "continuum.dt", msg.str());
     }
     dt = problem.dt;

@@ -71,6 +71,7 @@ struct ColumnProblem {
   FarEnd far_end = FarEnd::kFixed;
   double cfl_safety = 0.5;  ///< dt = cfl_safety * dt_critical when dt == 0
   double dt = 0.0;          ///< prescribed step [s]; 0 selects it from the CFL estimate
+  bool allow_unstable_dt = false;  ///< run a prescribed dt above the stability limit (it then blows up)
   std::function<double(double)> drive;       ///< wall displacement g(t) [m]
   std::array<double, 3> drive_direction{{0.0, 0.0, 1.0}};  ///< e_drive (unit vector)
   std::vector<double> probe_z;               ///< probe plane positions [m]

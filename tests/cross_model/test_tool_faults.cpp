@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -297,5 +298,50 @@ TEST_CASE("stiffness_from_fabric: indices out of range, absurd sizes and layer r
     }
   }
   CHECK_FALSE(fs::exists(dir / "st.h5"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("continuum_wave: a numerical blow-up (4) keeps the probe samples before it, marked incomplete", "[cross_model][faults]") {
+  // dt = 4e-3 s is 1.6 x the column's stability limit (2.47e-3 s at degree 2): the highest mode grows
+  // from roundoff by about 2.4 x per step and overflows near step 190 of 500. The same run cut at 100
+  // steps completes (exit 0); the blown-up run's first 100 samples must equal its samples exactly (the
+  // same operations on the same numbers).
+  const fs::path dir = scratch("blowup");
+  const std::string log = (dir / "log").string(), out = (dir / "c.h5").string(), cut = (dir / "cut.h5").string();
+  const std::string cont = kContinuum + " " + GW_SOURCE_DIR + "/tests/verification/continuum/column_isotropic.toml -q"
+                           " --set continuum.degree=2 --set continuum.dt=4e-3";
+  CHECK(gw::test::run_tool(cont + " --set time.duration=2 -o " + out, log) == 2);  // refused without insisting
+  CHECK(gw::test::slurp(log).find("--allow-unstable-dt") != std::string::npos);
+  REQUIRE(gw::test::run_tool(cont + " --allow-unstable-dt --set time.duration=0.4 -o " + cut, log) == 0);
+  const int code = gw::test::run_tool(cont + " --allow-unstable-dt --set time.duration=2 -o " + out + " --summary " +
+                                      (dir / "s.json").string(), log);
+  const std::string text = gw::test::slurp(log);
+  INFO(text);
+  CHECK(code == 4);
+  CHECK(text.find("numerical blow-up: non-finite") != std::string::npos);
+  CHECK(listing(dir) == "c.h5 cut.h5 log s.json ");
+  const gw::h5::File f(out, gw::h5::File::Mode::kRead), r(cut, gw::h5::File::Mode::kRead);
+  CHECK(f.get_attr_string("/", "completed") == "false");
+  CHECK(f.get_attr_string("/", "stop_reason").find("non-finite") != std::string::npos);
+  CHECK(r.get_attr_string("/", "completed") == "true");
+  CHECK(r.get_attr_double("/", "steps_done") == 100);
+  const std::vector<double> t = f.read_double("probes/time"), t_cut = r.read_double("probes/time");
+  INFO(t.size() << " samples kept, steps_done " << f.get_attr_double("/", "steps_done"));
+  REQUIRE(t_cut.size() == 100);
+  CHECK(t.size() > t_cut.size());  // the blow-up comes after the cut ...
+  CHECK(t.size() < 450);           // ... and well before the end (500 steps)
+  CHECK(f.get_attr_double("/", "steps_done") == double(t.size() + 1));  // the step whose sample was not finite
+  CHECK(std::equal(t_cut.begin(), t_cut.end(), t.begin()));
+  for (const char* name : {"probes/walls/sigma_n", "probes/layers/stress", "probes/layers/displacement", "probes/layers/velocity"}) {
+    INFO(name);
+    const std::vector<double> a = f.read_double(name), b = r.read_double(name);
+    REQUIRE(a.size() % t.size() == 0);
+    REQUIRE(b.size() == a.size() / t.size() * t_cut.size());
+    CHECK(std::all_of(a.begin(), a.end(), [](double x) { return std::isfinite(x); }));
+    CHECK(std::equal(b.begin(), b.end(), a.begin()));
+  }
+  const std::string summary = gw::test::slurp((dir / "s.json").string());
+  CHECK(summary.find("\"completed\": false") != std::string::npos);
+  CHECK(summary.find("\"n_probe_samples\": " + std::to_string(t.size())) != std::string::npos);
   fs::remove_all(dir);
 }

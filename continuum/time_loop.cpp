@@ -1,0 +1,58 @@
+/// \file time_loop.cpp
+/// See time_loop.h.
+#include "continuum/time_loop.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace gw::continuum {
+namespace {
+
+bool finite(const std::array<double, 3>& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+/// Every value of a probe sample is finite.
+bool finite(const ProbeSample& s) {
+  bool ok = std::isfinite(s.time);
+  for (const auto* v : {&s.wall_sigma_n, &s.wall_position})
+    for (double x : *v) ok = ok && std::isfinite(x);
+  for (const auto& a : s.stress)
+    for (double x : a) ok = ok && std::isfinite(x);
+  for (const auto* v : {&s.displacement, &s.velocity})
+    for (const auto& a : *v) ok = ok && finite(a);
+  return ok;
+}
+
+}  // namespace
+
+LoopOutcome run_time_loop(ElasticWaveSolver& solver, const ColumnRun& run, ProbeRecorder& rec,
+                          const std::function<void(std::size_t, std::size_t, double)>& progress) {
+  LoopOutcome out;
+  out.n_steps = static_cast<std::size_t>(std::ceil(run.duration / solver.dt() - 1e-9));
+  double next_probe = 0.0;
+  ProbeSample sample;
+  char why[200];
+  for (std::size_t k = 1; k <= out.n_steps; ++k) {
+    const double t = solver.time();
+    const bool probe = t >= next_probe - 0.5 * solver.dt();
+    solver.step(probe ? &sample : nullptr);
+    out.steps_done = k;
+    if (probe && !finite(sample)) {
+      std::snprintf(why, sizeof why, "non-finite probe values at t = %.6e s (step %zu of %zu)", t, k, out.n_steps);
+      out.stop_reason = why;
+      break;
+    }
+    if (probe) {
+      rec.add(sample);
+      next_probe += run.probe_interval;
+    }
+    if ((k % kStateCheckEvery == 0 || k == out.n_steps) && !finite(solver.mass_moment())) {
+      std::snprintf(why, sizeof why, "non-finite state at t = %.6e s (after step %zu of %zu)", solver.time(), k, out.n_steps);
+      out.stop_reason = why;
+      break;
+    }
+    if (progress && (k % 200 == 1 || k == out.n_steps)) progress(k, out.n_steps, solver.time());
+  }
+  return out;
+}
+
+}  // namespace gw::continuum

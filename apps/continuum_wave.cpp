@@ -23,7 +23,6 @@
 #include "common/h5_file.h"
 #include "common/provenance.h"
 #include "common/scene.h"
-#include "common/step_count.h"
 #include "common/temp_output.h"
 #include "continuum/column_setup.h"
 #include "continuum/elastic_wave_solver.h"
@@ -132,7 +131,7 @@ int run(const Options& o) {
     for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   gc::ElasticWaveSolver solver(run.problem);
-  gw::check_step_count(scene, run.duration, solver.dt(), "continuum.dt", solver.dt_critical());
+  gc::check_run_length(scene, run, solver);
   if (root) warn_about_dt(solver);
   const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));
   gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names(), run.source);

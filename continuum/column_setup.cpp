@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -93,6 +94,30 @@ void check_mesh_memory(Scene& scene, bool uniform, unsigned degree, unsigned n_l
     scene.fail(key, "more elements along z than the mesh can count (" + std::to_string(nz) + ")");
 }
 
+/// The fastest P wave a material may carry [m/s]: about three times the upper bound of the speed of
+/// sound in condensed matter, v_u = alpha (m_e / (2 m_p))^(1/2) c = 36 km/s (Trachenko et al., Sci. Adv. 6,
+/// eabc8662, 2020). A density far below the stiffness's (1e-300 kg/m^3) would otherwise make the CFL step
+/// so small that the run never ends (or its estimate not finite).
+constexpr double kMaxWaveSpeed = 1e5;
+
+/// Refuses a density `rho` [kg/m^3] (`key` of `file`) that is not finite or makes the P wave along z,
+/// sqrt(Gamma_max / rho) with Gamma_max the largest eigenvalue of C's Christoffel matrix along z, faster
+/// than kMaxWaveSpeed: the allowed range is rho >= Gamma_max / kMaxWaveSpeed^2. C is positive definite.
+void check_density(const std::string& file, const std::string& key, double rho, const VoigtStiffness& c) {
+  const double gamma_max = std::pow(c.speeds_z(1.0)[2], 2);  // [Pa]: rho c_P^2 at rho = 1 kg/m^3
+  const double rho_min = gamma_max / (kMaxWaveSpeed * kMaxWaveSpeed);
+  if (std::isfinite(rho) && rho >= rho_min) return;
+  char what[80] = "is not a density";
+  if (rho > 0.0 && std::isfinite(rho))
+    std::snprintf(what, sizeof what, "makes the P wave along z travel at %.4g m/s", std::sqrt(gamma_max / rho));
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "%.4g kg/m^3 %s (allowed: %.4g kg/m^3 <= density < inf, which keeps the P wave along z, "
+                "sqrt(%.4g Pa / density), below %.0f m/s, about three times the fastest sound in condensed matter)",
+                rho, what, rho_min, gamma_max, kMaxWaveSpeed);
+  throw InputError(file, key, msg);
+}
+
 void read_material(Scene& scene, const h5::File* stiffness, const std::string& tensor, ColumnRun& run,
                    std::optional<VoigtStiffness>* eta) {
   bool has_box = false;
@@ -111,6 +136,9 @@ void read_material(Scene& scene, const h5::File* stiffness, const std::string& t
   if (!run.problem.stiffness.is_positive_definite())
     throw InputError(stiffness_file.empty() ? scene.file() : stiffness_file, "C_voigt",
                      "stiffness tensor is not positive definite");
+  check_density(stiffness_file.empty() ? scene.file() : stiffness_file,
+                stiffness_file.empty() ? "continuum.isotropic.rho" : "stiffness.rho_bulk", run.problem.rho,
+                run.problem.stiffness);
   if (scene.has("continuum.box.lo") || !has_box) {
     run.problem.lo = read_point(scene, "continuum.box.lo");
     run.problem.hi = read_point(scene, "continuum.box.hi");

@@ -2,8 +2,12 @@
 /// See time_loop.h.
 #include "continuum/time_loop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "common/memory_limit.h"
+#include "common/scene.h"
 
 namespace gw::continuum {
 namespace {
@@ -23,6 +27,26 @@ bool finite(const ProbeSample& s) {
 }
 
 }  // namespace
+
+StepBound step_bound(std::uint64_t n_dofs) {
+  const double n = kMaxDofSteps / static_cast<double>(std::max<std::uint64_t>(n_dofs, 1));
+  if (n >= kMaxSteps) return {};
+  char why[120];
+  std::snprintf(why, sizeof why, "%.4g (%.0e DoF-steps over %llu DoFs)", n, kMaxDofSteps,
+                static_cast<unsigned long long>(n_dofs));
+  return {n, why};
+}
+
+void check_run_length(const Scene& scene, const ColumnRun& run, const ElasticWaveSolver& solver) {
+  check_step_count(scene, run.duration, solver.dt(), "continuum.dt", solver.dt_critical(), step_bound(solver.n_dofs()));
+  // One sample: its time, a stress and a position per wall, 6 + 3 + 3 numbers per plane (ProbeRecorder).
+  const double n_steps = std::ceil(run.duration / solver.dt());
+  const double n_samples = run.probe_interval > 0.0 ? std::min(n_steps, run.duration / run.probe_interval + 1.0) : n_steps;
+  const double numbers = 1.0 + 2.0 * double(solver.wall_names().size()) + 12.0 * double(run.problem.probe_z.size());
+  char what[160];
+  std::snprintf(what, sizeof what, "%.4g probe samples of %.0f numbers x 8 B, a lower bound", n_samples, numbers);
+  check_memory(scene.file(), "continuum.probe_interval", 8.0 * numbers * n_samples, machine_memory_bytes(), what);
+}
 
 LoopOutcome run_time_loop(ElasticWaveSolver& solver, const ColumnRun& run, ProbeRecorder& rec,
                           const std::function<void(std::size_t, std::size_t, double)>& progress) {

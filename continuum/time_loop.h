@@ -4,13 +4,30 @@
 /// numerical blow-up (a non-finite sample or state) with the samples taken before it kept, so that the
 /// app writes them (README: exit 4, the output up to that step kept). No deal.II types.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 
+#include "common/step_count.h"
 #include "continuum/column_setup.h"
 #include "continuum/probe_writer.h"
 
 namespace gw::continuum {
+
+/// The most DoF-steps (DoFs x steps) a run may take: 1e11, about 7 h at the 4e6 DoF-steps/s of the
+/// largest run measured (the 3-D fig2 column, 210 000 DoFs x 28 000 steps in 1400 s on the loaded
+/// machine, docs/benchmarks.md), 17 times that run. A longer run is refused before it starts: a
+/// duration, a mesh or a dt far off would make it run for days or years.
+constexpr double kMaxDofSteps = 1e11;
+
+/// The step bound of a run on `n_dofs` DoFs: min(2^40, kMaxDofSteps / n_dofs), for gw::check_step_count.
+StepBound step_bound(std::uint64_t n_dofs);
+
+/// Refuses, before the time loop, a run of `solver` over run.duration that takes fewer than one or more
+/// than step_bound(n_dofs) steps (gw::check_step_count: naming continuum.dt when the scene sets it, else
+/// time.duration), or whose probe series cannot fit the machine's memory (8 B per number of every sample;
+/// naming continuum.probe_interval). gw::InputError naming the scene file.
+void check_run_length(const Scene& scene, const ColumnRun& run, const ElasticWaveSolver& solver);
 
 /// How the time loop ended: every step run, or a stop at a non-finite state after `steps_done` steps.
 struct LoopOutcome {

@@ -235,12 +235,20 @@ TEST_CASE("a duration and time step that make no step or too many are refused na
                           " --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=30";
   const std::string cont = kContinuum + " " + GW_SOURCE_DIR + "/tests/verification/continuum/column_isotropic.toml" + out +
                            " --set continuum.degree=2";
+  std::string many_planes = "[0.01";
+  for (int k = 2; k <= 100; ++k) many_planes += "," + std::to_string(0.01 * k);
+  many_planes += "]";
   const std::pair<std::string, std::string> cases[] = {
       {dem + " --set time.duration=1e308", "key 'time.duration'"},
       {dem + " --set time.dt=1e-300", "key 'time.dt'"},
       {dem + " --set time.duration=1e-12", "key 'time.duration'"},  // below dt/2 (the same check in both tools)
       {cont + " --set time.duration=1e308", "key 'time.duration'"},
       {cont + " --set continuum.dt=1e-300", "key 'continuum.dt'"},
+      // Within 2^40 steps but beyond the continuum's 1e11 DoF-steps (843 DoFs): these ran for days.
+      {"timeout 120 " + cont + " --set time.duration=1e7", "1e+11 DoF-steps"},
+      {"timeout 120 " + cont + " --set continuum.dt=1e-9", "key 'continuum.dt'"},
+      // Within the DoF-steps, but 8e7 samples of 100 planes need 780 GB: refused before the series grows.
+      {"timeout 120 " + cont + " --set time.duration=1e5 --set probes.positions=" + many_planes, "key 'continuum.probe_interval'"},
   };
   for (const auto& [command, key] : cases) {
     const int code = gw::test::run_tool(command, log);
@@ -343,5 +351,47 @@ TEST_CASE("continuum_wave: a numerical blow-up (4) keeps the probe samples befor
   const std::string summary = gw::test::slurp((dir / "s.json").string());
   CHECK(summary.find("\"completed\": false") != std::string::npos);
   CHECK(summary.find("\"n_probe_samples\": " + std::to_string(t.size())) != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("continuum_wave: a stiffness file's absurd density, or a run of too many steps, is refused before it starts (2)", "[cross_model][faults]") {
+  const fs::path dir = scratch("rho");
+  const std::string log = (dir / "log").string(), st = (dir / "st.h5").string(), out = (dir / "c.h5").string();
+  // The isotropic test column (c_P = 2 m/s at rho = 1 kg/m^3) with its material from the stiffness file.
+  std::ofstream(dir / "column.toml")
+      << "[perturbation.pulse]\nshape = \"raised_cosine\"\namplitude = 1.0e-3\nduration = 0.1\n[probes]\n"
+         "positions = [0.25, 0.5]\n[time]\nduration = 0.6\n[continuum]\ndegree = 2\n"
+         "[continuum.box]\nlo = [0.0, 0.0, 0.0]\nhi = [0.1, 0.1, 1.0]\n";
+  const std::string cont = "timeout 60 " + kContinuum + " " + (dir / "column.toml").string() + " -q -o " + out;
+  /// A stiffness file of the isotropic column's tensor (lambda = 2 Pa, mu = 1 Pa) with rho_bulk = `rho`.
+  auto write_stiffness = [&](double rho) {
+    gw::h5::File f(st, gw::h5::File::Mode::kCreate);
+    std::vector<double> c(36, 0.0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) c[6 * i + j] = 2.0;
+      c[7 * i] = 4.0;
+      c[7 * (i + 3)] = 1.0;
+    }
+    f.write("stiffness/relaxed/C_voigt", c, {6, 6}, "Pa");
+    f.set_attr("stiffness", "rho_bulk", rho);
+    f.close();
+  };
+  // Below 4e-10 kg/m^3 the P wave (sqrt(4 Pa / rho)) would outrun 1e5 m/s: 1e-20 ran for ever, 1e-300 was
+  // refused blaming time.duration with NaN figures, -1 without the file's name.
+  for (const double rho : {1e-300, 1e-200, 1e-20, 1e-12, 3.9e-10, -1.0, 0.0, std::nan("")}) {
+    write_stiffness(rho);
+    const auto t0 = std::chrono::steady_clock::now();
+    const int code = gw::test::run_tool(cont + " --stiffness " + st, log);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string text = gw::test::slurp(log);
+    INFO("rho_bulk = " << rho << " (" << seconds << " s): " << text);
+    CHECK(code == 2);
+    CHECK(text.find(st + ": key 'stiffness.rho_bulk'") != std::string::npos);
+    CHECK(text.find("allowed") != std::string::npos);
+    CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+    CHECK(seconds < 30);  // refused before the run (it takes about 1 s to start MPI and read the files)
+  }
+  write_stiffness(1e-8);  // c_P = 2e4 m/s, within the bound: 0.6 s of the column in 4e5 steps of 5 DoFs x 3
+  CHECK(gw::test::run_tool(cont + " --stiffness " + st, log) == 0);
   fs::remove_all(dir);
 }

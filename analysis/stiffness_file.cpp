@@ -3,9 +3,12 @@
 #include "analysis/christoffel.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
+#include "common/stiffness_schema.h"
 
 namespace gw::analysis {
 namespace {
+
+namespace sh = gw::stiffness_h5;
 
 std::vector<double> flat(const Matrix6& m) {
   std::vector<double> v;
@@ -16,17 +19,17 @@ std::vector<double> flat(const Matrix6& m) {
 
 /// One tensor as <sym> (3×3×3×3), <sym>_voigt, <sym>_mandel (6×6) and the Mandel eigenvalues under
 /// `group`, in `units` (C in Pa for a stiffness, eta in Pa s for a viscosity).
-void write_tensor(h5::File& f, const std::string& group, const Tensor4& c, const std::string& sym = "C",
+void write_tensor(h5::File& f, const std::string& group, const Tensor4& c, const std::string& sym = sh::kC,
                   const std::string& units = "Pa") {
   f.write(group + "/" + sym, std::vector<double>(c.c.begin(), c.c.end()), {3, 3, 3, 3}, units);
-  f.write(group + "/" + sym + "_voigt", flat(to_voigt(c)), {6, 6}, units);
-  f.write(group + "/" + sym + "_mandel", flat(to_mandel(c)), {6, 6}, units);
+  f.write(group + "/" + sym + sh::kVoigtSuffix, flat(to_voigt(c)), {6, 6}, units);
+  f.write(group + "/" + sym + sh::kMandelSuffix, flat(to_mandel(c)), {6, 6}, units);
   const Vector6 ev = mandel_eigenvalues(c);
-  f.write(group + "/eigenvalues", std::vector<double>(ev.data(), ev.data() + 6), {6}, units);
+  f.write(group + "/" + sh::kEigenvalues, std::vector<double>(ev.data(), ev.data() + 6), {6}, units);
   const SymmetryReport s = symmetry_report(c);
-  f.set_attr(group, "rel_dist_isotropic", s.rel_dist_isotropic);
-  f.set_attr(group, "rel_dist_transverse_z", s.rel_dist_transverse_z);
-  f.set_attr(group, "rel_dist_cubic", s.rel_dist_cubic);
+  f.set_attr(group, sh::kRelDistIsotropic, s.rel_dist_isotropic);
+  f.set_attr(group, sh::kRelDistTransverseZ, s.rel_dist_transverse_z);
+  f.set_attr(group, sh::kRelDistCubic, s.rel_dist_cubic);
 }
 
 /// Speeds (fastest first) and longitudinality |p·n| of the three waves for each direction.
@@ -40,9 +43,9 @@ void write_speeds(h5::File& f, const std::string& name, const Tensor4& c, double
       pol.insert(pol.end(), {wave.polarization[0], wave.polarization[1], wave.polarization[2]});
     }
   }
-  f.write(name + "/speed", v, {dirs.size(), 3}, "m/s");
-  f.write(name + "/longitudinality", lon, {dirs.size(), 3}, "1");
-  f.write(name + "/polarization", pol, {dirs.size(), 3, 3}, "1");
+  f.write(name + "/" + sh::kSpeed, v, {dirs.size(), 3}, "m/s");
+  f.write(name + "/" + sh::kLongitudinality, lon, {dirs.size(), 3}, "1");
+  f.write(name + "/" + sh::kPolarization, pol, {dirs.size(), 3, 3}, "1");
 }
 
 std::vector<double> vec3(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
@@ -78,42 +81,40 @@ StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& v
 
 void write_stiffness(h5::File& f, const StiffnessResult& r) {
   const std::vector<double> periodic{r.periodic[0] ? 1.0 : 0.0, r.periodic[1] ? 1.0 : 0.0, r.periodic[2] ? 1.0 : 0.0};
-  f.set_attr("box", "lo", vec3(r.box_lo));
-  f.set_attr("box", "hi", vec3(r.box_hi));
-  f.set_attr("box", "periodic", periodic);
-  f.set_attr("column", "lo", vec3(r.column_lo));
-  f.set_attr("column", "hi", vec3(r.column_hi));
-  f.set_attr("column", "periodic", periodic);
-  f.set_attr("column", "source", r.column_source);
-  write_tensor(f, "stiffness/affine", r.affine.total);
-  write_tensor(f, "stiffness/affine_normal", r.affine.normal);
-  write_tensor(f, "stiffness/affine_tangential", r.affine.tangential);
-  write_tensor(f, "stiffness/relaxed", r.relaxed.relaxed);
-  write_tensor(f, "viscosity/affine", r.viscosity.total, "eta", "Pa s");
-  write_tensor(f, "viscosity/affine_normal", r.viscosity.normal, "eta", "Pa s");
-  write_tensor(f, "viscosity/affine_tangential", r.viscosity.tangential, "eta", "Pa s");
-  f.set_attr("viscosity", "estimate", "affine: the dashpots gamma_n, gamma_t in place of k_n, k_t, same volume "
-                                      "(analysis/stiffness_tensor.h, affine_viscosity)");
-  f.write("stiffness/correction_mandel", flat(r.relaxed.correction), {6, 6}, "Pa");
-  f.set_attr("stiffness", "volume", r.affine.volume);
-  f.set_attr("stiffness", "rho_bulk", r.affine.rho_bulk);
-  f.set_attr("stiffness", "volume_kind", r.volume.slab ? "slab" : r.volume.walls ? "walls" : "box");
-  f.set_attr("stiffness", "z_range", std::vector<double>{r.volume.z_lo, r.volume.z_hi});
-  f.set_attr("stiffness", "normal_only", r.normal_only ? 1.0 : 0.0);
-  f.set_attr("stiffness", "n_particles", static_cast<double>(r.n_particles));
-  f.set_attr("stiffness", "n_contacts", static_cast<double>(r.affine.n_contacts));
-  f.set_attr("stiffness", "n_dof", static_cast<double>(r.relaxed.n_dof));
-  f.set_attr("stiffness", "n_rattlers", static_cast<double>(r.relaxed.n_rattlers));
-  f.set_attr("stiffness", "solver_residual", r.relaxed.residual);
+  f.set_attr(sh::kBox, sh::kLo, vec3(r.box_lo));
+  f.set_attr(sh::kBox, sh::kHi, vec3(r.box_hi));
+  f.set_attr(sh::kBox, sh::kPeriodic, periodic);
+  f.set_attr(sh::kColumn, sh::kLo, vec3(r.column_lo));
+  f.set_attr(sh::kColumn, sh::kHi, vec3(r.column_hi));
+  f.set_attr(sh::kColumn, sh::kPeriodic, periodic);
+  f.set_attr(sh::kColumn, sh::kSource, r.column_source);
+  const Tensor4* tensors[] = {&r.affine.total, &r.affine.normal, &r.affine.tangential, &r.relaxed.relaxed};
+  for (std::size_t k = 0; k < 4; ++k) write_tensor(f, sh::tensor_group(sh::kTensors[k]), *tensors[k]);
+  const Tensor4* etas[] = {&r.viscosity.total, &r.viscosity.normal, &r.viscosity.tangential};
+  for (std::size_t k = 0; k < 3; ++k) write_tensor(f, sh::viscosity_group(sh::kViscosityTensors[k]), *etas[k], sh::kEta, "Pa s");
+  f.set_attr(sh::kViscosity, sh::kEstimate, "affine: the dashpots gamma_n, gamma_t in place of k_n, k_t, same volume "
+                                            "(analysis/stiffness_tensor.h, affine_viscosity)");
+  f.write(sh::kCorrectionMandel, flat(r.relaxed.correction), {6, 6}, "Pa");
+  f.set_attr(sh::kStiffness, sh::kVolume, r.affine.volume);
+  f.set_attr(sh::kStiffness, sh::kRhoBulk, r.affine.rho_bulk);
+  f.set_attr(sh::kStiffness, sh::kVolumeKind, r.volume.slab ? "slab" : r.volume.walls ? "walls" : "box");
+  f.set_attr(sh::kStiffness, sh::kZRange, std::vector<double>{r.volume.z_lo, r.volume.z_hi});
+  f.set_attr(sh::kStiffness, sh::kNormalOnly, r.normal_only ? 1.0 : 0.0);
+  f.set_attr(sh::kStiffness, sh::kNParticles, static_cast<double>(r.n_particles));
+  f.set_attr(sh::kStiffness, sh::kNContacts, static_cast<double>(r.affine.n_contacts));
+  f.set_attr(sh::kStiffness, sh::kNDof, static_cast<double>(r.relaxed.n_dof));
+  f.set_attr(sh::kStiffness, sh::kNRattlers, static_cast<double>(r.relaxed.n_rattlers));
+  f.set_attr(sh::kStiffness, sh::kSolverResidual, r.relaxed.residual);
   std::vector<double> dirs;
   for (const auto& d : r.directions) dirs.insert(dirs.end(), {d[0], d[1], d[2]});
-  f.write("christoffel/directions", dirs, {r.directions.size(), 3}, "1");
-  write_speeds(f, "christoffel/affine", r.affine.total, r.affine.rho_bulk, r.directions);
-  write_speeds(f, "christoffel/relaxed", r.relaxed.relaxed, r.affine.rho_bulk, r.directions);
+  f.write(sh::kDirections, dirs, {r.directions.size(), 3}, "1");
   const Eigen::Vector3d& s = r.scene_direction;
-  f.write("christoffel/scene_direction", std::vector<double>{s[0], s[1], s[2]}, {3}, "1");
-  write_speeds(f, "christoffel/scene_affine", r.affine.total, r.affine.rho_bulk, {s});
-  write_speeds(f, "christoffel/scene_relaxed", r.relaxed.relaxed, r.affine.rho_bulk, {s});
+  f.write(sh::kSceneDirection, std::vector<double>{s[0], s[1], s[2]}, {3}, "1");
+  const Tensor4* speeds[] = {&r.affine.total, &r.relaxed.relaxed};  // in the order of sh::kSpeedTensors
+  for (std::size_t k = 0; k < 2; ++k) {
+    write_speeds(f, sh::speeds_group(sh::kSpeedTensors[k], false), *speeds[k], r.affine.rho_bulk, r.directions);
+    write_speeds(f, sh::speeds_group(sh::kSpeedTensors[k], true), *speeds[k], r.affine.rho_bulk, {s});
+  }
 }
 
 }  // namespace gw::analysis

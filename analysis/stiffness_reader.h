@@ -27,8 +27,9 @@ struct StiffnessSummary {
   double volume = 0;    ///< averaging volume [m³]
 };
 
-/// Reads `path`. Throws gw::InputError when the file has no /stiffness group or a tensor without its
-/// Voigt form, gw::IoError when it cannot be read.
+/// Reads `path` (common/stiffness_schema.h). Throws gw::InputError naming the file and the dataset when
+/// the file has no /stiffness group, no affine Voigt tensor, or a value of the wrong shape, not finite or
+/// out of range (rho_bulk and volume > 0, a unit scene direction), gw::IoError when it cannot be read.
 StiffnessSummary read_stiffness_summary(const std::string& path);
 /// read_stiffness_summary() of an open file (e.g. an in-memory image); messages name f.path().
 StiffnessSummary read_stiffness_summary(const h5::File& f);

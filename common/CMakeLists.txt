@@ -7,6 +7,7 @@ add_library(gw_common STATIC
   temp_output.cpp
   step_count.cpp
   memory_limit.cpp
+  stiffness_schema.cpp
 )
 add_library(gw::common ALIAS gw_common)
 add_library(grainwave::common ALIAS gw_common)

@@ -31,12 +31,15 @@
 #include "common/memory_limit.h"
 #include "common/pulse.h"
 #include "common/scene.h"
+#include "common/stiffness_schema.h"
 
 namespace gw::continuum {
 namespace {
 
+namespace sh = gw::stiffness_h5;
+
 /// The affine dashpot viscosity in stiffness.h5 (docs/hdf5_schema.md).
-const std::string kEtaName = "viscosity/affine/eta_voigt";
+const std::string kEtaName = sh::viscosity_voigt_name("affine");
 
 std::array<double, 3> read_point(Scene& scene, const std::string& key) {
   const auto v = scene.get_double_list(key, {}, Range(), "m");
@@ -46,31 +49,27 @@ std::array<double, 3> read_point(Scene& scene, const std::string& key) {
 
 /// A 6x6 dataset of stiffness.h5 as a Voigt matrix.
 VoigtStiffness read_voigt(const h5::File& f, const std::string& name) {
-  std::vector<std::size_t> dims;
-  const auto c = f.read_double(name, &dims);
-  if (dims != std::vector<std::size_t>{6, 6}) throw InputError(f.path(), name, "expected a 6x6 dataset");
-  return VoigtStiffness::from_row_major(c.data(), f.path());
+  const std::array<double, 36> c = sh::read_voigt(f, name);
+  return VoigtStiffness::from_row_major(c.data(), f.path() + ": key '" + name + "'");  // as InputError names a key
 }
 
 /// C, rho, the affine dashpot viscosity (when stored) and the column (/column, else /box, when stored)
-/// from stiffness.h5 (docs/hdf5_schema.md).
+/// from stiffness.h5 (common/stiffness_schema.h validates each value).
 void read_stiffness_file(const h5::File& f, const std::string& tensor, ColumnRun& run, bool* has_box,
                          std::optional<VoigtStiffness>* eta) {
   const std::string& path = f.path();
-  const std::string name = "stiffness/" + tensor + "/C_voigt";
+  const std::string name = sh::voigt_name(tensor);
   if (!f.exists(name)) throw InputError(path, name, "tensor not found (run stiffness_from_fabric first?)");
   run.problem.stiffness = read_voigt(f, name);
-  run.problem.rho = f.get_attr_double("stiffness", "rho_bulk");
+  run.problem.rho = sh::read_rho_bulk(f);
   run.material_source = path + ":/" + name;
   if (f.exists(kEtaName)) *eta = read_voigt(f, kEtaName);
-  const std::string group = f.exists("column") ? "column" : "box";
-  *has_box = f.exists(group);
-  if (*has_box) {
-    const auto lo = f.get_attr_doubles(group, "lo"), hi = f.get_attr_doubles(group, "hi");
-    if (lo.size() != 3 || hi.size() != 3) throw InputError(path, group, "lo/hi must have 3 entries");
-    std::copy(lo.begin(), lo.end(), run.problem.lo.begin());
-    std::copy(hi.begin(), hi.end(), run.problem.hi.begin());
-    run.column_source = path + ":/" + group;
+  const std::optional<sh::Box> column = sh::read_column(f);
+  *has_box = column.has_value();
+  if (column) {
+    run.problem.lo = column->lo;
+    run.problem.hi = column->hi;
+    run.column_source = path + ":/" + column->group;
   }
 }
 
@@ -133,12 +132,12 @@ void read_material(Scene& scene, const h5::File* stiffness, const std::string& t
     run.problem.stiffness = VoigtStiffness::isotropic(lambda, mu);
     run.material_source = "scene";
   }
+  const std::string file = stiffness ? stiffness_file : scene.file();
   if (!run.problem.stiffness.is_positive_definite())
-    throw InputError(stiffness_file.empty() ? scene.file() : stiffness_file, "C_voigt",
+    throw InputError(file, stiffness ? sh::voigt_name(tensor) : "continuum.isotropic",
                      "stiffness tensor is not positive definite");
-  check_density(stiffness_file.empty() ? scene.file() : stiffness_file,
-                stiffness_file.empty() ? "continuum.isotropic.rho" : "stiffness.rho_bulk", run.problem.rho,
-                run.problem.stiffness);
+  check_density(file, stiffness ? std::string(sh::kStiffness) + "." + sh::kRhoBulk : "continuum.isotropic.rho",
+                run.problem.rho, run.problem.stiffness);
   if (scene.has("continuum.box.lo") || !has_box) {
     run.problem.lo = read_point(scene, "continuum.box.lo");
     run.problem.hi = read_point(scene, "continuum.box.hi");

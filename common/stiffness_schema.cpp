@@ -1,0 +1,93 @@
+/// \file stiffness_schema.cpp
+/// See stiffness_schema.h.
+#include "common/stiffness_schema.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+
+namespace gw::stiffness_h5 {
+namespace {
+
+std::string shape_text(const std::vector<std::size_t>& dims) {
+  std::string s;
+  for (std::size_t k = 0; k < dims.size(); ++k) s += (k ? " x " : "") + std::to_string(dims[k]);
+  return dims.empty() ? "a scalar" : s;
+}
+
+/// A numeric attribute `group.name` that must be finite and positive.
+double read_positive_attr(const h5::File& f, const char* group, const char* name, const char* units) {
+  if (!f.exists(group)) throw InputError(f.path(), std::string("/") + group, "group missing: not a stiffness.h5?");
+  const double v = f.get_attr_double(group, name);
+  if (std::isfinite(v) && v > 0.0) return v;
+  char msg[160];
+  std::snprintf(msg, sizeof msg, "%.4g %s (allowed: 0 < %s < inf)", v, units, name);
+  throw InputError(f.path(), std::string(group) + "." + name, msg);
+}
+
+/// Attribute `group.name` as 3 finite numbers.
+std::array<double, 3> read_point(const h5::File& f, const std::string& group, const char* name) {
+  const std::vector<double> v = f.get_attr_doubles(group, name);
+  if (v.size() != 3 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    throw InputError(f.path(), group + "." + name, "expected 3 finite coordinates [m], found " + std::to_string(v.size()) +
+                                                       " entries" + (v.size() == 3 ? " not all finite" : ""));
+  return {{v[0], v[1], v[2]}};
+}
+
+}  // namespace
+
+std::string tensor_group(const std::string& tensor) { return std::string(kStiffness) + "/" + tensor; }
+std::string viscosity_group(const std::string& tensor) { return std::string(kViscosity) + "/" + tensor; }
+std::string voigt_name(const std::string& tensor) { return tensor_group(tensor) + "/" + kC + kVoigtSuffix; }
+std::string viscosity_voigt_name(const std::string& tensor) {
+  return viscosity_group(tensor) + "/" + kEta + kVoigtSuffix;
+}
+std::string speeds_group(const std::string& tensor, bool scene_direction) {
+  return std::string("christoffel/") + (scene_direction ? "scene_" : "") + tensor;
+}
+
+std::vector<double> read_finite(const h5::File& f, const std::string& name, const std::vector<std::size_t>& shape) {
+  if (!f.exists(name)) throw InputError(f.path(), name, "dataset missing");
+  std::vector<std::size_t> dims;
+  std::vector<double> v = f.read_double(name, &dims);
+  if (dims != shape) throw InputError(f.path(), name, "expected " + shape_text(shape) + ", found " + shape_text(dims));
+  const auto bad = std::find_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); });
+  if (bad != v.end())
+    throw InputError(f.path(), name, "entry " + std::to_string(bad - v.begin()) + " is not finite (allowed: finite numbers)");
+  return v;
+}
+
+std::array<double, 36> read_voigt(const h5::File& f, const std::string& name) {
+  const std::vector<double> v = read_finite(f, name, {6, 6});
+  std::array<double, 36> out{};
+  std::copy(v.begin(), v.end(), out.begin());
+  return out;
+}
+
+double read_rho_bulk(const h5::File& f) { return read_positive_attr(f, kStiffness, kRhoBulk, "kg/m^3"); }
+double read_volume(const h5::File& f) { return read_positive_attr(f, kStiffness, kVolume, "m^3"); }
+
+std::optional<Box> read_column(const h5::File& f) {
+  const char* group = f.exists(kColumn) ? kColumn : f.exists(kBox) ? kBox : nullptr;
+  if (!group) return std::nullopt;
+  Box b{read_point(f, group, kLo), read_point(f, group, kHi), group};
+  for (int a = 0; a < 3; ++a)
+    if (!(b.hi[a] > b.lo[a]))
+      throw InputError(f.path(), std::string(group) + "." + kHi, "must exceed " + std::string(kLo) + " on every axis (axis " +
+                                                                     std::to_string(a) + ")");
+  return b;
+}
+
+std::array<double, 3> read_scene_direction(const h5::File& f) {
+  if (!f.exists(kSceneDirection)) return {{0.0, 0.0, 1.0}};
+  const std::vector<double> d = read_finite(f, kSceneDirection, {3});
+  const double n = std::hypot(d[0], d[1], d[2]);
+  if (std::abs(n - 1.0) > 1e-6)
+    throw InputError(f.path(), kSceneDirection, "expected a unit vector, found one of length " + std::to_string(n));
+  return {{d[0], d[1], d[2]}};
+}
+
+}  // namespace gw::stiffness_h5

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "apps/command_line.h"
 #include "common/app_errors.h"
@@ -83,6 +84,18 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
   tmp.commit();
 }
 
+/// The solver of `problem`. Its input errors name the scene's keys but no file (it reads none): they get
+/// the scene's file name, as every other error of a scene key.
+std::unique_ptr<gc::ElasticWaveSolver> make_solver(const gc::ColumnProblem& problem, const gw::Scene& scene) {
+  try {
+    return std::make_unique<gc::ElasticWaveSolver>(problem);
+  } catch (const gw::InputError& e) {
+    if (!e.file().empty()) throw;
+    const std::string prefix = e.key().empty() ? "" : "key '" + e.key() + "': ";  // as InputError composes it
+    throw gw::InputError(scene.file(), e.key(), std::string(e.what()).substr(prefix.size()));
+  }
+}
+
 /// The warnings about the time step: above the stability limit (insisted on), or shrunk by the damping.
 void warn_about_dt(const gc::ElasticWaveSolver& solver) {
   if (solver.dt() > solver.dt_critical())
@@ -130,7 +143,8 @@ int run(const Options& o) {
   if (root)
     for (const auto& w : run.warnings) std::fprintf(stderr, "continuum_wave: warning: %s\n", w.c_str());
   const auto t0 = std::chrono::steady_clock::now();
-  gc::ElasticWaveSolver solver(run.problem);
+  const std::unique_ptr<gc::ElasticWaveSolver> owned = make_solver(run.problem, scene);
+  gc::ElasticWaveSolver& solver = *owned;
   gc::check_run_length(scene, run, solver);
   if (root) warn_about_dt(solver);
   const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));

@@ -319,6 +319,7 @@ TEST_CASE("continuum_wave: a numerical blow-up (4) keeps the probe samples befor
   const std::string cont = kContinuum + " " + GW_SOURCE_DIR + "/tests/verification/continuum/column_isotropic.toml -q"
                            " --set continuum.degree=2 --set continuum.dt=4e-3";
   CHECK(gw::test::run_tool(cont + " --set time.duration=2 -o " + out, log) == 2);  // refused without insisting
+  CHECK(gw::test::slurp(log).find("column_isotropic.toml: key 'continuum.dt'") != std::string::npos);  // names the file
   CHECK(gw::test::slurp(log).find("--allow-unstable-dt") != std::string::npos);
   REQUIRE(gw::test::run_tool(cont + " --allow-unstable-dt --set time.duration=0.4 -o " + cut, log) == 0);
   const int code = gw::test::run_tool(cont + " --allow-unstable-dt --set time.duration=2 -o " + out + " --summary " +

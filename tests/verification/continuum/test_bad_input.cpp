@@ -92,6 +92,9 @@ TEST_CASE("bad continuum input: clear errors naming the key", "[continuum][input
   std::remove(path.c_str());
   require_error(kPulse + kProbes + kBox + "[continuum.isotropic]\nlambda = -1.0\nmu = 1.0\nrho = 1.0\n", "",
                 {"not positive definite"});
+  // A scene density whose P wave (sqrt(4 Pa / rho)) outruns 1e5 m/s: the bound is 4e-10 kg/m^3.
+  require_error(kPulse + kProbes + kBox + "[continuum.isotropic]\nlambda = 2.0\nmu = 1.0\nrho = 1e-12\n", "",
+                {"bad.toml: key 'continuum.isotropic.rho'", "2e+06 m/s", "allowed: 4e-10 kg/m^3 <= density"});
   // Probe outside the column [0, 1]: the message names the entry and the column.
   require_error(kIsotropic + kBox + kPulse + "[probes]\npositions = [0.5, 1.5]\n", "",
                 {"probes.positions[1]", "outside the column [0, 1]"});

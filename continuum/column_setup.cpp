@@ -4,6 +4,7 @@
 ///     nodes_per_wavelength (default 10) or elements_per_length [1/m], lateral ("uniform"|"resolved",
 ///     default uniform unless n_lateral is set; see read_discretization), n_lateral (elements across x, y
 ///     of the resolved column, default 1), cfl_safety (default 0.5), dt [s] (default from the CFL estimate),
+///     allow_unstable_dt (default false: a dt above the stability limit is refused),
 ///     far_end ("fixed"|"free", default fixed), drive (pulse table, default "perturbation.pulse",
 ///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
 ///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
@@ -20,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -29,12 +31,15 @@
 #include "common/memory_limit.h"
 #include "common/pulse.h"
 #include "common/scene.h"
+#include "common/stiffness_schema.h"
 
 namespace gw::continuum {
 namespace {
 
+namespace sh = gw::stiffness_h5;
+
 /// The affine dashpot viscosity in stiffness.h5 (docs/hdf5_schema.md).
-const std::string kEtaName = "viscosity/affine/eta_voigt";
+const std::string kEtaName = sh::viscosity_voigt_name("affine");
 
 std::array<double, 3> read_point(Scene& scene, const std::string& key) {
   const auto v = scene.get_double_list(key, {}, Range(), "m");
@@ -44,31 +49,27 @@ std::array<double, 3> read_point(Scene& scene, const std::string& key) {
 
 /// A 6x6 dataset of stiffness.h5 as a Voigt matrix.
 VoigtStiffness read_voigt(const h5::File& f, const std::string& name) {
-  std::vector<std::size_t> dims;
-  const auto c = f.read_double(name, &dims);
-  if (dims != std::vector<std::size_t>{6, 6}) throw InputError(f.path(), name, "expected a 6x6 dataset");
-  return VoigtStiffness::from_row_major(c.data(), f.path());
+  const std::array<double, 36> c = sh::read_voigt(f, name);
+  return VoigtStiffness::from_row_major(c.data(), f.path() + ": key '" + name + "'");  // as InputError names a key
 }
 
 /// C, rho, the affine dashpot viscosity (when stored) and the column (/column, else /box, when stored)
-/// from stiffness.h5 (docs/hdf5_schema.md).
+/// from stiffness.h5 (common/stiffness_schema.h validates each value).
 void read_stiffness_file(const h5::File& f, const std::string& tensor, ColumnRun& run, bool* has_box,
                          std::optional<VoigtStiffness>* eta) {
   const std::string& path = f.path();
-  const std::string name = "stiffness/" + tensor + "/C_voigt";
+  const std::string name = sh::voigt_name(tensor);
   if (!f.exists(name)) throw InputError(path, name, "tensor not found (run stiffness_from_fabric first?)");
   run.problem.stiffness = read_voigt(f, name);
-  run.problem.rho = f.get_attr_double("stiffness", "rho_bulk");
+  run.problem.rho = sh::read_rho_bulk(f);
   run.material_source = path + ":/" + name;
   if (f.exists(kEtaName)) *eta = read_voigt(f, kEtaName);
-  const std::string group = f.exists("column") ? "column" : "box";
-  *has_box = f.exists(group);
-  if (*has_box) {
-    const auto lo = f.get_attr_doubles(group, "lo"), hi = f.get_attr_doubles(group, "hi");
-    if (lo.size() != 3 || hi.size() != 3) throw InputError(path, group, "lo/hi must have 3 entries");
-    std::copy(lo.begin(), lo.end(), run.problem.lo.begin());
-    std::copy(hi.begin(), hi.end(), run.problem.hi.begin());
-    run.column_source = path + ":/" + group;
+  const std::optional<sh::Box> column = sh::read_column(f);
+  *has_box = column.has_value();
+  if (column) {
+    run.problem.lo = column->lo;
+    run.problem.hi = column->hi;
+    run.column_source = path + ":/" + column->group;
   }
 }
 
@@ -92,6 +93,30 @@ void check_mesh_memory(Scene& scene, bool uniform, unsigned degree, unsigned n_l
     scene.fail(key, "more elements along z than the mesh can count (" + std::to_string(nz) + ")");
 }
 
+/// The fastest P wave a material may carry [m/s]: about three times the upper bound of the speed of
+/// sound in condensed matter, v_u = alpha (m_e / (2 m_p))^(1/2) c = 36 km/s (Trachenko et al., Sci. Adv. 6,
+/// eabc8662, 2020). A density far below the stiffness's (1e-300 kg/m^3) would otherwise make the CFL step
+/// so small that the run never ends (or its estimate not finite).
+constexpr double kMaxWaveSpeed = 1e5;
+
+/// Refuses a density `rho` [kg/m^3] (`key` of `file`) that is not finite or makes the P wave along z,
+/// sqrt(Gamma_max / rho) with Gamma_max the largest eigenvalue of C's Christoffel matrix along z, faster
+/// than kMaxWaveSpeed: the allowed range is rho >= Gamma_max / kMaxWaveSpeed^2. C is positive definite.
+void check_density(const std::string& file, const std::string& key, double rho, const VoigtStiffness& c) {
+  const double gamma_max = std::pow(c.speeds_z(1.0)[2], 2);  // [Pa]: rho c_P^2 at rho = 1 kg/m^3
+  const double rho_min = gamma_max / (kMaxWaveSpeed * kMaxWaveSpeed);
+  if (std::isfinite(rho) && rho >= rho_min) return;
+  char what[80] = "is not a density";
+  if (rho > 0.0 && std::isfinite(rho))
+    std::snprintf(what, sizeof what, "makes the P wave along z travel at %.4g m/s", std::sqrt(gamma_max / rho));
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "%.4g kg/m^3 %s (allowed: %.4g kg/m^3 <= density < inf, which keeps the P wave along z, "
+                "sqrt(%.4g Pa / density), below %.0f m/s, about three times the fastest sound in condensed matter)",
+                rho, what, rho_min, gamma_max, kMaxWaveSpeed);
+  throw InputError(file, key, msg);
+}
+
 void read_material(Scene& scene, const h5::File* stiffness, const std::string& tensor, ColumnRun& run,
                    std::optional<VoigtStiffness>* eta) {
   bool has_box = false;
@@ -107,9 +132,12 @@ void read_material(Scene& scene, const h5::File* stiffness, const std::string& t
     run.problem.stiffness = VoigtStiffness::isotropic(lambda, mu);
     run.material_source = "scene";
   }
+  const std::string file = stiffness ? stiffness_file : scene.file();
   if (!run.problem.stiffness.is_positive_definite())
-    throw InputError(stiffness_file.empty() ? scene.file() : stiffness_file, "C_voigt",
+    throw InputError(file, stiffness ? sh::voigt_name(tensor) : "continuum.isotropic",
                      "stiffness tensor is not positive definite");
+  check_density(file, stiffness ? std::string(sh::kStiffness) + "." + sh::kRhoBulk : "continuum.isotropic.rho",
+                run.problem.rho, run.problem.stiffness);
   if (scene.has("continuum.box.lo") || !has_box) {
     run.problem.lo = read_point(scene, "continuum.box.lo");
     run.problem.hi = read_point(scene, "continuum.box.hi");
@@ -240,6 +268,7 @@ void read_discretization(Scene& scene, ColumnRun& run) {
                  : TimeScheme::kFourthOrder;
   p.cfl_safety = scene.get_double("continuum.cfl_safety", 0.5, {0.0, 1.0, true, false}, "1");
   p.dt = scene.get_double("continuum.dt", 0.0, Range::non_negative(), "s");
+  p.allow_unstable_dt = scene.get_bool("continuum.allow_unstable_dt", false);
   p.far_end = scene.get_string("continuum.far_end", "fixed", {"fixed", "free"}) == "free" ? FarEnd::kFree : FarEnd::kFixed;
   // The lateral resolution (Lateral, elastic_wave_solver.h). Every source this reader builds is uniform
   // across the column (a layer perturbation moves whole slabs, the wall drive the whole z = lo face) and

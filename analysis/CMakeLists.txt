@@ -5,6 +5,7 @@ add_library(gw_analysis STATIC
   time_of_flight.cpp
   spectrum.cpp
   probe_speeds.cpp
+  band_limit.cpp
   fabric.cpp
   tensor4.cpp
   stiffness_tensor.cpp

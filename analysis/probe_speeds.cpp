@@ -59,6 +59,14 @@ std::vector<SpeedResult> no_arrival(const ProbePair& pair, const std::string& wh
   return out;
 }
 
+/// The sign of the sender's largest |s0 − s0[0]| up to t_end: the polarity both peaks are taken with.
+Polarity sender_polarity(const ProbePair& p, double t_end) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < p.s0.size() && p.sampling.t0 + double(i) * p.sampling.dt <= t_end; ++i)
+    if (std::abs(p.s0[i] - p.s0[0]) > std::abs(p.s0[at] - p.s0[0])) at = i;
+  return p.s0[at] < p.s0[0] ? Polarity::kNegative : Polarity::kPositive;
+}
+
 }  // namespace
 
 std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
@@ -67,12 +75,13 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
   if (pair.extra_path > 0 && pair.v_max > 0) {
     const double d = std::abs(pair.position1 - pair.position0);
     const double d_r = std::isfinite(pair.source_distance) ? pair.source_distance : d;
-    const double t_u = pair.sampling.t0 + (d_r + pair.extra_path) / pair.v_max;
+    const double t_source = std::isfinite(pair.source_time) ? pair.source_time : pair.sampling.t0;
+    const double t_u = t_source + (d_r + pair.extra_path) / pair.v_max;
     // The sender's window as long after its pulse as the receiver's after the earliest direct arrival
     // (d/v_max): both signals windowed alike, the sender's later ringing left out.
     base.window1 = {pair.sampling.t0, t_u};
     base.window0 = {pair.sampling.t0, t_u - d / pair.v_max};
-    base.max_delay = t_u - pair.sampling.t0;
+    base.max_delay = t_u - t_source;
     const std::string why = arrival_check(pair, t_u, d_r);
     if (!why.empty()) return no_arrival(pair, why);
   } else if (pair.extra_path > 0) {
@@ -90,6 +99,7 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
       return {r};
     }
   }
+  if (pair.sender_sign) base.polarity = sender_polarity(pair, base.window0.end);
   for (TofMethod m : {TofMethod::kPeak, TofMethod::kThreshold, TofMethod::kCrossCorrelation}) {
     SpeedResult r;
     r.signal = pair.signal;

@@ -20,8 +20,14 @@ struct ProbePair {
   /// the other way) minus the direct distance |position1 − position0| [m]; 0 = no windowing.
   double extra_path = 0;
   /// Path from the source to position1 the direct way [m]; NaN: the sender is the source, |position1 −
-  /// position0|. The source acts at the first sample's time.
+  /// position0|.
   double source_distance = std::nan("");
+  /// When the source acted [s]; NaN: at the first sample's time (a band-limited pair keeps the filter's
+  /// lead before it, band_limit.h).
+  double source_time = std::nan("");
+  /// Peak and threshold of both signals with the sign of the sender's largest |signal| in its window
+  /// instead of |signal|: the receiver's arrival is then the same motion as the sender's.
+  bool sender_sign = false;
   /// Largest group velocity of the lattice branches the signal sees [m/s] (group_velocity.h); 0: unknown.
   double v_max = 0;
   std::string signal;  ///< what the signals are, for summaries ("sigma_zz", "wall sigma_n", ...)

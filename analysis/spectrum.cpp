@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -29,24 +30,26 @@ struct FftwArray {
   std::unique_ptr<T, Free> ptr;
 };
 
-/// One r2c plan per transform length, made under a mutex (the planner is not thread-safe) and kept.
+/// One r2c (forward) and one c2r (inverse) plan per transform length, made under a mutex (the planner
+/// is not thread-safe) and kept.
 class PlanCache {
 public:
   static PlanCache& instance() {
     static PlanCache cache;
     return cache;
   }
-  fftw_plan get(std::size_t n) {
+  fftw_plan get(std::size_t n, bool inverse = false) {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = plans_.find(n);
+    auto it = plans_.find({n, inverse});
     if (it != plans_.end()) return it->second;
-    // Planned on private arrays with FFTW_ESTIMATE; executed later with fftw_execute_dft_r2c on the
-    // caller's fftw_malloc'ed arrays (same alignment), which FFTW allows (new-array execute).
-    FftwArray<double> in(n);
-    FftwArray<fftw_complex> out(n / 2 + 1);
-    fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in.get(), out.get(), FFTW_ESTIMATE);
+    // Planned on private arrays with FFTW_ESTIMATE; executed later with fftw_execute_dft_r2c (c2r) on
+    // the caller's fftw_malloc'ed arrays (same alignment), which FFTW allows (new-array execute).
+    FftwArray<double> re(n);
+    FftwArray<fftw_complex> cx(n / 2 + 1);
+    fftw_plan p = inverse ? fftw_plan_dft_c2r_1d(static_cast<int>(n), cx.get(), re.get(), FFTW_ESTIMATE)
+                          : fftw_plan_dft_r2c_1d(static_cast<int>(n), re.get(), cx.get(), FFTW_ESTIMATE);
     if (!p) throw std::runtime_error("spectrum: FFTW could not plan a transform of length " + std::to_string(n));
-    plans_.emplace(n, p);
+    plans_.emplace(std::pair{n, inverse}, p);
     return p;
   }
   PlanCache(const PlanCache&) = delete;
@@ -58,7 +61,7 @@ private:
     for (auto& kv : plans_) fftw_destroy_plan(kv.second);
   }
   std::mutex mutex_;
-  std::map<std::size_t, fftw_plan> plans_;
+  std::map<std::pair<std::size_t, bool>, fftw_plan> plans_;
 };
 
 /// One-sided factor c_k (see spectrum.h).
@@ -112,6 +115,18 @@ std::vector<std::complex<double>> real_fft(const std::vector<double>& x, std::si
   std::vector<std::complex<double>> X(n_fft / 2 + 1);
   for (std::size_t k = 0; k < X.size(); ++k) X[k] = {out.get()[k][0], out.get()[k][1]};
   return X;
+}
+
+std::vector<double> inverse_real_fft(const std::vector<std::complex<double>>& X, std::size_t n_fft) {
+  if (n_fft == 0 || X.size() != n_fft / 2 + 1) throw std::invalid_argument("spectrum: the inverse needs n_fft / 2 + 1 coefficients");
+  fftw_plan plan = PlanCache::instance().get(n_fft, true);
+  FftwArray<fftw_complex> in(X.size());  // c2r overwrites its input: a private copy
+  FftwArray<double> out(n_fft);
+  for (std::size_t k = 0; k < X.size(); ++k) in.get()[k][0] = X[k].real(), in.get()[k][1] = X[k].imag();
+  fftw_execute_dft_c2r(plan, in.get(), out.get());
+  std::vector<double> x(n_fft);
+  for (std::size_t i = 0; i < n_fft; ++i) x[i] = out.get()[i] / static_cast<double>(n_fft);  // FFTW leaves 1/M out
+  return x;
 }
 
 double PowerSpectrum::total_power() const {

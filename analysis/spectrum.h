@@ -43,6 +43,11 @@ std::size_t fft_length(std::size_t n, const SpectrumOptions& options);
 /// X_k, k = 0 .. M/2, of x zero-padded to M = n_fft >= x.size() (unnormalized forward transform).
 std::vector<std::complex<double>> real_fft(const std::vector<double>& x, std::size_t n_fft);
 
+/// x_n, n = 0 .. n_fft-1, from X_k, k = 0 .. n_fft/2 (the inverse of real_fft: x_n = (1/M) sum over the
+/// full Hermitian spectrum of X_k exp(+2 pi i k n / M)); the imaginary parts of X_0 and, for even M,
+/// X_{M/2} are ignored. Throws std::invalid_argument unless X.size() == n_fft / 2 + 1.
+std::vector<double> inverse_real_fft(const std::vector<std::complex<double>>& X, std::size_t n_fft);
+
 /// A one-sided spectrum.
 struct PowerSpectrum {
   std::vector<double> frequency;  ///< f_k [Hz]

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
+#include <Eigen/Eigenvalues>
+
+#include "analysis/group_velocity.h"
 #include "analysis/spectrum.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -87,8 +91,15 @@ json wall_section(const std::vector<const ModelProbes*>& models) {
   return {{"p0", p0}, {"ylabel", "wall stress change (sigma_n - sigma_n(0)) / P0"}, {"series", series}};
 }
 
-json layer_section(const std::vector<const ModelProbes*>& models) {
+json layer_section(const std::vector<const ModelProbes*>& models, const an::Band* band) {
   json timed = json::array(), stress = json::array();
+  // A series low-passed to the band (when given), shown from the record's first sample (the filter's
+  // lead before it, analysis/band_limit.h, is left out of the figure).
+  const auto shown = [band](const std::vector<double>& x, double dt) {
+    if (!band) return x;
+    const std::vector<double> y = an::low_pass(x, dt, *band);
+    return std::vector<double>(y.end() - static_cast<long>(x.size()), y.end());
+  };
   std::string stress_label;
   const double p0 = static_stress(*models.front());
   for (const ModelProbes* m : models) {
@@ -109,28 +120,85 @@ json layer_section(const std::vector<const ModelProbes*>& models) {
     // not reached (a regular column's layers all carry the same static stress).
     const auto comp = static_cast<std::size_t>(voigt);
     const double receiver0 = m->probes.stress[m->probes.nearest_layer(sp.positions[1]) * 6 + comp];
-    for (double z : sp.positions) {
-      const std::size_t l = m->probes.nearest_layer(z);
+    for (std::size_t k = 0; k < sp.positions.size(); ++k) {
+      const std::size_t l = m->probes.nearest_layer(sp.positions[k]);
       const double baseline = m->shifted_start ? receiver0 : m->probes.stress[l * 6 + comp];
       char label[96];
       std::snprintf(label, sizeof label, "%s z = %.4g m", m->label.c_str(), m->probes.z[l]);
       std::vector<double> v = m->probes.layer_series(m->probes.stress, 6, l, comp);
       for (double& x : v) x = (x - baseline) / p0;
-      stress.push_back({{"model", m->label}, {"label", label}, {"time", thin(m->probes.time, s)}, {"values", thin(v, s)}});
+      if (m->probes.n_t() > 1) v = shown(v, m->probes.time[1] - m->probes.time[0]);
+      stress.push_back({{"model", m->label}, {"label", label}, {"probe", k == 0 ? "sender" : "receiver"},
+                        {"time", thin(m->probes.time, s)}, {"values", thin(v, s)}});
     }
     for (const an::ProbePair& pair : m->pairs) {
       if (pair.signal.rfind("wall", 0) == 0) continue;
-      for (const auto& [series, z] : {std::pair{&pair.s0, pair.position0}, std::pair{&pair.s1, pair.position1}}) {
+      for (const auto& [series, z, probe] : {std::tuple{&pair.s0, pair.position0, "sender"}, std::tuple{&pair.s1, pair.position1, "receiver"}}) {
         char label[96];
         std::snprintf(label, sizeof label, "%s z = %.4g m", m->label.c_str(), z);
-        timed.push_back({{"model", m->label}, {"label", label}, {"time", thin(m->probes.time, s)}, {"values", thin(*series, s)}});
+        timed.push_back({{"model", m->label}, {"label", label}, {"probe", probe}, {"time", thin(m->probes.time, s)},
+                         {"values", thin(shown(*series, pair.sampling.dt), s)}});
       }
     }
   }
   if (stress.empty()) return json();
   const std::string unit = models.front()->spec.signal.field == an::ProbeField::kAngularVelocity ? "rad/s" : "m/s";
-  return {{"timed", {{"ylabel", "timed signal " + models.front()->spec.signal.name + " [" + unit + "]"}, {"series", timed}}},
-          {"stress", {{"ylabel", "layer " + stress_label + " change / P0"}, {"series", stress}}}};
+  json out = {{"timed", {{"ylabel", "timed signal " + models.front()->spec.signal.name + " [" + unit + "]"}, {"series", timed}}},
+              {"stress", {{"ylabel", "layer " + stress_label + " change / P0"}, {"series", stress}}}};
+  if (band) out["band"] = {{"f_pass", band->f_pass}, {"f_stop", band->f_stop}, {"basis", band->basis}};
+  return out;
+}
+
+std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& cont) {
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  gw::Scene scene = scene_of(f);
+  if (scene.get_string("perturbation.type", "none", {}).rfind("layer_", 0) != 0 || cont.probes.n_l() == 0 ||
+      !f.exists("continuum/C_voigt"))
+    return std::nullopt;
+  const int axis = cont.probes.axis;
+  const int dof = an::signal_dof(cont.spec.signal.field, cont.spec.signal.component, axis);
+  if (dof > 2) return std::nullopt;  // a rotation: the Cauchy continuum has none
+  const bool regular = scene.get_string("packing.type", "regular", {}) == "regular";
+  const double n_layers = static_cast<double>(regular ? scene.get_int("packing.n_layers", 60, 2, 1000000)
+                                                      : scene.get_int("probes.n_slabs", 2, 2, 1000000));
+  const std::vector<double> lo = f.get_attr_doubles("box", "lo"), hi = f.get_attr_doubles("box", "hi");
+  const std::vector<double> c = f.read_double("continuum/C_voigt"), n_cells = f.get_attr_doubles("continuum", "n_cells");
+  const double rho = f.get_attr_double("continuum", "rho"), degree = f.get_attr_double("continuum", "degree");
+  if (lo.size() != 3 || hi.size() != 3 || c.size() != 36 || n_cells.size() != 3 || !(rho > 0))
+    throw gw::InputError(path, "continuum", "C_voigt (36), rho > 0, n_cells (3) and box lo, hi (3) expected");
+  const double length = hi[static_cast<std::size_t>(axis)] - lo[static_cast<std::size_t>(axis)], h = length / n_layers;
+  // Christoffel along the axis: Γ_ik = C_{i a k a} (Voigt index of the pair (i, a): i = a ? i : 6 − i − a).
+  const auto voigt = [](int i, int j) { return i == j ? i : 6 - i - j; };
+  Eigen::Matrix3d gamma;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) gamma(i, k) = c[static_cast<std::size_t>(6 * voigt(i, axis) + voigt(k, axis))];
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(gamma);
+  LayerBand out;
+  double c_min = HUGE_VAL, along = -1;
+  for (int w = 0; w < 3; ++w) {
+    const double v = std::sqrt(std::max(0.0, eig.eigenvalues()[w]) / rho);  // Γ p = ρ v² p
+    out.c_max = std::max(out.c_max, v), c_min = std::min(c_min, v);
+    if (std::abs(eig.eigenvectors()(dof, w)) > along) along = std::abs(eig.eigenvectors()(dof, w)), out.c_wave = v;
+  }
+  const double f_edge = out.c_wave / (2.0 * h);  // wavelength 2 h of the timed wave
+  const double f_mesh = c_min * degree * n_cells[static_cast<std::size_t>(axis)] / (5.0 * length);  // 5 nodes per wavelength
+  out.band.f_stop = std::min(f_edge, f_mesh);
+  out.band.f_pass = 0.5 * out.band.f_stop;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: wavelength >= 2 layers (h = %.4g mm) at the continuum's %.4g m/s, the band its mesh resolves",
+                f_edge <= f_mesh ? "zone edge of the layer grid" : "coarse mesh, 5 nodes per wavelength", 1e3 * h, out.c_wave);
+  out.band.basis = buf;
+  return out;
+}
+
+std::vector<an::ProbePair> band_limited_pairs(const std::vector<an::ProbePair>& pairs, const an::Band& band, double v_max) {
+  std::vector<an::ProbePair> out;
+  for (const an::ProbePair& p : pairs) {
+    if (p.signal.rfind("wall", 0) == 0) continue;
+    out.push_back(an::band_limited(p, band));
+    if (!(out.back().v_max > 0)) out.back().v_max = v_max;
+  }
+  return out;
 }
 
 json spectra_section(const std::vector<const ModelProbes*>& models) {

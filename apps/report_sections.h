@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/band_limit.h"
 #include "analysis/fabric.h"
 #include "analysis/probe_pairs.h"
 #include "analysis/probe_series.h"
@@ -37,8 +38,32 @@ nlohmann::json wall_section(const std::vector<const ModelProbes*>& models);
 /// The receiver wall's Δσ_n / P0 of every run of a sweep (seed Fig. 3) and the DEM speeds per value.
 nlohmann::json sweep_section(const std::string& path, std::vector<gw::analysis::SpeedRow>* rows);
 
-/// The timed layer signal and the layer stress of the wave at sender and receiver (seed Fig. 4).
-nlohmann::json layer_section(const std::vector<const ModelProbes*>& models);
+/// The band a DEM and its continuum are compared in (layer signals of a periodic column started by a
+/// layer perturbation), from what the continuum file knows, and the continuum's own speed bound.
+struct LayerBand {
+  gw::analysis::Band band;  ///< raised cosine from f_stop / 2 to f_stop (analysis/band_limit.h)
+  double c_wave = 0;        ///< the continuum's speed of the timed wave along the axis [m/s]
+  double c_max = 0;         ///< its fastest wave along the axis: no part of its pulse is faster [m/s]
+};
+
+/// The layer band of continuum file `path` (whose probes are `cont`), or none when its column was not
+/// started by a layer perturbation. f_stop is the frequency of the timed wave at the layer grid's zone
+/// edge, c_wave / (2 h) (wavelength 2 h, h = the column's height over packing.n_layers, or over
+/// probes.n_slabs for a random packing): a layer signal represents no shorter wave, the lattice's
+/// branches end below it (a chain's at c / (pi h)), and continuum_wave sizes its mesh to resolve that
+/// wavelength of the slowest wave at continuum.nodes_per_wavelength, so every mesh it builds resolves
+/// the band and differs only above it. f_stop is lowered to where the file's own mesh (n_cells,
+/// degree) has 5 nodes per wavelength of the slowest wave, should a mesh be coarser.
+std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& cont);
+
+/// The layer pairs of `pairs` low-passed to `band` (wall pairs as they are); a pair without a speed
+/// bound gets `v_max` (probe_speeds.h).
+std::vector<gw::analysis::ProbePair> band_limited_pairs(const std::vector<gw::analysis::ProbePair>& pairs,
+                                                        const gw::analysis::Band& band, double v_max);
+
+/// The timed layer signal and the layer stress of the wave at sender and receiver (seed Fig. 4), each
+/// low-passed to `band` when given (both models alike).
+nlohmann::json layer_section(const std::vector<const ModelProbes*>& models, const gw::analysis::Band* band = nullptr);
 
 /// Power spectra at sender and receiver (direct arrival only), transfer function and attenuation.
 nlohmann::json spectra_section(const std::vector<const ModelProbes*>& models);

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -83,6 +84,21 @@ void make_output_folder(const std::string& dir) {
   if (ec) throw gw::IoError(dir + ": cannot create the report folder (" + ec.message() + ")");
 }
 
+/// The speed rows of the DEM ("DEM (low-passed)") and the continuum ("continuum") on their layer
+/// signals low-passed to `band`, the band in each row's detail.
+void add_band_rows(const report::ModelProbes& dem, const report::ModelProbes& cont, const report::LayerBand& band,
+                   std::vector<an::SpeedRow>* rows) {
+  char what[120];
+  std::snprintf(what, sizeof what, "; low-passed to f < %.4g kHz (raised cosine from %.4g kHz)", 1e-3 * band.band.f_stop,
+                1e-3 * band.band.f_pass);
+  for (const auto& [m, source, v_max] : {std::tuple{&dem, "DEM (low-passed)", 0.0}, std::tuple{&cont, "continuum", band.c_max}})
+    for (an::SpeedRow row : an::measured_speed_rows(report::band_limited_pairs(m->pairs, band.band, v_max), m->spec,
+                                                    m->probes.axis, source)) {
+      row.detail += what;
+      rows->push_back(row);
+    }
+}
+
 json build_report(const Options& o) {
   const gw::h5::File f(o.run, gw::h5::File::Mode::kRead);
   const bool sweep = f.has_attr("sweep", "key");
@@ -103,12 +119,18 @@ json build_report(const Options& o) {
     std::vector<const report::ModelProbes*> models{&dem};
     if (cont) models.push_back(&*cont);
     rows = an::measured_speed_rows(dem.pairs, dem.spec, dem.probes.axis, "DEM");
+    // DEM and continuum compared in the band both carry (report_sections.h layer_band): both low-passed
+    // alike before the estimators and the layer figures see them.
+    std::optional<report::LayerBand> band;
+    if (cont) band = report::layer_band(o.continuum, *cont);
+    if (band) add_band_rows(dem, *cont, *band, &rows);
     r["walls"] = report::wall_section(models);
-    r["layers"] = report::layer_section(models);
+    r["layers"] = report::layer_section(models, band ? &band->band : nullptr);
+    if (band && r["layers"].is_object()) r["layers"]["band"].update({{"c_wave", band->c_wave}, {"c_max", band->c_max}});
     r["spectra"] = report::spectra_section(models);
     r["energy"] = report::energy_section(f);
     r["dispersion"] = report::dispersion_section(dem, fabric, stiffness, &rows);
-    if (cont)
+    if (cont && !band)
       for (const an::SpeedRow& row : an::measured_speed_rows(cont->pairs, cont->spec, cont->probes.axis, "continuum"))
         rows.push_back(row);
   }

@@ -71,13 +71,29 @@ def energy_figure(section, path, title):
 
 
 def layers_figure(section, path, title):
-    fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
-    time_axes(a0, section["timed"])
-    a0.set_title("the signal the speeds are timed on", fontsize=10)
-    a0.grid(alpha=0.3)
-    a0.legend(fontsize=8)
-    time_axes(a1, section["stress"])
-    finish(fig, a1, path, title)
+    # Sender and receiver on their own axes: the receiver's pulse is a fraction of the sender's.
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7.6))
+    for row, key, what in ((0, "timed", "the signal the speeds are timed on"), (1, "stress", "the layer stress")):
+        for col, probe in enumerate(("sender", "receiver")):
+            ax = axes[row][col]
+            part = {**section[key], "series": [s for s in section[key]["series"] if s.get("probe", probe) == probe]}
+            time_axes(ax, part)
+            if row == 0 and col == 1:
+                continue
+            ax.set_title(f"{what}: {probe}", fontsize=10)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+    finish(fig, axes[0][1], path, title + ": receiver")
+
+
+def band_caption(section):
+    """The layer figure's caption: the band both models were low-passed to, when they were."""
+    text = "Layer signals at the sender z0 and receiver z1"
+    band = section.get("band")
+    if band:
+        text += (f", DEM and continuum both low-passed (zero phase, raised cosine from {band['f_pass'] * 1e-3:.4g} "
+                 f"to {band['f_stop'] * 1e-3:.4g} kHz) to the band the continuum's mesh resolves: {band['basis']}")
+    return text
 
 
 def spectra_figure(spectra, path, title):
@@ -163,7 +179,7 @@ def report(folder):
         ("sweep", time_figure, lambda d: f"{scene}: receiver wall, sweep over {d['key']} (seed Fig. 3)",
          lambda d: f"Receiver wall stress for each {d['key']}"),
         ("layers", layers_figure, lambda d: f"{scene}: layers at z0 and z1 (seed Fig. 4)",
-         lambda d: "Layer signals at the sender z0 and receiver z1"),
+         band_caption),
         ("spectra", spectra_figure, lambda d: f"{scene}: attenuation per frequency",
          lambda d: "Spectra at sender and receiver; attenuation"),
         ("energy", energy_figure, lambda d: f"{scene}: energy balance E + D - W - E0",

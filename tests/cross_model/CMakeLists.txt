@@ -19,6 +19,7 @@ target_compile_definitions(cross_model_speeds PRIVATE GW_DEM_RUN_EXE="$<TARGET_F
 if(GW_WITH_CONTINUUM)
   gw_add_test(cross_model_chain LABEL cross_model
     SOURCES test_dem_continuum_arrivals.cpp test_wave_report.cpp test_random_column.cpp test_tool_faults.cpp
+      test_band_limited_speeds.cpp
     LIBS gw_analysis gw_common gw_hdf5)
   add_dependencies(cross_model_chain dem_run stiffness_from_fabric continuum_wave wave_report)
   target_compile_definitions(cross_model_chain PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>"

@@ -2,7 +2,7 @@ gw_add_test(unit_common LABEL unit
   SOURCES common/test_scene.cpp common/test_h5_file.cpp common/test_pulse.cpp common/test_temp_output.cpp
   LIBS gw_common gw_hdf5)
 gw_add_test(unit_analysis LABEL unit
-  SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp
+  SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp analysis/test_band_limit.cpp
           analysis/test_stiffness_affine.cpp analysis/test_stiffness_relaxed.cpp
           analysis/test_stiffness_relaxed_walls.cpp
           analysis/test_stiffness_christoffel.cpp analysis/test_stiffness_fabric_io.cpp

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
+
+#include "analysis/christoffel.h"
+#include "analysis/relaxed_stiffness.h"
 
 namespace gw::analysis {
 
@@ -69,11 +73,37 @@ double lattice_speed_bound(const Fabric& fabric, int axis, int dof) {
   return max_group_velocity(primitive_cell(bulk, p), dir, dof).v_max;
 }
 
+double disordered_speed_bound(const Fabric& fabric, int axis, int dof) {
+  if (dof > 2 || fabric.contacts.empty()) return 0.0;
+  try {
+    const RelaxedStiffness rs = relaxed_stiffness(fabric, AveragingVolume{});
+    Eigen::Vector3d dir = Eigen::Vector3d::Zero();
+    dir[axis] = 1.0;
+    const ChristoffelWaves cw = christoffel(rs.relaxed, rs.rho_bulk, dir);
+    const Wave* seen = &cw.waves[0];
+    for (const Wave& w : cw.waves)
+      if (std::abs(w.polarization[dof]) > std::abs(seen->polarization[dof])) seen = &w;
+    return 1.02 * seen->speed;  // margin: header
+  } catch (const std::exception&) {
+    return 0.0;  // no relaxed tensor (e.g. CG not converged): no bound, the estimates stay unlabelled
+  }
+}
+
 void bound_pair_speeds(std::vector<ProbePair>& pairs, const Fabric& fabric, const PairSpec& spec, int axis) {
   if (pairs.empty()) return;
-  const double v_layer = lattice_speed_bound(fabric, axis, signal_dof(spec.signal.field, spec.signal.component, axis));
+  const int dof = signal_dof(spec.signal.field, spec.signal.component, axis);
+  const double v_layer = lattice_speed_bound(fabric, axis, dof);
   const double v_wall = lattice_speed_bound(fabric, axis, axis);
-  for (ProbePair& p : pairs) p.v_max = p.signal.rfind("wall", 0) == 0 ? v_wall : v_layer;
+  double u_layer = 0, u_wall = 0;  // precursor bounds of a packing that is not a lattice
+  if (v_layer == 0 || v_wall == 0) {
+    u_layer = v_layer == 0 ? disordered_speed_bound(fabric, axis, dof) : 0.0;
+    u_wall = v_wall == 0 ? (dof == axis ? u_layer : disordered_speed_bound(fabric, axis, axis)) : 0.0;
+  }
+  for (ProbePair& p : pairs) {
+    const bool wall = p.signal.rfind("wall", 0) == 0;
+    p.v_max = wall ? v_wall : v_layer;
+    p.v_precursor = wall ? u_wall : u_layer;
+  }
 }
 
 }  // namespace gw::analysis

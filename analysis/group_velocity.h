@@ -42,8 +42,28 @@ int signal_dof(ProbeField field, int component, int axis);
 /// them, out of reach here).
 double lattice_speed_bound(const Fabric& fabric, int axis, int dof);
 
+/// The precursor bound of a packing that is not a lattice, for `dof` (0..2; 0 for a rotation): 1.02 times
+/// the Christoffel speed, along `axis`, of the relaxed tensor's wave whose polarization has the largest
+/// `dof` component (relaxed_stiffness.h over the box; 0 when the solve fails).
+///
+/// Why the relaxed speed, and what it bounds. The affine tensor is a proven upper bound of the long-wave
+/// stiffness (C_relaxed = C_affine − Ξᵀ H⁺ Ξ/V with a positive semidefinite correction; the affine
+/// field is one trial field of the minimum-energy principle, Voigt's bound), so the affine Christoffel
+/// speeds bound the long-wave speeds; but nothing proves that they bound a precursor (a front can run
+/// ahead through the stiffest contact chains), and a precursor can be slower than them (random_column's
+/// threshold estimate lies between its relaxed and affine P speeds, docs/seed_experiments.md). The
+/// relaxed speed is the long-wave speed itself (the DEM's mode fits k → 0 agree with it), and a
+/// disordered packing only slows and scatters the shorter waves (its pulse's peak and cross-correlation
+/// speeds lie below it, the transfer function falls with frequency), so no coherent part of a pulse is
+/// faster: an estimate above it times a precursor, not the wave. The 2 % margin covers the relaxed
+/// tensor's own errors against the DEM's long-wave limit (the mode fits' few 1e-3, the prestress
+/// stiffness it neglects, O(δ/ℓ)). It is a label, not a window: unlike a lattice's group velocity it is
+/// no proven speed limit.
+double disordered_speed_bound(const Fabric& fabric, int axis, int dof);
+
 /// Sets every pair's v_max (probe_speeds.h) to lattice_speed_bound of `fabric` along `axis` for the
-/// DOF its signal reads (spec.signal for layer pairs, u_axis for the walls' σ_n); 0 where not a lattice.
+/// DOF its signal reads (spec.signal for layer pairs, u_axis for the walls' σ_n); 0 where not a lattice,
+/// and there v_precursor to disordered_speed_bound.
 void bound_pair_speeds(std::vector<ProbePair>& pairs, const Fabric& fabric, const PairSpec& spec, int axis);
 
 }  // namespace gw::analysis

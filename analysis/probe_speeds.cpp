@@ -67,6 +67,18 @@ Polarity sender_polarity(const ProbePair& p, double t_end) {
   return p.s0[at] < p.s0[0] ? Polarity::kNegative : Polarity::kPositive;
 }
 
+/// Why an estimate of `speed` above the pair's bound (v_max, else v_precursor) is a precursor.
+std::string precursor_reason(const ProbePair& p, double speed) {
+  char why[240];
+  if (p.v_max > 0)
+    std::snprintf(why, sizeof why, "%.4g m/s is faster than the largest group velocity %.4g m/s of the lattice "
+                  "branches this signal sees: it times a precursor of the dispersed pulse, not a wave", speed, p.v_max);
+  else
+    std::snprintf(why, sizeof why, "%.4g m/s is faster than %.4g m/s, 2 %% above the relaxed long-wave speed of "
+                  "this disordered packing: it times a precursor of the scattered pulse, not a wave", speed, p.v_precursor);
+  return why;
+}
+
 }  // namespace
 
 std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
@@ -108,13 +120,10 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
     try {
       r.tof = time_of_flight(pair.s0, pair.s1, pair.sampling, pair.position0, pair.position1, o);
       r.ok = true;
-      if (pair.v_max > 0 && r.tof.speed - 2.0 * r.tof.speed_uncertainty > pair.v_max) {
-        char why[200];
-        std::snprintf(why, sizeof why, "%.4g m/s is faster than the largest group velocity %.4g m/s of the lattice "
-                      "branches this signal sees: it times a precursor of the dispersed pulse, not a wave",
-                      r.tof.speed, pair.v_max);
+      const double bound = pair.v_max > 0 ? pair.v_max : pair.v_precursor;
+      if (bound > 0 && r.tof.speed - 2.0 * r.tof.speed_uncertainty > bound) {
         r.precursor = true;
-        r.reason = why;
+        r.reason = precursor_reason(pair, r.tof.speed);
       }
     } catch (const std::exception& e) {
       r.tof.method = m;

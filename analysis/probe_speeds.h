@@ -30,6 +30,9 @@ struct ProbePair {
   bool sender_sign = false;
   /// Largest group velocity of the lattice branches the signal sees [m/s] (group_velocity.h); 0: unknown.
   double v_max = 0;
+  /// Without a lattice bound (v_max = 0): the speed above which an estimate is labelled a precursor, not
+  /// a speed (group_velocity.h disordered_speed_bound) [m/s]; 0: none. It does not set the windows.
+  double v_precursor = 0;
   std::string signal;  ///< what the signals are, for summaries ("sigma_zz", "wall sigma_n", ...)
 };
 
@@ -54,7 +57,7 @@ struct SpeedResult {
 /// only if its largest baseline-removed |signal| in the window is ≥ 5 % of the sender's and is a
 /// maximum inside it (more than 2 samples before its end, not a signal still growing when the window
 /// closes); otherwise every method returns no_arrival with the reason. An estimate faster than v_max
-/// by more than twice its uncertainty is flagged precursor.
+/// (or, without it, v_precursor) by more than twice its uncertainty is flagged precursor.
 ///
 /// Without a bound, the direct arrival is found first from the threshold crossing at position1; when
 /// extra_path > 0 the search window at position1 ends halfway between the direct arrival and the

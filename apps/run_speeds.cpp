@@ -69,6 +69,7 @@ nlohmann::json wave_speeds_json(const std::vector<an::ProbePair>& pairs) {
     for (const auto& r : an::probe_wave_speeds(pair)) {
       nlohmann::json j = {{"signal", r.signal}, {"method", an::method_name(r.tof.method)}};
       if (pair.v_max > 0) j["v_group_max"] = pair.v_max;
+      else if (pair.v_precursor > 0) j["v_precursor_bound"] = pair.v_precursor;
       if (r.no_arrival) {
         j.update({{"arrival", false}, {"reason", r.reason}});
       } else if (r.ok && r.precursor) {  // not a speed: its value under its own name

@@ -75,8 +75,12 @@ double lattice_speed_bound(const Fabric& fabric, int axis, int dof) {
 
 double disordered_speed_bound(const Fabric& fabric, int axis, int dof) {
   if (dof > 2 || fabric.contacts.empty()) return 0.0;
+  // Held by walls the fabric does not carry: its relaxed tensor over the box would be a free column's.
+  if (!fabric.periodic[static_cast<std::size_t>(axis)] && fabric.wall_contacts.empty()) return 0.0;
+  AveragingVolume vol;
+  vol.walls = !fabric.wall_contacts.empty();  // as stiffness_from_fabric's auto volume
   try {
-    const RelaxedStiffness rs = relaxed_stiffness(fabric, AveragingVolume{});
+    const RelaxedStiffness rs = relaxed_stiffness(fabric, vol);
     Eigen::Vector3d dir = Eigen::Vector3d::Zero();
     dir[axis] = 1.0;
     const ChristoffelWaves cw = christoffel(rs.relaxed, rs.rho_bulk, dir);

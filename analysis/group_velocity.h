@@ -44,7 +44,9 @@ double lattice_speed_bound(const Fabric& fabric, int axis, int dof);
 
 /// The precursor bound of a packing that is not a lattice, for `dof` (0..2; 0 for a rotation): 1.02 times
 /// the Christoffel speed, along `axis`, of the relaxed tensor's wave whose polarization has the largest
-/// `dof` component (relaxed_stiffness.h over the box; 0 when the solve fails).
+/// `dof` component (relaxed_stiffness.h over the box, or over the walls' volume when the fabric has wall
+/// contacts; 0 when the solve fails, and for a column bounded along `axis` whose fabric lacks the wall
+/// contacts that hold it, as dem_run's own fabric does).
 ///
 /// Why the relaxed speed, and what it bounds. The affine tensor is a proven upper bound of the long-wave
 /// stiffness (C_relaxed = C_affine − Ξᵀ H⁺ Ξ/V with a positive semidefinite correction; the affine

@@ -73,11 +73,14 @@ def energy_figure(section, path, title):
 def layers_figure(section, path, title):
     # Sender and receiver on their own axes: the receiver's pulse is a fraction of the sender's.
     fig, axes = plt.subplots(2, 2, figsize=(12, 7.6))
+    # The time both models recorded (a DEM record for the dispersion fit can be four times the continuum's).
+    shared = min(max(s["time"]) for key in ("timed", "stress") for s in section[key]["series"] if s["time"])
     for row, key, what in ((0, "timed", "the signal the speeds are timed on"), (1, "stress", "the layer stress")):
         for col, probe in enumerate(("sender", "receiver")):
             ax = axes[row][col]
             part = {**section[key], "series": [s for s in section[key]["series"] if s.get("probe", probe) == probe]}
             time_axes(ax, part)
+            ax.set_xlim(0, shared * 1e6)
             if row == 0 and col == 1:
                 continue
             ax.set_title(f"{what}: {probe}", fontsize=10)

@@ -185,7 +185,7 @@ std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& 
   out.band.f_stop = std::min(f_edge, f_mesh);
   out.band.f_pass = 0.5 * out.band.f_stop;
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%s: wavelength >= 2 layers (h = %.4g mm) at the continuum's %.4g m/s, the band its mesh resolves",
+  std::snprintf(buf, sizeof buf, "%s: wavelengths of 2 layers (h = %.4g mm) and longer at the continuum's %.4g m/s",
                 f_edge <= f_mesh ? "zone edge of the layer grid" : "coarse mesh, 5 nodes per wavelength", 1e3 * h, out.c_wave);
   out.band.basis = buf;
   return out;

@@ -59,6 +59,26 @@ std::vector<SpeedResult> no_arrival(const ProbePair& pair, const std::string& wh
   return out;
 }
 
+/// The sign of the sender's largest |s0 − s0[0]| up to t_end: the polarity both peaks are taken with.
+Polarity sender_polarity(const ProbePair& p, double t_end) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < p.s0.size() && p.sampling.t0 + double(i) * p.sampling.dt <= t_end; ++i)
+    if (std::abs(p.s0[i] - p.s0[0]) > std::abs(p.s0[at] - p.s0[0])) at = i;
+  return p.s0[at] < p.s0[0] ? Polarity::kNegative : Polarity::kPositive;
+}
+
+/// Why an estimate of `speed` above the pair's bound (v_max, else v_precursor) is a precursor.
+std::string precursor_reason(const ProbePair& p, double speed) {
+  char why[240];
+  if (p.v_max > 0)
+    std::snprintf(why, sizeof why, "%.4g m/s is faster than the largest group velocity %.4g m/s of the lattice "
+                  "branches this signal sees: it times a precursor of the dispersed pulse, not a wave", speed, p.v_max);
+  else
+    std::snprintf(why, sizeof why, "%.4g m/s is faster than %.4g m/s, 2 %% above the relaxed long-wave speed of "
+                  "this disordered packing: it times a precursor of the scattered pulse, not a wave", speed, p.v_precursor);
+  return why;
+}
+
 }  // namespace
 
 std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
@@ -67,12 +87,13 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
   if (pair.extra_path > 0 && pair.v_max > 0) {
     const double d = std::abs(pair.position1 - pair.position0);
     const double d_r = std::isfinite(pair.source_distance) ? pair.source_distance : d;
-    const double t_u = pair.sampling.t0 + (d_r + pair.extra_path) / pair.v_max;
+    const double t_source = std::isfinite(pair.source_time) ? pair.source_time : pair.sampling.t0;
+    const double t_u = t_source + (d_r + pair.extra_path) / pair.v_max;
     // The sender's window as long after its pulse as the receiver's after the earliest direct arrival
     // (d/v_max): both signals windowed alike, the sender's later ringing left out.
     base.window1 = {pair.sampling.t0, t_u};
     base.window0 = {pair.sampling.t0, t_u - d / pair.v_max};
-    base.max_delay = t_u - pair.sampling.t0;
+    base.max_delay = t_u - t_source;
     const std::string why = arrival_check(pair, t_u, d_r);
     if (!why.empty()) return no_arrival(pair, why);
   } else if (pair.extra_path > 0) {
@@ -90,6 +111,7 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
       return {r};
     }
   }
+  if (pair.sender_sign) base.polarity = sender_polarity(pair, base.window0.end);
   for (TofMethod m : {TofMethod::kPeak, TofMethod::kThreshold, TofMethod::kCrossCorrelation}) {
     SpeedResult r;
     r.signal = pair.signal;
@@ -98,13 +120,10 @@ std::vector<SpeedResult> probe_wave_speeds(const ProbePair& pair) {
     try {
       r.tof = time_of_flight(pair.s0, pair.s1, pair.sampling, pair.position0, pair.position1, o);
       r.ok = true;
-      if (pair.v_max > 0 && r.tof.speed - 2.0 * r.tof.speed_uncertainty > pair.v_max) {
-        char why[200];
-        std::snprintf(why, sizeof why, "%.4g m/s is faster than the largest group velocity %.4g m/s of the lattice "
-                      "branches this signal sees: it times a precursor of the dispersed pulse, not a wave",
-                      r.tof.speed, pair.v_max);
+      const double bound = pair.v_max > 0 ? pair.v_max : pair.v_precursor;
+      if (bound > 0 && r.tof.speed - 2.0 * r.tof.speed_uncertainty > bound) {
         r.precursor = true;
-        r.reason = why;
+        r.reason = precursor_reason(pair, r.tof.speed);
       }
     } catch (const std::exception& e) {
       r.tof.method = m;

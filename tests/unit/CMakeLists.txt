@@ -3,7 +3,7 @@ gw_add_test(unit_common LABEL unit
           common/test_stiffness_schema.cpp
   LIBS gw_common gw_hdf5)
 gw_add_test(unit_analysis LABEL unit
-  SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp
+  SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp analysis/test_band_limit.cpp
           analysis/test_stiffness_affine.cpp analysis/test_stiffness_relaxed.cpp
           analysis/test_stiffness_relaxed_walls.cpp
           analysis/test_stiffness_christoffel.cpp analysis/test_stiffness_fabric_io.cpp

@@ -3,6 +3,7 @@
 // and the long-wave speeds of the DEM fit and of the lattice.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "analysis/lattice_dynamics.h"
 #include "apps/report_sections.h"
@@ -83,6 +84,73 @@ json mode_points(const an::LayerSignals& s, int n_components) {
   return {{"k", k}, {"omega", omega}};
 }
 
+/// The rotational branch as far as a periodic column measures it (issue 19 item 1: it has a cut-off and
+/// a near-zero group velocity at long waves, so no time of flight): its frequency at every mode
+/// k_n = 2 pi n / L from the mode fits (of the two coupled frequencies, the one nearest the lattice's
+/// rotational branch, else the higher: the S branch starts at 0) and the group velocity
+/// v_g = (omega_{n+1} - omega_n) / (k_{n+1} - k_n) between neighbouring modes where it is measurable:
+/// where |omega_{n+1} - omega_n| exceeds three times the two fits' frequency uncertainties
+/// delta omega = sqrt(12) r / T (r the fit's relative residual, T the record: the Cramer–Rao bound of a
+/// tone's frequency, sqrt(12) / (sqrt(SNR N) T), Rife & Boorstyn 1974, IEEE Trans. Inf. Theory 20, 591,
+/// with SNR = 1/r^2 and without the 1/sqrt(N) of white noise, which a fit residual is not). The lattice's
+/// branch at the same k when the packing is a Bravais lattice. Appends the DEM's v_g at the longest
+/// measurable wave (and the lattice's there) to `rows`: the long-wave end of the branch, before any
+/// crossing with the S branch it couples to.
+json rotational_branch(const an::LayerSignals& s, const std::optional<an::Fabric>& fabric, int axis,
+                       std::vector<an::SpeedRow>* rows) {
+  std::vector<double> k;
+  for (int n = 1; n <= static_cast<int>(s.n_l / 2); ++n) k.push_back(2 * M_PI * n / s.period());
+  std::vector<double> w_lat;
+  if (fabric && an::is_bravais(*fabric)) {
+    Eigen::Vector3d dir = Eigen::Vector3d::Zero();
+    dir[axis] = 1;
+    w_lat = an::lattice_dispersion(an::primitive_cell(*fabric, 0), dir, k).rotational;
+  }
+  an::SinusoidFitOptions opt;
+  opt.n_components = 2;
+  std::vector<double> w_dem(k.size(), std::nan("")), dw_fit(k.size(), std::nan(""));
+  const double record = static_cast<double>(s.n_t) * s.dt;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    try {
+      const std::vector<an::ModeFit> fit = an::fit_modes(s, {static_cast<int>(i) + 1}, opt);
+      const std::vector<double>& w = fit.front().fit.omega;
+      if (w.empty()) continue;
+      double best = w.back();  // ascending: the higher
+      if (!w_lat.empty() && std::isfinite(w_lat[i]))
+        for (double x : w) if (std::abs(x - w_lat[i]) < std::abs(best - w_lat[i])) best = x;
+      w_dem[i] = best;
+      dw_fit[i] = std::sqrt(12.0) * std::max(fit.front().fit.relative_residual, 1e-12) / record;
+    } catch (const gw::NumericalError&) {
+    }
+  }
+  std::vector<double> k_mid;
+  json vg_dem = json::array(), vg_lat = json::array();
+  double best_v = 0, best_lat = std::nan(""), best_k = 0;
+  for (std::size_t i = 0; i + 1 < k.size(); ++i) {
+    k_mid.push_back(0.5 * (k[i] + k[i + 1]));
+    const double dw = w_dem[i + 1] - w_dem[i], dk = k[i + 1] - k[i];
+    const bool measurable = std::isfinite(dw) && std::abs(dw) > 3.0 * (dw_fit[i] + dw_fit[i + 1]);
+    vg_dem.push_back(measurable ? json(dw / dk) : json());
+    const double lat = w_lat.empty() ? std::nan("") : (w_lat[i + 1] - w_lat[i]) / dk;
+    vg_lat.push_back(std::isfinite(lat) ? json(lat) : json());
+    if (measurable && best_v == 0) best_v = dw / dk, best_lat = lat, best_k = k_mid.back();
+  }
+  json wd = json::array(), wl = json::array();
+  for (double w : w_dem) wd.push_back(std::isfinite(w) ? json(w) : json());
+  for (double w : w_lat) wl.push_back(std::isfinite(w) ? json(w) : json());
+  if (best_v != 0) {
+    char detail[200];
+    std::snprintf(detail, sizeof detail, "rotational branch: d omega/dk between mode fits at k h = %.3g (cut-off f(k1) = %.4g kHz)",
+                  best_k * s.dz, (std::isfinite(w_dem[0]) ? w_dem[0] : 0.0) / (2e3 * M_PI));
+    rows->push_back({"DEM", "group velocity (mode fits)", "rotational", best_v, std::numeric_limits<double>::quiet_NaN(), detail});
+    if (std::isfinite(best_lat))
+      rows->push_back({"lattice", "group velocity (branch)", "rotational", best_lat, std::numeric_limits<double>::quiet_NaN(),
+                       "Bloch waves of the one-particle cell, the same k pair"});
+  }
+  return {{"k", k}, {"omega_dem", wd}, {"omega_lattice", wl}, {"k_mid", k_mid}, {"group_velocity_dem", vg_dem},
+          {"group_velocity_lattice", vg_lat}, {"frequency_uncertainty", dw_fit}};
+}
+
 }  // namespace
 
 json dispersion_section(const ModelProbes& dem, const std::optional<an::Fabric>& fabric,
@@ -109,6 +177,7 @@ json dispersion_section(const ModelProbes& dem, const std::optional<an::Fabric>&
   if (fabric && an::is_bravais(*fabric)) out["lattice"] = lattice_branches(*fabric, pr.axis, k_edge, rows);
   if (stiffness) out["continuum_speed"] = continuum_speed(*stiffness, wave, dem.spec.signal.component);
   out["modes"] = mode_points(s, n_components);
+  if (wave == "rotational") out["rotational_branch"] = rotational_branch(s, fabric, pr.axis, rows);
   // The map as log10 of the power relative to its maximum, floored at 1e-8, up to the frequency
   // above which every bin is below that floor.
   const double p_max = *std::max_element(map.power.begin(), map.power.end());

@@ -194,3 +194,42 @@ TEST_CASE("every tool answers --version with its name and version, exit 0", "[cr
     CHECK(gw::test::slurp(log).rfind(name, 0) == 0);  // the output starts with the tool's name
   }
 }
+
+TEST_CASE("wave_report: the rotational branch's group velocity from the mode fits", "[cross_model][report]") {
+  // Issue 19 item 1: the rotational wave has a cut-off and a near-zero group velocity at long waves, so
+  // no time of flight (dem_run says so); what is measurable is the branch's omega(k) from the mode fits
+  // and d omega / dk between neighbouring modes. Against the Bloch branch of the same contacts: the
+  // lattice neglects the prestress stiffness, which shifts the branch by ~6e-4 in omega almost uniformly
+  // (measured 308 848 vs 308 651 rad/s at k1) and so v_g, a difference of frequencies, much less
+  // (measured 0.2 % at k h = 0.16): tolerance 2 %. The branch falls from its cut-off: v_g < 0, and at the
+  // longest waves |v_g| is below a tenth of the S speed (169 m/s).
+  const std::string log = "report_rotational.log";
+  const std::string scene = kScenes + "seed_rotational.toml";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -o rr.h5 -q --set packing.n_x=4 --set packing.n_y=4 --set time.duration=1.6e-3",
+                             log) == 0);
+  REQUIRE(gw::test::run_tool(kStiffness + " rr.h5 -o rr.st.h5", log) == 0);
+  REQUIRE(gw::test::run_tool(kReport + " rr.h5 --stiffness rr.st.h5 -o rr_report", log) == 0);
+  const nlohmann::json report = read_json("rr_report/report.json");
+  const auto dem = row(report["speeds"], "DEM", "group velocity (mode fits)", "rotational");
+  const auto lat = row(report["speeds"], "lattice", "group velocity (branch)", "rotational");
+  REQUIRE(dem != nullptr);
+  REQUIRE(lat != nullptr);
+  const double v = dem["speed"].get<double>(), v_lat = lat["speed"].get<double>();
+  INFO("rotational v_g: DEM " << v << ", lattice " << v_lat << " m/s (" << dem["detail"].get<std::string>() << ")");
+  CHECK(v < 0);
+  CHECK(std::abs(v) < 0.1 * 169.0);
+  CHECK(std::abs(v / v_lat - 1) < 0.02);
+  // The whole measured part of the branch.
+  const nlohmann::json& rb = report["dispersion"]["rotational_branch"];
+  int n = 0;
+  for (std::size_t i = 0; i < rb["group_velocity_dem"].size() && i < 8; ++i) {
+    if (rb["group_velocity_dem"][i].is_null()) continue;
+    const double d = rb["group_velocity_dem"][i].get<double>(), l = rb["group_velocity_lattice"][i].get<double>();
+    INFO("pair " << i << ": DEM " << d << ", lattice " << l);
+    CHECK(std::abs(d / l - 1) < 0.02);
+    ++n;
+  }
+  CHECK(n >= 4);
+  for (const char* f : {"rr.h5", "rr.st.h5"}) std::remove(f);
+  std::remove(log.c_str());
+}

@@ -15,11 +15,11 @@ namespace {
 using cplx = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 
-/// Tukey weight at position x in [0, 1] of the window with taper fraction r.
-double tukey(double x, double r) {
-  if (r <= 0) return 1.0;
-  if (x < 0.5 * r) return 0.5 * (1.0 - std::cos(2.0 * kPi * x / r));
-  if (x > 1.0 - 0.5 * r) return 0.5 * (1.0 - std::cos(2.0 * kPi * (1.0 - x) / r));
+/// Tukey weight at position x in [0, 1] of the window with taper fractions r0 (start) and r1 (end):
+/// cosine ramps over r0 / 2 and r1 / 2 of the window.
+double tukey(double x, double r0, double r1) {
+  if (r0 > 0 && x < 0.5 * r0) return 0.5 * (1.0 - std::cos(2.0 * kPi * x / r0));
+  if (r1 > 0 && x > 1.0 - 0.5 * r1) return 0.5 * (1.0 - std::cos(2.0 * kPi * (1.0 - x) / r1));
   return 1.0;
 }
 
@@ -63,7 +63,9 @@ std::vector<AttenuationPoint> attenuation_between(const ReceiverRow& row, const 
                        " s, " + std::to_string(row.window_length) + " s long) leaves the recorded series");
     cuts[j].first = static_cast<std::size_t>(first);
     cuts[j].w.resize(n_w);
-    for (std::size_t n = 0; n < n_w; ++n) cuts[j].w[n] = tukey((static_cast<double>(n) + 0.5) / static_cast<double>(n_w), row.taper);
+    const double r0 = row.taper_start < 0 ? row.taper : row.taper_start;
+    for (std::size_t n = 0; n < n_w; ++n)
+      cuts[j].w[n] = tukey((static_cast<double>(n) + 0.5) / static_cast<double>(n_w), r0, row.taper);
   }
   for (double w : cuts[0].w) w_sum += w;
   // Each window's start is rounded to a sample: the time actually moved between receivers j-1 and j.

@@ -37,7 +37,10 @@ struct ReceiverRow {
   double window_start = 0;   ///< t_0, the first receiver's window start [s]
   double window_length = 0;  ///< T [s]
   double reference_speed = 0;  ///< c_ref [m/s]
-  double taper = 0.1;     ///< Tukey fraction r in [0, 1] (0: rectangular)
+  double taper = 0.1;     ///< Tukey fraction r in [0, 1] (0: rectangular): r T / 2 at each end
+  /// The start taper's fraction when it must differ from the end's (< 0: `taper`), e.g. shorter when the
+  /// record starts too soon before the first arrival to hold r T / 2 of quiet samples.
+  double taper_start = -1;
 };
 
 /// The estimate at one frequency.

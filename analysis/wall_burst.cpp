@@ -37,6 +37,11 @@ WallBurstResult measure_row(const ProbeSeries& probes, const WallBurstSetup& set
   const double z_a = probes.z[layers.front()], z_b = probes.z[layers.back()];
   for (std::size_t l : layers) {
     series.push_back(probes.layer_series(probes.velocity, 3, l, static_cast<std::size_t>(setup.component)));
+    // Less the receiver's value at the first sample, before anything arrives there: a kicked periodic
+    // column moves as a whole at minus the kick's mean (dem/perturbation.h), a constant whose window
+    // transform would add the same term to every receiver's spectrum and bias |H| towards 1 or beyond.
+    const double rest = series.back().front();
+    for (double& x : series.back()) x -= rest;
     row.distance.push_back(std::abs(probes.z[l] - z_a));
     r.receivers.push_back(probes.z[l]);
   }
@@ -47,11 +52,21 @@ WallBurstResult measure_row(const ProbeSeries& probes, const WallBurstSetup& set
   row.taper = setup.taper;
   // The lead before the earliest arrival (the margin plus the start taper, so that the taper weighs only
   // samples before any arrival) and a window ending `margin` before the first unwanted arrival.
-  const double lead = setup.margin + 0.5 * setup.taper * t_echo;
+  // The start taper covers r T / 2 with T = t_echo + lead - margin: lead - margin = (r/2) T solved.
+  const double lead = setup.margin + 0.5 * setup.taper * t_echo / (1.0 - 0.5 * setup.taper);
   row.window_start = setup.source_time + source_path / setup.reference_speed - lead;
-  row.window_start = std::max(row.window_start, row.t0);
+  if (row.window_start < row.t0) {
+    // The record starts less than `lead` before the first possible arrival: the window starts with the
+    // record and its start taper shrinks to the quiet samples there are (none: rectangular start).
+    const double quiet = std::max(0.0, setup.source_time + source_path / setup.reference_speed - setup.margin - row.t0);
+    row.window_start = row.t0;
+    row.taper_start = 2.0 * quiet / (t_echo + quiet);  // r0 T / 2 = quiet with T ~ t_echo + quiet
+  }
   const double t_b = row.window_start + std::abs(z_b - z_a) / setup.reference_speed;  // the last window's start
-  row.window_length = t_echo + lead - setup.margin;
+  // Each window ends `margin` before the first unwanted arrival at its receiver (the same end whether or
+  // not the start was moved to the record's start).
+  row.window_length = row.taper_start < 0 ? t_echo + lead - setup.margin
+                                           : setup.source_time + source_path / setup.reference_speed + t_echo - setup.margin - row.t0;
   const double room = probes.time.back() - t_b - row.dt;
   if (room < row.window_length) {
     row.window_length = room;
@@ -85,7 +100,9 @@ WallBurstResult measure_periodic_pulse(const ProbeSeries& probes, const WallBurs
                                        const std::vector<double>& frequencies) {
   if (!std::isfinite(probes.source)) throw InputError("", "probes/source", "a periodic pulse needs the perturbed layer's position");
   if (probes.n_l() < 3 || probes.n_t() < 2) throw InputError("", "probes/layers", "a periodic pulse needs layer probes");
-  const double period = probes.z.size() * (probes.z[1] - probes.z[0]);
+  // The column's period: given, else that of uniformly spaced layers (a DEM run's slabs; a continuum file
+  // may add the probe planes between its layer planes).
+  const double period = setup.period > 0 ? setup.period : static_cast<double>(probes.z.size()) * (probes.z[1] - probes.z[0]);
   // Signed distance from the source the shorter way round.
   const auto from_source = [&](double z) { return z - probes.source - period * std::round((z - probes.source) / period); };
   const double sense = from_source(setup.position1) >= 0 ? 1.0 : -1.0;
@@ -97,7 +114,10 @@ WallBurstResult measure_periodic_pulse(const ProbeSeries& probes, const WallBurs
   if (!(t_echo > 0)) throw InputError("", "probes.positions", "the pulse going the other way reaches the far receiver first");
   // Receivers: the layers between, in travel order (no wrap: d_b < L / 2 here).
   const std::vector<std::size_t> layers = receiver_layers(probes, setup, sense);
-  return measure_row(probes, setup, layers, d_a, t_echo, frequencies);
+  // The perturbed layers reach `source_extent` from the source's centre: the wave can first arrive at
+  // the first receiver after d_a - extent, and the other way round at the last after L - d_b - extent;
+  // the window length is unchanged (both bounds move by the extent).
+  return measure_row(probes, setup, layers, std::max(0.0, d_a - setup.source_extent), t_echo, frequencies);
 }
 
 }  // namespace gw::analysis

@@ -29,6 +29,8 @@ struct WallBurstSetup {
   double source_time = 0;      ///< when the wall starts to move [s]
   double margin = 0;           ///< window lead before the earliest possible arrival [s]
   double taper = 0.1;          ///< Tukey fraction of the windows
+  double source_extent = 0;    ///< half-width of a periodic column's perturbed layers about its source [m]
+  double period = 0;           ///< a periodic column's period [m]; 0: n_l times the first layer spacing
 };
 
 /// The measurement.

@@ -52,6 +52,10 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
   }
   std::vector<double> freqs;
   double f_top = 0;
+  // The layer spacing of the first model (the DEM: uniform slabs; a continuum file may add its probe
+  // planes between its layer planes).
+  const an::ProbeSeries& first = models.front()->probes;
+  const double dz = first.n_l() > 1 ? first.z[1] - first.z[0] : 0.0;
   for (const ModelProbes* m : models) {
     const an::ProbeSeries& p = m->probes;
     if (m->spec.positions.size() != 2 || p.n_l() < 2 || p.n_t() < 16) continue;
@@ -64,15 +68,19 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
     setup.margin = 10 * dt;
     const bool walls = p.walls.n_w() == 2 && m->spec.wall_drive;
     // A periodic column's first probe is the perturbed layer: the first receiver is a third of the way
-    // to the second, downstream of the source (the source's own motion is not a travelling wave).
-    setup.position0 = walls ? m->spec.positions[0] : p.source + (m->spec.positions[1] - p.source) / 3.0;
-    // Tukey taper: 10 % for a wall burst, whose windows (up to the echo) are long beside the pulse; 60 %
-    // for a periodic column's pulse, whose windows (up to the other-way pulse) are short and whose
-    // single-layer start rings at frequencies a mesh does not resolve: their leakage through a 10 % taper
-    // showed as |alpha| up to 50 Np/m in the undamped continuum of seed_fig4_periodic, 4 Np/m at 60 %
-    // (the DEM's alpha there is 8–120 Np/m). The pulse then lies partly in the tapers, weighed a little
-    // differently at near and far receivers where it spreads (the lattice's dispersion).
-    setup.taper = walls ? 0.1 : 0.6;
+    // to the second and at least two layers beyond the perturbed ones (source ± W): the layers the start
+    // itself moves carry no travelling wave at t = 0.
+    const double to_far = m->spec.positions[1] - p.source;
+    const double lead_in = std::max(std::abs(to_far) / 3.0, (m->source_half_width + 2) * std::abs(dz));
+    setup.position0 = walls ? m->spec.positions[0] : p.source + std::copysign(lead_in, to_far);
+    setup.source_extent = (m->source_half_width + 0.5) * std::abs(dz);  // layers source ± W, each dz thick
+    setup.period = m->spec.period;
+    // Tukey taper 10 % (wall_burst.h: the start taper sees only the quiet lead, shortened when the record
+    // starts sooner). Measured on seed_fig4_periodic: the undamped continuum's |alpha| <= 0.08 Np/m at
+    // 10 %, 0.011 at 20 %, 0.002 at 60 %, while the DEM's departure from the exact chain grows from
+    // -8..+2 % to +-13 % and +-21 % (longer tapers weigh the lattice's dispersed tail differently at near
+    // and far receivers).
+    setup.taper = 0.1;
     if (freqs.empty()) {
       f_top = 0.25 / dt;
       for (int i = 1; i <= 300; ++i) freqs.push_back(f_top * i / 300.0);

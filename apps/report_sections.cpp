@@ -71,6 +71,7 @@ ModelProbes read_model(const std::string& path, const std::string& label, const 
   m.spec = an::pair_spec(scene, periodic[ax] != 0, hi[ax] - lo[ax]);
   m.pairs = an::probe_pairs(m.probes, m.spec);
   m.shifted_start = scene.get_string("perturbation.type", "none", {}) == "layer_shift";
+  m.source_half_width = static_cast<int>(scene.get_int("perturbation.half_width", 0, 0, 1000000));
   return m;
 }
 

@@ -27,6 +27,7 @@ struct ModelProbes {
   gw::analysis::PairSpec spec;
   std::vector<gw::analysis::ProbePair> pairs;  ///< probe_pairs(probes, spec)
   bool shifted_start = false;          ///< perturbation.type = "layer_shift": layers start displaced
+  int source_half_width = 0;           ///< perturbation.half_width W: the start moves layers source ± W
 };
 
 /// Reads `<group>/probes` of `path` and the pair spec from the file's scene text and /box.

@@ -141,6 +141,27 @@ TEST_CASE("random column: relaxed below affine, DEM long waves at the relaxed sp
   CHECK(std::abs(cont_short - 1) < 0.05);
   WARN("random column |H| of the direct arrival: DEM " << dem_long << " (lambda > 20 d), " << dem_short
                                                        << " (5-8 d); continuum " << cont_long << ", " << cont_short);
+
+  // Scattering attenuation (issue 19 item 3: "the disorder's scattering attenuation in the random column
+  // shown against it"). The column has no dashpots, so its continuum (the relaxed tensor, no viscosity)
+  // predicts alpha = 0, and the report's continuum transmits within 0.5 Np/m (measured <= 0.02: the
+  // estimate's noise, receivers downstream of the kicked slabs, windowed alike); whatever the DEM loses
+  // from the coherent slab-averaged wave between the same receivers is scattering by the disorder: on the
+  // band the windows resolve (11–21 kHz, wavelengths 4–7 mean diameters) its mean alpha exceeds 10 Np/m,
+  // twenty times that bound (measured 13–96 Np/m, mean ~40).
+  const nlohmann::json& att = c.p["attenuation"];
+  REQUIRE(att["models"].size() == 2);
+  double dem_sum = 0;
+  int dem_n = 0;
+  for (const auto& m : att["models"])
+    for (std::size_t i = 0; i < m["alpha"].size(); ++i) {
+      const double a = m["alpha"][i].get<double>();
+      INFO(m["model"].get<std::string>() << " f = " << m["frequency"][i].get<double>() << ": alpha " << a);
+      if (m["model"] == "continuum") CHECK(std::abs(a) < 0.5);
+      if (m["model"] == "DEM") dem_sum += a, ++dem_n;
+    }
+  REQUIRE(dem_n >= 5);
+  CHECK(dem_sum / dem_n > 10.0);
 }
 
 TEST_CASE("random packing between walls: the wall pulse crosses at the relaxed P speed", "[cross_model][random]") {

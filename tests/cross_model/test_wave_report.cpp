@@ -114,12 +114,11 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
 
   // Attenuation (issue 19 item 3: the undamped continuum showed 112 Np/m at 2.6 kHz when the sender was the
   // perturbed layer). Receivers downstream of it, windowed alike up to the other-way pulse: the undamped
-  // continuum's |alpha| stays within the estimate's noise, 6 Np/m (measured <= 4.3: leakage of the mesh's
-  // unresolved ringing; 6 Np/m over the 0.02 m between receivers is |H| within 13 %, against the 112 Np/m
-  // that was shown); the DEM's alpha ripples about the exact layer chain's (dashpots gamma_n) from 15 to
-  // 35 kHz within 30 % (measured -17 % .. +21 %: the 0.12 ms windows of a 60-layer column end while the
-  // dispersed pulse's slow tail still passes, and their 60 % tapers weigh it differently at the near and
-  // far receivers; the precise check is the tone burst's, tests/cross_model/test_tone_burst.cpp, 1e-3).
+  // continuum's |alpha| stays within 0.5 Np/m, |H| = 1 within 1 % over the 0.02 m between receivers
+  // (measured 0.08 Np/m: leakage of the mesh's unresolved ringing through the 10 % tapers); the DEM follows
+  // the exact layer chain (dashpots gamma_n) within 12 % from 15 to 35 kHz (measured -8 % .. +2 %: the
+  // 0.13 ms windows of a 60-layer column end while the dispersed pulse's slow tail still passes; the
+  // precise check is the tone burst's, tests/cross_model/test_tone_burst.cpp, 1e-3).
   const nlohmann::json& att = report["attenuation"];
   REQUIRE(att["models"].size() == 2);
   const nlohmann::json* chain = nullptr;
@@ -141,9 +140,9 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
     for (std::size_t i = 0; i < m["frequency"].size(); ++i) {
       const double f = m["frequency"][i].get<double>(), a = m["alpha"][i].get<double>();
       INFO(m["model"].get<std::string>() << " f = " << f << ": alpha " << a << ", chain " << chain_alpha(f));
-      if (m["model"] == "continuum") CHECK(std::abs(a) < 6.0);
+      if (m["model"] == "continuum") CHECK(std::abs(a) < 0.5);
       if (m["model"] == "DEM" && f >= 15e3 && f <= 35e3) {
-        CHECK(std::abs(a / chain_alpha(f) - 1) < 0.30);
+        CHECK(std::abs(a / chain_alpha(f) - 1) < 0.12);
         ++n_dem;
       }
     }

@@ -99,6 +99,13 @@ nlohmann::json dispersion_section(const ModelProbes& dem, const std::optional<gw
                                   const std::optional<gw::analysis::StiffnessSummary>& stiffness,
                                   std::vector<gw::analysis::SpeedRow>* rows);
 
+/// The space–time picture: the timed layer field over (z, t) of each model with >= 8 layer planes (each
+/// plane less its first sample), thinned to <= 400 times and 240 planes, and the fronts of each model's
+/// cross-correlation (else peak) layer speed from `rows`, drawn from the source (a periodic column's
+/// perturbed layer, both ways round; a driven wall, with its echo).
+nlohmann::json space_time_section(const std::vector<const ModelProbes*>& models,
+                                  const std::vector<gw::analysis::SpeedRow>& rows);
+
 /// The energy balance of a run file (docs/hdf5_schema.md /energy): the dashpot and sliding work and the
 /// residual E + D − W − E0 over time, each as a fraction of the energy put in; null for a file that
 /// has no measured dissipation (written before dem_run measured it) or no energy series.

@@ -144,6 +144,7 @@ json build_report(const Options& o) {
     if (cont && !band)
       for (const an::SpeedRow& row : an::measured_speed_rows(cont->pairs, cont->spec, cont->probes.axis, "continuum"))
         rows.push_back(row);
+    r["space_time"] = report::space_time_section(models, rows);
   }
   if (stiffness) {
     r["stiffness"] = report::stiffness_section(*stiffness);

@@ -160,6 +160,76 @@ def attenuation_caption(att):
     return text
 
 
+def front_lines(st, t_max):
+    """Each front as (label, z list, t list in us) with None where the line wraps or reflects."""
+    lines = []
+    if "source" not in st:
+        return lines
+    z0 = st["source"]
+    for fr in st["fronts"]:
+        v = fr["speed"]
+        ts = [t_max * i / 400 for i in range(401)]
+        label = f"{fr['model']} front, {fr['method']} speed {v:.4g} m/s"
+        if st.get("periodic"):
+            lo, period = st["z_lo"], st["period"]
+            for sign in (1, -1):
+                zs, tt, last = [], [], None
+                for t in ts:
+                    z = lo + (z0 - lo + sign * v * t) % period
+                    if last is not None and abs(z - last) > 0.5 * period:
+                        zs.append(None), tt.append(None)
+                    zs.append(z), tt.append(t * 1e6)
+                    last = z
+                lines.append((label if sign > 0 else None, zs, tt))
+        elif "far_wall" in st:
+            zf = st["far_wall"]
+            length = abs(zf - z0)
+            sense = 1 if zf > z0 else -1
+            zs, tt = [], []
+            for t in ts:
+                d = (v * t) % (2 * length)
+                zs.append(z0 + sense * (d if d <= length else 2 * length - d))
+                tt.append(t * 1e6)
+            lines.append((label, zs, tt))
+    return lines
+
+
+def space_time_figure(st, path, title):
+    maps = st["maps"]
+    fig, axes = plt.subplots(1, len(maps), figsize=(6.5 * len(maps), 5.2), squeeze=False)
+    styles = {"DEM": "k-", "continuum": "m--"}
+    shared = min(max(m["time"]) for m in maps)  # the time every model recorded (the DEM's may be longer)
+    for ax, m in zip(axes[0], maps):
+        flat = sorted(abs(x) for row in m["values"] for x in row)
+        scale = flat[int(0.995 * (len(flat) - 1))] or 1.0  # robust colour range: the 99.5th percentile
+        t_us = [t * 1e6 for t in m["time"]]
+        grid = [[m["values"][iz][it] for iz in range(len(m["z"]))] for it in range(len(m["time"]))]
+        mesh = ax.pcolormesh([z * 1e3 for z in m["z"]], t_us, grid, shading="nearest", cmap="RdBu_r",
+                             vmin=-scale, vmax=scale)
+        fig.colorbar(mesh, ax=ax, label=f"{st['field']} (less its rest value)")
+        for label, zs, tt in front_lines(st, shared):
+            model = label.split(" ")[0] if label else None
+            ax.plot([z * 1e3 if z is not None else None for z in zs], tt,
+                    styles.get(model, "g:") if model else "k-", lw=0.9, alpha=0.8, label=label)
+        ax.set_xlim(min(m["z"]) * 1e3, max(m["z"]) * 1e3)
+        ax.set_ylim(0, shared * 1e6)
+        ax.set_xlabel("z [mm]")
+        ax.set_ylabel("time t [us]")
+        ax.set_title(m["model"], fontsize=10)
+        if any(label for label, _, _ in front_lines(st, shared)):
+            ax.legend(fontsize=7, loc="upper right")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def space_time_caption(st):
+    fr = "; ".join(f"{f['model']} {f['method']} {f['speed']:.4g} m/s" for f in st["fronts"])
+    return (f"Space-time picture of {st['field']} per layer (colour: signed, clipped at the 99.5th percentile of |value|), "
+            f"fronts drawn from the source at the measured speeds ({fr or 'none measured'})")
+
+
 def dispersion_figure(d, path, title):
     fig, ax = plt.subplots(figsize=(8, 5.5))
     m = d["map"]
@@ -226,6 +296,7 @@ def report(folder):
                    "perturbed layer itself: their ratio is not an attenuation)"),
         ("attenuation", attenuation_figure, lambda d: f"{scene}: attenuation and velocities per frequency",
          attenuation_caption),
+        ("space_time", space_time_figure, lambda d: f"{scene}: the wave in space and time", space_time_caption),
         ("energy", energy_figure, lambda d: f"{scene}: energy balance E + D - W - E0",
          lambda d: f"Energy balance: dissipation measured in the force pass; max |E + D - W - E0| = "
                    f"{fmt(d['residual_relative'], 2)} of the energy put in ({fmt(d['input'], 4)} J)"),

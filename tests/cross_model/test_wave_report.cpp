@@ -68,7 +68,7 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
   REQUIRE(gw::test::run_tool(kStiffness + " rp.h5 -o rp.st.h5 --summary rp.st.json", log) == 0);
   REQUIRE(gw::test::run_tool(kContinuum + " " + scene + " --stiffness rp.st.h5 -o rp.c.h5 -q" + sets, log) == 0);
   REQUIRE(gw::test::run_tool(kReport + " rp.h5 --stiffness rp.st.h5 --continuum rp.c.h5 -o rp_report", log) == 0);
-  for (const char* png : {"layers.png", "spectra.png", "attenuation.png", "dispersion.png", "energy.png"}) {
+  for (const char* png : {"layers.png", "spectra.png", "attenuation.png", "space_time.png", "dispersion.png", "energy.png"}) {
     INFO(png);
     CHECK(is_png(std::string("rp_report/") + png));
   }
@@ -119,6 +119,16 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
   // the exact layer chain (dashpots gamma_n) within 12 % from 15 to 35 kHz (measured -8 % .. +2 %: the
   // 0.13 ms windows of a 60-layer column end while the dispersed pulse's slow tail still passes; the
   // precise check is the tone burst's, tests/cross_model/test_tone_burst.cpp, 1e-3).
+  // The space–time picture (issue 18 item 5): both models' maps over every layer plane (the continuum
+  // samples the DEM's layer centres too), the timed field, and a front per model at its measured speed.
+  const nlohmann::json& map = report["space_time"];
+  REQUIRE(map["maps"].size() == 2);
+  CHECK(map["maps"][0]["z"].size() == 60);
+  CHECK(map["maps"][1]["z"].size() >= 60);
+  CHECK(map["field"] == "v_z");
+  REQUIRE(map["fronts"].size() == 2);
+  CHECK_THAT(map["fronts"][0]["speed"].get<double>(),
+             Catch::Matchers::WithinRel(row(rows, "DEM", "cross_correlation", "P")["speed"].get<double>(), 1e-12));
   const nlohmann::json& att = report["attenuation"];
   REQUIRE(att["models"].size() == 2);
   const nlohmann::json* chain = nullptr;

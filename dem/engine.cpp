@@ -1,5 +1,7 @@
 #include "dem/engine.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <type_traits>
 
@@ -195,10 +197,18 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   // The predicted angular velocity only matters for a tangential dashpot (the normal relative velocity
   // does not depend on ω), so a scene with γ_t = 0 (the seed's) neither stores nor gathers it.
   s.particles.omega_pred.assign(fr && s.params.gamma_t > 0 ? s.particles.size() : 0, Vec3{});
-  s.pair_spring.edit().clear();
-  s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
-  rebuild_with(s, fr);
-  if (fr) s.pair_spring.edit().assign(s.list.n_pairs(), Vec3{});
+  // Tangential springs that arrive with the system, one per pair of its list (a frictional packing
+  // preparation's, or a packing file's, dem/packing_file.h), are the contacts' history: they are kept
+  // (and carried through the rebuild), so that the packing starts in the equilibrium it was relaxed to.
+  // Anything else starts from xi = 0.
+  const bool carry = fr && !s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs();
+  const bool carry_walls = fr && s.wall_spring.size() == s.walls.size() &&
+                           std::all_of(s.wall_spring.begin(), s.wall_spring.end(),
+                                       [&](const std::vector<Vec3>& w) { return w.size() == s.particles.size(); });
+  if (!carry) s.pair_spring.edit().clear();
+  if (!carry_walls) s.wall_spring.assign(fr ? s.walls.size() : 0, std::vector<Vec3>(fr ? s.particles.size() : 0));
+  rebuild_with(s, carry);
+  if (fr && !carry) s.pair_spring.edit().assign(s.list.n_pairs(), Vec3{});
   choose_kernel();
   evaluate_forces_readonly(s, 0.0);  // F(0) from ξ(0): no spring increment at t = 0
 }

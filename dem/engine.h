@@ -15,7 +15,9 @@ namespace gw::dem {
 class Engine {
 public:
   /// Prepares `system` (wraps positions, builds the neighbour list, allocates history and rotations as the
-  /// scene needs them) and evaluates the forces at t = system.time. `dt` [s].
+  /// scene needs them) and evaluates the forces at t = system.time. `dt` [s]. A frictional system that
+  /// already holds one tangential spring per pair of its list (and per particle and wall) keeps them: a
+  /// prepared packing's history; otherwise the springs start at zero.
   Engine(System& system, double dt);
   /// Tag of the constructor that continues a run (dem/checkpoint.h).
   struct Resume {};

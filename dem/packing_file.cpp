@@ -1,12 +1,15 @@
 #include "dem/packing_file.h"
 
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <unistd.h>
 #include <vector>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/provenance.h"
+#include "dem/engine.h"
 
 namespace gw::dem {
 
@@ -47,6 +50,25 @@ void write_contents(h5::File& f, const System& s, const PackingStats& st, const 
   f.set_attr(g, "stress_anisotropy", st.stress_anisotropy);
   f.set_attr(g, "fabric_anisotropy", st.fabric_anisotropy);
   f.set_attr(g, "mean_normal_force", st.mean_normal_force);
+  // The tangential springs of a frictional preparation (one per pair of the list, and per particle and
+  // wall), so that a run that reads the packing starts from the state a run that prepared it starts from.
+  if (!s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs()) {
+    std::vector<std::int64_t> pairs;
+    std::vector<double> xi;
+    for (std::size_t e = 0; e < s.list.n_pairs(); ++e) {
+      pairs.insert(pairs.end(), {std::int64_t{s.list.first()[e]}, std::int64_t{s.list.partner()[e]}});
+      const Vec3& v = s.pair_spring.list()[e];
+      xi.insert(xi.end(), {v.x, v.y, v.z});
+    }
+    f.write("packing/springs/pairs", pairs, {s.list.n_pairs(), 2});
+    f.write("packing/springs/xi", xi, {s.list.n_pairs(), 3}, "m");
+    if (!s.walls.empty() && s.wall_spring.size() == s.walls.size() && s.wall_spring[0].size() == n) {
+      std::vector<double> w;
+      for (const auto& ws : s.wall_spring)
+        for (const Vec3& v : ws) w.insert(w.end(), {v.x, v.y, v.z});
+      f.write("packing/springs/walls", w, {s.walls.size(), n, 3}, "m");
+    }
+  }
   if (!origin.inputs.empty()) f.set_attr("packing", "preparation_inputs", origin.inputs);
   if (!origin.summary.empty()) f.set_attr("packing", "preparation_summary", origin.summary);
 }
@@ -55,6 +77,66 @@ void write_contents(h5::File& f, const System& s, const PackingStats& st, const 
 void require_packing(const h5::File& f, const std::string& scene_file, const std::string& key) {
   if (!f.exists("packing/position") || !f.exists("packing/radius"))
     throw InputError(scene_file, key, f.path() + " is not a grainwave packing (no /packing/position, /packing/radius)");
+}
+
+/// The walls of /packing/walls (positions and names).
+void read_walls(const h5::File& f, System& s) {
+  if (!f.exists("packing/walls/position")) return;
+  const std::vector<double> wz = f.read_double("packing/walls/position");
+  const std::string names = f.get_attr_string("packing/walls/position", "names");
+  for (std::size_t k = 0, start = 0; k < wz.size(); ++k) {
+    const std::size_t end = std::min(names.find(',', start), names.size());
+    Wall w;
+    w.name = names.substr(start, end - start);
+    w.axis = 2;
+    w.side = w.name == "bottom" ? -1 : 1;
+    w.position = w.position0 = wz[k];
+    w.area = s.box.length(0) * s.box.length(1);
+    s.walls.push_back(w);
+    start = end + 1;
+  }
+}
+
+/// The springs of /packing/springs onto the list of the packing as read (built here; the run's Engine
+/// keeps springs that match its list, dem/engine.h). Pairs are matched by their particles (i < j), the
+/// sign of a spring flipping with the pair's orientation (xi is odd under i <-> j).
+void read_springs(const h5::File& f, System& s, const std::string& path, const std::string& scene_file, const std::string& key) {
+  if (!f.exists("packing/springs/xi")) return;
+  std::vector<std::size_t> dp, dx;
+  const std::vector<std::int64_t> pairs = f.read_int("packing/springs/pairs", &dp);
+  const std::vector<double> xi = f.read_double("packing/springs/xi", &dx);
+  const std::size_t n = s.particles.size();
+  if (dp.size() != 2 || dp[1] != 2 || dx.size() != 2 || dx[1] != 3 || dx[0] != dp[0])
+    throw InputError(scene_file, key, path + ": /packing/springs/pairs must be M x 2 and /packing/springs/xi M x 3");
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Vec3> by_pair;
+  for (std::size_t e = 0; e < dp[0]; ++e) {
+    const std::int64_t i = pairs[2 * e], j = pairs[2 * e + 1];
+    if (i < 0 || j < 0 || i >= static_cast<std::int64_t>(n) || j >= static_cast<std::int64_t>(n) || i == j)
+      throw InputError(scene_file, key, path + ": /packing/springs/pairs row " + std::to_string(e) +
+                                            " is not a pair of distinct particles in 0.." + std::to_string(n - 1));
+    const Vec3 v{xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]};
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      throw InputError(scene_file, key, path + ": /packing/springs/xi row " + std::to_string(e) + " is not finite");
+    if (i < j) by_pair[{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)}] = v;
+    else by_pair[{static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i)}] = -1.0 * v;
+  }
+  rebuild_lists(s);
+  std::vector<Vec3>& out = s.pair_spring.edit();
+  out.assign(s.list.n_pairs(), Vec3{});
+  for (std::size_t e = 0; e < s.list.n_pairs(); ++e) {
+    const std::uint32_t i = s.list.first()[e], j = s.list.partner()[e];
+    const auto it = by_pair.find({std::min(i, j), std::max(i, j)});
+    if (it != by_pair.end()) out[e] = i < j ? it->second : -1.0 * it->second;
+  }
+  if (f.exists("packing/springs/walls")) {
+    std::vector<std::size_t> dw;
+    const std::vector<double> w = f.read_double("packing/springs/walls", &dw);
+    if (dw.size() != 3 || dw[0] != s.walls.size() || dw[1] != n || dw[2] != 3)
+      throw InputError(scene_file, key, path + ": /packing/springs/walls must be n_walls x N x 3");
+    s.wall_spring.assign(s.walls.size(), std::vector<Vec3>(n));
+    for (std::size_t k = 0; k < s.walls.size(); ++k)
+      for (std::size_t i = 0; i < n; ++i) s.wall_spring[k][i] = {w[3 * (k * n + i)], w[3 * (k * n + i) + 1], w[3 * (k * n + i) + 2]};
+  }
 }
 
 }  // namespace
@@ -104,20 +186,8 @@ void read_packing_file(const std::string& path, double density, System& s, const
   s.box.hi = {hi[0], hi[1], hi[2]};
   for (int d = 0; d < 3; ++d) s.box.periodic[d] = per[d] != 0.0;
   s.walls.clear();
-  if (!f.exists("packing/walls/position")) return;
-  const std::vector<double> wz = f.read_double("packing/walls/position");
-  const std::string names = f.get_attr_string("packing/walls/position", "names");
-  for (std::size_t k = 0, start = 0; k < wz.size(); ++k) {
-    const std::size_t end = std::min(names.find(',', start), names.size());
-    Wall w;
-    w.name = names.substr(start, end - start);
-    w.axis = 2;
-    w.side = w.name == "bottom" ? -1 : 1;
-    w.position = w.position0 = wz[k];
-    w.area = s.box.length(0) * s.box.length(1);
-    s.walls.push_back(w);
-    start = end + 1;
-  }
+  read_walls(f, s);
+  read_springs(f, s, path, scene_file, key);
 }
 
 }  // namespace gw::dem

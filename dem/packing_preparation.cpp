@@ -507,9 +507,10 @@ PreparationReport prepare_packing(System& s, const PreparationSpec& spec) {
   rep.kinetic_ratio = pr.kinetic_ratio;
   rep.force_ratio = pr.force_ratio;
   // The packing leaves numbered for the pair kernel (particle_order.h; the last relaxation moved the
-  // spheres away from the order of the last rescale), with the run's skin.
-  s.list = NeighbourList(run_skin);
-  renumber(s, strip_order(s.particles, s.box));
+  // spheres away from the order of the last rescale), with the run's skin, and with the tangential
+  // springs it was relaxed with (a frictional preparation's stress balance includes them; the Engine
+  // of the run keeps springs that match its list, engine.h).
+  renumber(s, strip_order(s.particles, s.box), run_skin);
   rep.stats = packing_stats(s, s.frictional() ? 2 : 4);
   finish(s, run_params);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -42,7 +42,7 @@ struct MovedSpring {
 
 }  // namespace
 
-void renumber(System& s, const std::vector<std::uint32_t>& order) {
+void renumber(System& s, const std::vector<std::uint32_t>& order, double new_skin) {
   const std::size_t n = s.particles.size();
   if (order.size() != n) throw std::invalid_argument("renumber: the order must have one entry per sphere");
   std::vector<std::uint32_t> new_index(n, ~std::uint32_t{0});
@@ -71,6 +71,7 @@ void renumber(System& s, const std::vector<std::uint32_t>& order) {
       w.swap(out);
     }
   s.pair_spring.edit().clear();  // nothing to carry by the old numbers
+  if (new_skin > 0) s.list = NeighbourList(new_skin);
   rebuild_lists(s);
   if (!springs) return;
   // The new list's pairs come in (i, j) order too: one merge puts each spring back on its pair.

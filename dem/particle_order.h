@@ -30,7 +30,8 @@ std::vector<std::uint32_t> strip_order(const Particles& p, const Box& box);
 /// its pair, negated where the pair's orientation i < j flips: ξ is odd under i ↔ j), and the
 /// neighbour list and wall candidates, which are rebuilt. The forces on each sphere are those before,
 /// to round-off (the sums run in another order). Records of a run (positions at t = 0, probes) refer to
-/// the numbering they were taken in: renumber before a run, not during one.
-void renumber(System& s, const std::vector<std::uint32_t>& order);
+/// the numbering they were taken in: renumber before a run, not during one. `new_skin` > 0 also replaces
+/// the neighbour list by one with that skin (the pair springs carried over to its pairs all the same).
+void renumber(System& s, const std::vector<std::uint32_t>& order, double new_skin = 0);
 
 }  // namespace gw::dem

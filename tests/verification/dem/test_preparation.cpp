@@ -176,9 +176,12 @@ TEST_CASE("friction during preparation gives a looser, less connected packing", 
   CHECK(a.coordination_no_rattlers < 5.0);
   CHECK(a.volume_fraction < b.volume_fraction - 0.05);
   CHECK(a.coordination_no_rattlers < b.coordination_no_rattlers - 1.0);
-  // The preparation met its 2 % criterion per axis with its tangential springs; the packing leaves it
-  // without them (a run starts from ξ = 0, and build() measures after an Engine), so this stress is the
-  // normal contacts' alone and misses the springs' share: 5 % (measured 2.4 % in the ASan build's
-  // trajectory, below 2 % in the Release build's).
-  for (int k = 0; k < 3; ++k) CHECK(std::abs(a.stress[k] - 62e3) <= 0.05 * 62e3);
+  // The preparation met its 2 % criterion per axis with its tangential springs, and the run's Engine
+  // keeps them (dem/engine.h; build() measures after an Engine): the same 2 %. (Before the springs were
+  // carried, the run started from xi = 0 and this stress, the normal contacts' alone, was off by 2.4 %
+  // in the ASan build's trajectory.)
+  for (int k = 0; k < 3; ++k) {
+    INFO("axis " << k << ": " << a.stress[k] << " Pa");
+    CHECK(std::abs(a.stress[k] - 62e3) <= 0.02 * 62e3);
+  }
 }

@@ -2,21 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "common/errors.h"
 #include "common/h5_file.h"
+#include "common/probe_schema.h"
 
 namespace gw::analysis {
 namespace {
-
-/// Reads `name` and checks that its shape is `dims`.
-std::vector<double> read_shaped(const h5::File& f, const std::string& name, const std::vector<std::size_t>& dims) {
-  if (!f.exists(name)) throw InputError(f.path(), name, "missing dataset (required by docs/hdf5_schema.md)");
-  std::vector<std::size_t> got;
-  std::vector<double> v = f.read_double(name, &got);
-  if (got != dims) throw InputError(f.path(), name, "unexpected shape");
-  return v;
-}
 
 /// True when the values are uniformly spaced to `rel` of the spacing; returns the spacing in `step`.
 bool uniform(const std::vector<double>& x, double rel, double* step) {
@@ -25,29 +18,6 @@ bool uniform(const std::vector<double>& x, double rel, double* step) {
   for (std::size_t i = 1; i < x.size(); ++i)
     if (std::abs(x[i] - x[i - 1] - *step) > rel * std::abs(*step)) return false;
   return *step > 0;
-}
-
-/// Splits the comma-separated `names` attribute.
-std::vector<std::string> split_names(const std::string& joined) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (std::size_t k = 0; k <= joined.size(); ++k)
-    if (k == joined.size() || joined[k] == ',') {
-      out.push_back(joined.substr(start, k - start));
-      start = k + 1;
-    }
-  return out;
-}
-
-/// Reads `<p>/walls` into `w` (n_t samples).
-void read_walls(const h5::File& f, const std::string& p, std::size_t nt, WallSeries* w) {
-  std::vector<std::size_t> dims;
-  w->sigma_n = f.read_double(p + "/walls/sigma_n", &dims);
-  if (dims.size() != 2 || dims[0] != nt) throw InputError(f.path(), p + "/walls/sigma_n", "unexpected shape");
-  w->names = split_names(f.get_attr_string(p + "/walls/sigma_n", "names"));
-  if (w->names.size() != dims[1]) throw InputError(f.path(), p + "/walls/sigma_n.names", "one name per wall expected");
-  w->position = read_shaped(f, p + "/walls/position", {nt, dims[1]});
-  if (f.has_attr(p + "/walls/sigma_n", "P0")) w->p0 = f.get_attr_double(p + "/walls/sigma_n", "P0");
 }
 
 }  // namespace
@@ -95,30 +65,21 @@ ProbeSeries read_probe_series(const std::string& path, const std::string& group)
 }
 
 ProbeSeries read_probe_series(const h5::File& f, const std::string& group) {
-  const std::string& path = f.path();
-  const std::string p = group.empty() ? "probes" : group + "/probes";
-  const bool has_layers = f.exists(p + "/layers/z"), has_walls = f.exists(p + "/walls/sigma_n");
-  if (!has_layers && !has_walls) throw InputError(path, p, "the file has no layer or wall probes");
+  probe_h5::Series in = probe_h5::read(f, group);
   ProbeSeries s;
-  if (!f.has_attr(p, "axis")) throw InputError(path, p + ".axis", "missing attribute (x, y or z)");
-  const std::string axis = f.get_attr_string(p, "axis");
-  if (axis != "x" && axis != "y" && axis != "z") throw InputError(path, p + ".axis", "axis must be x, y or z");
-  s.axis = axis[0] - 'x';
-  std::vector<std::size_t> dims;
-  if (!f.exists(p + "/time")) throw InputError(path, p + "/time", "missing dataset (required by docs/hdf5_schema.md)");
-  s.time = f.read_double(p + "/time", &dims);
-  if (dims.size() != 1) throw InputError(path, p + "/time", "unexpected shape (want 1-D)");
-  if (f.has_attr(p, "source")) s.source = f.get_attr_double(p, "source");
-  if (has_walls) read_walls(f, p, s.n_t(), &s.walls);
-  if (!has_layers) return s;
-  s.z = f.read_double(p + "/layers/z", &dims);
-  const std::size_t nt = s.n_t(), nl = s.n_l();
-  s.thickness = read_shaped(f, p + "/layers/thickness", {nl});
-  s.stress = read_shaped(f, p + "/layers/stress", {nt, nl, 6});
-  s.displacement = read_shaped(f, p + "/layers/displacement", {nt, nl, 3});
-  s.velocity = read_shaped(f, p + "/layers/velocity", {nt, nl, 3});
-  if (f.exists(p + "/layers/angular_velocity"))
-    s.angular_velocity = read_shaped(f, p + "/layers/angular_velocity", {nt, nl, 3});
+  s.axis = in.axis;
+  s.source = in.source;
+  s.time = std::move(in.time);
+  s.walls.names = std::move(in.walls.names);
+  s.walls.sigma_n = std::move(in.walls.sigma_n);
+  s.walls.position = std::move(in.walls.position);
+  s.walls.p0 = in.walls.p0;
+  s.z = std::move(in.layers.z);
+  s.thickness = std::move(in.layers.thickness);
+  s.stress = std::move(in.layers.stress);
+  s.displacement = std::move(in.layers.displacement);
+  s.velocity = std::move(in.layers.velocity);
+  s.angular_velocity = std::move(in.layers.angular_velocity);
   return s;
 }
 
@@ -133,12 +94,12 @@ LayerSignals layer_signals(const ProbeSeries& pr, ProbeField field, int componen
   }
   if (component < 0 || component >= width) throw InputError("", "component", "component out of range");
   const std::size_t nt = pr.n_t(), nl = pr.n_l(), w = static_cast<std::size_t>(width);
-  if (src->size() != nt * nl * w) throw InputError("", "probes", "the field is missing or has the wrong size");
+  if (src->size() != nt * nl * w) throw InputError("", probe_h5::kProbes, "the field is missing or has the wrong size");
   LayerSignals s;
   s.n_t = nt;
   s.n_l = nl;
-  if (!uniform(pr.time, 1e-6, &s.dt)) throw InputError("", "probes/time", "the probe times are not uniform");
-  if (!uniform(pr.z, 1e-6, &s.dz)) throw InputError("", "probes/layers/z", "the layers are not uniformly spaced");
+  if (!uniform(pr.time, 1e-6, &s.dt)) throw InputError("", probe_h5::path(probe_h5::kProbes, probe_h5::kTime), "the probe times are not uniform");
+  if (!uniform(pr.z, 1e-6, &s.dz)) throw InputError("", probe_h5::path(probe_h5::kProbes, probe_h5::kZ), "the layers are not uniformly spaced");
   s.z0 = pr.z.front();
   s.values.resize(nt * nl);
   for (std::size_t i = 0; i < nt; ++i)

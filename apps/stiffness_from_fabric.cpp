@@ -23,6 +23,7 @@
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
+#include "common/probe_schema.h"
 #include "common/provenance.h"
 #include "common/temp_output.h"
 
@@ -47,10 +48,10 @@ AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, con
   std::smatch m;
   if (!std::regex_match(spec, m, std::regex(R"(layers:(\d+)\.\.(\d+))")))
     throw gw::InputError("", "--volume", "expected auto, box, walls or layers:i..j, got '" + spec + "'");
-  if (!f.exists("probes/layers/z") || !f.exists("probes/layers/thickness"))
-    throw gw::InputError(f.path(), "probes/layers", "--volume layers:i..j needs /probes/layers/z and thickness");
-  const std::vector<double> z = f.read_double("probes/layers/z");
-  if (z.empty()) throw gw::InputError(f.path(), "probes/layers/z", "--volume layers:i..j: the run has no layers");
+  const gw::probe_h5::Layers layers = gw::probe_h5::read_layer_geometry(f);
+  const std::vector<double>& z = layers.z;
+  if (z.empty()) throw gw::InputError(f.path(), gw::probe_h5::path(gw::probe_h5::kProbes, gw::probe_h5::kZ),
+                                      "--volume layers:i..j: the run has no layers");
   // The indices are checked as numbers of any length before they become ints.
   const auto index = [&](const std::string& digits) {
     unsigned long long layer = 0;
@@ -60,15 +61,11 @@ AveragingVolume parse_volume(const std::string& spec, const gw::h5::File& f, con
                                                      " not in 0.." + std::to_string(z.size() - 1) + " (/probes/layers/z)");
     return static_cast<int>(layer);
   };
-  return slab_from_layers(z, f.read_double("probes/layers/thickness"), index(m[1]), index(m[2]));
+  return slab_from_layers(z, layers.thickness, index(m[1]), index(m[2]));
 }
 
-Eigen::Vector3d scene_axis(const gw::h5::File& f) {
-  const std::string axis = f.exists("probes") ? f.get_attr_string_or("probes", "axis", "") : "";
-  if (axis == "x") return Eigen::Vector3d::UnitX();
-  if (axis == "y") return Eigen::Vector3d::UnitY();
-  return Eigen::Vector3d::UnitZ();
-}
+/// The run's propagation axis (/probes axis), +z when the file records none.
+Eigen::Vector3d scene_axis(const gw::h5::File& f) { return Eigen::Vector3d::Unit(gw::probe_h5::read_axis_or(f, 2)); }
 
 int run(const Options& o) {
   const Fabric fabric = read_fabric(o.input);

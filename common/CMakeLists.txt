@@ -8,6 +8,8 @@ add_library(gw_common STATIC
   step_count.cpp
   memory_limit.cpp
   stiffness_schema.cpp
+  dataset_reads.cpp
+  probe_schema.cpp
 )
 add_library(gw::common ALIAS gw_common)
 add_library(grainwave::common ALIAS gw_common)

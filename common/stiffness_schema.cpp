@@ -6,17 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/dataset_reads.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 
 namespace gw::stiffness_h5 {
 namespace {
-
-std::string shape_text(const std::vector<std::size_t>& dims) {
-  std::string s;
-  for (std::size_t k = 0; k < dims.size(); ++k) s += (k ? " x " : "") + std::to_string(dims[k]);
-  return dims.empty() ? "a scalar" : s;
-}
 
 /// A numeric attribute `group.name` that must be finite and positive.
 double read_positive_attr(const h5::File& f, const char* group, const char* name, const char* units) {
@@ -50,18 +45,11 @@ std::string speeds_group(const std::string& tensor, bool scene_direction) {
 }
 
 std::vector<double> read_finite(const h5::File& f, const std::string& name, const std::vector<std::size_t>& shape) {
-  if (!f.exists(name)) throw InputError(f.path(), name, "dataset missing");
-  std::vector<std::size_t> dims;
-  std::vector<double> v = f.read_double(name, &dims);
-  if (dims != shape) throw InputError(f.path(), name, "expected " + shape_text(shape) + ", found " + shape_text(dims));
-  const auto bad = std::find_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); });
-  if (bad != v.end())
-    throw InputError(f.path(), name, "entry " + std::to_string(bad - v.begin()) + " is not finite (allowed: finite numbers)");
-  return v;
+  return h5::read_finite(f, name, shape);
 }
 
 std::array<double, 36> read_voigt(const h5::File& f, const std::string& name) {
-  const std::vector<double> v = read_finite(f, name, {6, 6});
+  const std::vector<double> v = h5::read_finite(f, name, {6, 6});
   std::array<double, 36> out{};
   std::copy(v.begin(), v.end(), out.begin());
   return out;
@@ -83,7 +71,7 @@ std::optional<Box> read_column(const h5::File& f) {
 
 std::array<double, 3> read_scene_direction(const h5::File& f) {
   if (!f.exists(kSceneDirection)) return {{0.0, 0.0, 1.0}};
-  const std::vector<double> d = read_finite(f, kSceneDirection, {3});
+  const std::vector<double> d = h5::read_finite(f, kSceneDirection, {3});
   const double n = std::hypot(d[0], d[1], d[2]);
   if (std::abs(n - 1.0) > 1e-6)
     throw InputError(f.path(), kSceneDirection, "expected a unit vector, found one of length " + std::to_string(n));

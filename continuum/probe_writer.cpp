@@ -3,9 +3,9 @@
 #include "continuum/probe_writer.h"
 
 #include <cassert>
-#include <cmath>
 
 #include "common/h5_file.h"
+#include "common/probe_schema.h"
 
 namespace gw::continuum {
 
@@ -25,24 +25,13 @@ void ProbeRecorder::add(const ProbeSample& s) {
 }
 
 void ProbeRecorder::write(h5::File& file, double p0) const {
-  const std::size_t n_t = time_.size(), n_w = wall_names_.size(), n_l = z_.size();
-  file.write("probes/time", time_, "s");
-  if (n_w) {  // a periodic column has no walls: no /probes/walls, as in run.h5
-    file.write("probes/walls/sigma_n", sigma_n_, {n_t, n_w}, "Pa");
-    file.write("probes/walls/position", wall_position_, {n_t, n_w}, "m");
-    std::string names;
-    for (std::size_t i = 0; i < n_w; ++i) names += (i ? "," : "") + wall_names_[i];
-    file.set_attr("probes/walls/sigma_n", "names", names);
-    file.set_attr("probes/walls/sigma_n", "P0", p0);
-  }
-  file.write("probes/layers/z", z_, "m");
+  const std::string group = probe_h5::group_path("");
+  probe_h5::write_time(file, group, time_, 2, source_);  // the column runs along z
+  // A periodic column has no walls: no /probes/walls, as in run.h5.
+  if (!wall_names_.empty()) probe_h5::write_walls(file, group, time_.size(), wall_names_, sigma_n_, wall_position_, p0, false);
   // Plane averages: a slab of zero thickness.
-  file.write("probes/layers/thickness", std::vector<double>(n_l, 0.0), "m");
-  file.write("probes/layers/stress", stress_, {n_t, n_l, 6}, "Pa");
-  file.write("probes/layers/displacement", displacement_, {n_t, n_l, 3}, "m");
-  file.write("probes/layers/velocity", velocity_, {n_t, n_l, 3}, "m/s");
-  file.set_attr("probes", "axis", std::string("z"));
-  if (std::isfinite(source_)) file.set_attr("probes", "source", source_);
+  probe_h5::write_layers(file, group, time_.size(), z_, std::vector<double>(z_.size(), 0.0), stress_, displacement_, velocity_,
+                         nullptr);
 }
 
 }  // namespace gw::continuum

@@ -1,7 +1,9 @@
 #include "dem/run_writer.h"
 
+#include <cmath>
 #include <string>
 
+#include "common/probe_schema.h"
 #include "dem/energy_balance.h"
 
 namespace gw::dem {
@@ -92,23 +94,14 @@ void write_walls(h5::File& f, const System& s, const std::string& p) {
 }
 
 void write_probes(h5::File& f, const System& s, const RunSettings& rs, const RunRecord& r, const std::string& p) {
-  const std::size_t nt = r.probe_time.size(), nw = s.walls.size(), nl = rs.slabs.size();
-  f.write(p + "probes/time", r.probe_time, {nt}, "s");
-  f.set_attr(p + "probes", "axis", std::string("xyz").substr(rs.slabs.axis, 1));
-  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone)
-    f.set_attr(p + "probes", "source", rs.source_position());
-  if (nw) {
-    f.write(p + "probes/walls/sigma_n", r.wall_stress, {nt, nw}, "Pa");
-    f.write(p + "probes/walls/position", r.wall_position, {nt, nw}, "m");
-    std::string names;
-    for (const Wall& w : s.walls) names += (names.empty() ? "" : ",") + w.name;
-    f.set_attr(p + "probes/walls/sigma_n", "names", names);
-    f.set_attr(p + "probes/walls/sigma_n", "P0", rs.pressure);
-    if (rs.pressure > 0) {  // the seed's Fig. 2 and 3 plot σ_n / P0
-      std::vector<double> scaled(r.wall_stress);
-      for (double& v : scaled) v /= rs.pressure;
-      f.write(p + "probes/walls/sigma_n_over_P0", scaled, {nt, nw}, "1");
-    }
+  const std::size_t nt = r.probe_time.size(), nl = rs.slabs.size();
+  const std::string g = probe_h5::group_path(p.empty() ? "" : p.substr(0, p.size() - 1));
+  const bool sourced = rs.perturbation.kind != LayerPerturbation::Kind::kNone;
+  probe_h5::write_time(f, g, r.probe_time, rs.slabs.axis, sourced ? rs.source_position() : std::nan(""));
+  if (!s.walls.empty()) {
+    std::vector<std::string> names;
+    for (const Wall& w : s.walls) names.push_back(w.name);
+    probe_h5::write_walls(f, g, nt, names, r.wall_stress, r.wall_position, rs.pressure, true);
   }
   if (nl) {
     std::vector<double> z, th;
@@ -116,12 +109,8 @@ void write_probes(h5::File& f, const System& s, const RunSettings& rs, const Run
       z.push_back(rs.slabs.centre(k));
       th.push_back(rs.slabs.thickness(k));
     }
-    f.write(p + "probes/layers/z", z, {nl}, "m");
-    f.write(p + "probes/layers/thickness", th, {nl}, "m");
-    f.write(p + "probes/layers/stress", r.layer_stress, {nt, nl, 6}, "Pa");
-    f.write(p + "probes/layers/displacement", r.layer_displacement, {nt, nl, 3}, "m");
-    f.write(p + "probes/layers/velocity", r.layer_velocity, {nt, nl, 3}, "m/s");
-    f.write(p + "probes/layers/angular_velocity", r.layer_angular_velocity, {nt, nl, 3}, "rad/s");
+    probe_h5::write_layers(f, g, nt, z, th, r.layer_stress, r.layer_displacement, r.layer_velocity,
+                           &r.layer_angular_velocity);
   }
 }
 

@@ -13,6 +13,7 @@
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/stiffness_schema.h"
+#include "tests/unit/common/schema_error.h"
 
 namespace sh = gw::stiffness_h5;
 
@@ -36,19 +37,8 @@ void write_file(const std::function<void(gw::h5::File&)>& edit = {}) {
   f.close();
 }
 
-/// Expects `read` of the file to throw gw::InputError naming the file, `key` and containing `part`.
 void require_error(const std::function<void(const gw::h5::File&)>& read, const std::string& key, const std::string& part) {
-  const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
-  try {
-    read(f);
-    FAIL("no gw::InputError for " << key);
-  } catch (const gw::InputError& e) {
-    const std::string what = e.what();
-    INFO(what);
-    CHECK(what.find(kPath + ": key '" + key + "'") == 0);
-    CHECK(what.find(part) != std::string::npos);
-    CHECK(what.find('\n') == std::string::npos);
-  }
+  gw::test::require_schema_error(kPath, read, key, part);
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+/// \file dataset_reads.cpp
+/// See dataset_reads.h.
+#include "common/dataset_reads.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.h"
+#include "common/h5_file.h"
+
+namespace gw::h5 {
+
+std::string shape_text(const std::vector<std::size_t>& dims) {
+  std::string s;
+  for (std::size_t k = 0; k < dims.size(); ++k)
+    s += (k ? " x " : "") + (dims[k] == kAnyExtent ? std::string("n") : std::to_string(dims[k]));
+  return dims.empty() ? "a scalar" : s;
+}
+
+std::vector<double> read_finite(const File& f, const std::string& name, const std::vector<std::size_t>& shape,
+                                std::vector<std::size_t>* dims) {
+  if (!f.exists(name)) throw InputError(f.path(), name, "dataset missing");
+  std::vector<std::size_t> got;
+  std::vector<double> v = f.read_double(name, &got);
+  bool ok = got.size() == shape.size();
+  for (std::size_t k = 0; ok && k < shape.size(); ++k) ok = shape[k] == kAnyExtent || shape[k] == got[k];
+  if (!ok) throw InputError(f.path(), name, "expected " + shape_text(shape) + ", found " + shape_text(got));
+  const auto bad = std::find_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); });
+  if (bad != v.end())
+    throw InputError(f.path(), name, "entry " + std::to_string(bad - v.begin()) + " is not finite (allowed: finite numbers)");
+  if (dims) *dims = got;
+  return v;
+}
+
+std::vector<std::int64_t> read_indices(const File& f, const std::string& name, std::size_t n_rows, std::size_t bound,
+                                       const char* what) {
+  const std::vector<double> v = read_finite(f, name, {n_rows});
+  std::vector<std::int64_t> out(v.size());
+  for (std::size_t r = 0; r < v.size(); ++r) {
+    const double x = v[r];
+    if (!(x >= 0 && x < static_cast<double>(bound) && x == std::floor(x))) {
+      std::ostringstream msg;
+      msg << "row " << r << ": " << what << " index " << x << " not an integer in 0.." << static_cast<double>(bound) - 1;
+      throw InputError(f.path(), name, msg.str());
+    }
+    out[r] = static_cast<std::int64_t>(x);
+  }
+  return out;
+}
+
+}  // namespace gw::h5

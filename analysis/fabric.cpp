@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/fabric_schema.h"
 #include "common/h5_file.h"
 
 namespace gw::analysis {
@@ -20,17 +21,6 @@ std::vector<double> read_table(const h5::File& f, const std::string& name, std::
   if (!ok) throw InputError(f.path(), name, "unexpected shape (want " + std::string(n_cols ? "n×3" : "1-D") + ")");
   *n_rows = dims.empty() ? 0 : dims[0];
   return v;
-}
-
-/// Entry `row` of the index dataset `name`: an integer in [0, n), checked before any cast (a double such
-/// as 1e300 or -1 cannot become an index); `what` names the indexed thing in the message.
-std::int64_t index_at(const h5::File& f, const std::string& name, const std::vector<double>& v, std::size_t row,
-                      std::size_t n, const char* what) {
-  const double x = v[row];
-  if (x >= 0 && x < static_cast<double>(n) && x == std::floor(x)) return static_cast<std::int64_t>(x);
-  std::ostringstream msg;
-  msg << "row " << row << ": " << what << " index " << x << " not an integer in 0.." << static_cast<double>(n) - 1;
-  throw InputError(f.path(), name, msg.str());
 }
 
 Eigen::Vector3d row3(const std::vector<double>& v, std::size_t r) { return {v[3 * r], v[3 * r + 1], v[3 * r + 2]}; }
@@ -82,70 +72,47 @@ LawFallback material_law(const h5::File& f) {
 }
 
 void read_contacts(const h5::File& f, Fabric& fab) {
-  std::size_t n = 0, n_chk = 0;
-  const std::vector<double> ci = read_table(f, "fabric/i", 0, &n);
-  auto col = [&](const char* name, std::size_t n_cols) {
-    std::vector<double> v = read_table(f, std::string("fabric/") + name, n_cols, &n_chk);
-    if (n_chk != n) throw InputError(f.path(), std::string("fabric/") + name, "length differs from /fabric/i");
-    return v;
-  };
-  const auto cj = col("j", 0), l = col("branch", 3), nn = col("normal", 3), ov = col("overlap", 0);
-  const auto fn = col("f_n", 0), ft = col("f_t", 3), kn = col("k_n", 0), kt = col("k_t", 0), sl = col("sliding", 0);
-  const bool has_gamma = f.exists("fabric/gamma_n");
-  std::vector<double> gn, gt;
-  if (has_gamma) gn = col("gamma_n", 0), gt = col("gamma_t", 0);
+  const fabric_h5::Contacts in = fabric_h5::read_contacts(f, fab.n_particles());
   const LawFallback law = material_law(f);
-  fab.contacts.resize(n);
-  for (std::size_t c = 0; c < n; ++c) {
+  fab.contacts.resize(in.size());
+  for (std::size_t c = 0; c < in.size(); ++c) {
     Contact& k = fab.contacts[c];
-    k.i = index_at(f, "fabric/i", ci, c, fab.n_particles(), "particle");
-    k.j = index_at(f, "fabric/j", cj, c, fab.n_particles(), "particle");
-    k.branch = row3(l, c);
-    k.normal = row3(nn, c);
-    k.overlap = ov[c];
-    k.f_n = fn[c];
-    k.f_t = row3(ft, c);
-    k.k_n = kn[c];
-    k.k_t = kt[c];
-    k.gamma_n = has_gamma ? gn[c] : law.gamma_n;
-    k.gamma_t = has_gamma ? gt[c] : law.gamma_t;
-    k.sliding = sl[c] != 0.0;
+    k.i = in.i[c];
+    k.j = in.j[c];
+    k.branch = row3(in.branch, c);
+    k.normal = row3(in.normal, c);
+    k.overlap = in.overlap[c];
+    k.f_n = in.f_n[c];
+    k.f_t = row3(in.f_t, c);
+    k.k_n = in.k_n[c];
+    k.k_t = in.k_t[c];
+    k.gamma_n = in.has_gamma ? in.gamma_n[c] : law.gamma_n;
+    k.gamma_t = in.has_gamma ? in.gamma_t[c] : law.gamma_t;
+    k.sliding = in.sliding[c] != 0;
   }
 }
 
 /// /fabric/walls (optional): wall contacts; stiffnesses per contact when written, else from /material.
 void read_wall_contacts(const h5::File& f, Fabric& fab) {
-  if (!f.exists("fabric/walls/particle")) return;
-  std::size_t n = 0, n_chk = 0;
-  const std::vector<double> wp = read_table(f, "fabric/walls/particle", 0, &n);
-  auto col = [&](const std::string& name, std::size_t n_cols) {
-    std::vector<double> v = read_table(f, "fabric/walls/" + name, n_cols, &n_chk);
-    if (n_chk != n) throw InputError(f.path(), "fabric/walls/" + name, "length differs from /fabric/walls/particle");
-    return v;
-  };
-  const auto ww = col("wall", 0), nn = col("normal", 3), ov = col("overlap", 0), fn = col("f_n", 0);
-  const bool has_k = f.exists("fabric/walls/k_n"), has_gamma = f.exists("fabric/walls/gamma_n");
-  std::vector<double> kn, kt, sl, gn, gt;
-  if (has_k) kn = col("k_n", 0), kt = col("k_t", 0), sl = col("sliding", 0);
-  if (has_gamma) gn = col("gamma_n", 0), gt = col("gamma_t", 0);
-  if (!has_k && n > 0 && !f.exists("material"))
-    throw InputError(f.path(), "material", "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
-  const LawFallback law = material_law(f);
   // Walls are the run's /walls entries; a file without them may still name up to a box's six faces.
   const std::size_t n_walls = fab.walls.empty() ? 6 : fab.walls.size();
-  fab.wall_contacts.resize(n);
-  for (std::size_t c = 0; c < n; ++c) {
+  const fabric_h5::WallContacts in = fabric_h5::read_wall_contacts(f, fab.n_particles(), n_walls);
+  if (!in.has_k && in.size() > 0 && !f.exists("material"))
+    throw InputError(f.path(), "material", "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
+  const LawFallback law = material_law(f);
+  fab.wall_contacts.resize(in.size());
+  for (std::size_t c = 0; c < in.size(); ++c) {
     WallContact& w = fab.wall_contacts[c];
-    w.particle = index_at(f, "fabric/walls/particle", wp, c, fab.n_particles(), "particle");
-    w.wall = index_at(f, "fabric/walls/wall", ww, c, n_walls, "wall");
-    w.normal = row3(nn, c);
-    w.overlap = ov[c];
-    w.f_n = fn[c];
-    w.k_n = has_k ? kn[c] : law.k_n;
-    w.k_t = has_k ? kt[c] : law.k_t;
-    w.gamma_n = has_gamma ? gn[c] : law.gamma_n;
-    w.gamma_t = has_gamma ? gt[c] : law.gamma_t;
-    w.sliding = has_k && sl[c] != 0.0;
+    w.particle = in.particle[c];
+    w.wall = in.wall[c];
+    w.normal = row3(in.normal, c);
+    w.overlap = in.overlap[c];
+    w.f_n = in.f_n[c];
+    w.k_n = in.has_k ? in.k_n[c] : law.k_n;
+    w.k_t = in.has_k ? in.k_t[c] : law.k_t;
+    w.gamma_n = in.has_gamma ? in.gamma_n[c] : law.gamma_n;
+    w.gamma_t = in.has_gamma ? in.gamma_t[c] : law.gamma_t;
+    w.sliding = in.has_k && in.sliding[c] != 0;
     w.arm = fab.radius[static_cast<std::size_t>(w.particle)] - w.overlap;  // > 0: checked by validate_fabric
   }
 }
@@ -197,6 +164,8 @@ void write_walls(h5::File& f, const Fabric& fab) {
   f.set_attr("walls", "names", names);
 }
 
+void append(std::vector<double>& out, const Eigen::Vector3d& x) { out.insert(out.end(), {x[0], x[1], x[2]}); }
+
 std::vector<double> flatten(const std::vector<Eigen::Vector3d>& v) {
   std::vector<double> out;
   out.reserve(3 * v.size());
@@ -237,36 +206,36 @@ void validate_fabric(const Fabric& fab, const std::string& source) {
   if (fab.position.size() != fab.radius.size() || fab.mass.size() != fab.radius.size())
     throw InputError(source, "particles", "position, radius and mass sizes differ");
   if (!(fab.box_volume() > 0)) throw InputError(source, "box", "box has zero or negative volume");
-  if (fab.contacts.empty()) throw InputError(source, "fabric", "the packing has no contacts");
+  if (fab.contacts.empty()) throw InputError(source, fabric_h5::kFabric, "the packing has no contacts");
   for (std::size_t c = 0; c < fab.contacts.size(); ++c) {
     const Contact& k = fab.contacts[c];
     const std::string where = "contact " + std::to_string(c) + ": ";
     if (k.i < 0 || k.j < 0 || k.i >= n || k.j >= n || k.i == k.j)
-      throw InputError(source, "fabric", where + "particle ids out of range or equal");
+      throw InputError(source, fabric_h5::kFabric, where + "particle ids out of range or equal");
     const double len = k.branch.norm();
-    if (!k.branch.allFinite() || !(len > 0)) throw InputError(source, "fabric/branch", where + "zero or non-finite");
+    if (!k.branch.allFinite() || !(len > 0)) throw InputError(source, fabric_h5::kBranch, where + "zero or non-finite");
     if (std::abs(k.normal.norm() - 1.0) > 1e-6 || (k.branch / len - k.normal).norm() > 1e-6)
-      throw InputError(source, "fabric/normal", where + "not a unit vector along the branch l = x_i − x_j");
+      throw InputError(source, fabric_h5::kNormal, where + "not a unit vector along the branch l = x_i − x_j");
     if (!(k.k_n >= 0) || !(k.k_t >= 0) || !std::isfinite(k.k_n) || !std::isfinite(k.k_t))
-      throw InputError(source, "fabric/k_n", where + "stiffness negative or not finite");
+      throw InputError(source, fabric_h5::kKN, where + "stiffness negative or not finite");
     if (!(k.gamma_n >= 0) || !(k.gamma_t >= 0) || !std::isfinite(k.gamma_n) || !std::isfinite(k.gamma_t))
-      throw InputError(source, "fabric/gamma_n", where + "dashpot negative or not finite (allowed: >= 0 kg/s)");
+      throw InputError(source, fabric_h5::kGammaN, where + "dashpot negative or not finite (allowed: >= 0 kg/s)");
   }
   for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
     const WallContact& w = fab.wall_contacts[c];
     const std::string where = "wall contact " + std::to_string(c) + ": ";
-    if (w.particle < 0 || w.particle >= n) throw InputError(source, "fabric/walls", where + "particle id out of range");
+    if (w.particle < 0 || w.particle >= n) throw InputError(source, fabric_h5::kWallParticle, where + "particle id out of range");
     const auto n_walls = static_cast<std::int64_t>(fab.walls.empty() ? 6 : fab.walls.size());
     if (w.wall < 0 || w.wall >= n_walls)
-      throw InputError(source, "fabric/walls/wall", where + "wall index not in 0.." + std::to_string(n_walls - 1));
+      throw InputError(source, fabric_h5::kWallWall, where + "wall index not in 0.." + std::to_string(n_walls - 1));
     const Eigen::Vector3d a = w.normal.cwiseAbs();
     if (std::abs(w.normal.norm() - 1.0) > 1e-6 || a.maxCoeff() < 1.0 - 1e-9)
-      throw InputError(source, "fabric/walls/normal", where + "not a unit vector along a box axis");
-    if (!(w.arm > 0)) throw InputError(source, "fabric/walls/overlap", where + "overlap exceeds the radius");
+      throw InputError(source, fabric_h5::kWallNormal, where + "not a unit vector along a box axis");
+    if (!(w.arm > 0)) throw InputError(source, fabric_h5::kWallOverlap, where + "overlap exceeds the radius");
     if (!(w.k_n >= 0) || !(w.k_t >= 0) || !std::isfinite(w.k_n) || !std::isfinite(w.k_t))
-      throw InputError(source, "fabric/walls/k_n", where + "stiffness negative or not finite");
+      throw InputError(source, fabric_h5::kWallKN, where + "stiffness negative or not finite");
     if (!(w.gamma_n >= 0) || !(w.gamma_t >= 0) || !std::isfinite(w.gamma_n) || !std::isfinite(w.gamma_t))
-      throw InputError(source, "fabric/walls/gamma_n", where + "dashpot negative or not finite (allowed: >= 0 kg/s)");
+      throw InputError(source, fabric_h5::kWallGammaN, where + "dashpot negative or not finite (allowed: >= 0 kg/s)");
   }
 }
 
@@ -277,8 +246,8 @@ Fabric read_fabric(const std::string& run_h5) {
 
 Fabric read_fabric(const h5::File& f) {
   const std::string& run_h5 = f.path();
-  if (!f.exists("fabric"))
-    throw InputError(run_h5, "fabric", "no /fabric group: this run file has no contact-fabric snapshot");
+  if (!f.exists(fabric_h5::kFabric))
+    throw InputError(run_h5, fabric_h5::kFabric, "no /fabric group: this run file has no contact-fabric snapshot");
   Fabric fab;
   read_box(f, fab);
   read_particles(f, fab);
@@ -295,55 +264,29 @@ void write_fabric(h5::File& f, const Fabric& fab) {
   std::vector<double> per;
   for (bool p : fab.periodic) per.push_back(p ? 1.0 : 0.0);
   f.set_attr("box", "periodic", per);
-  const std::size_t n = fab.n_particles(), n_c = fab.n_contacts();
+  const std::size_t n = fab.n_particles();
   f.write("particles/position", flatten(fab.position), {n, 3}, "m");
   f.write("particles/position0", flatten(fab.position), {n, 3}, "m");
   f.write("particles/radius", fab.radius, "m");
   f.write("particles/mass", fab.mass, "kg");
-  std::vector<std::int64_t> ci, cj;
-  std::vector<std::uint8_t> sl;
-  std::vector<Eigen::Vector3d> l, nn, ft;
-  std::vector<double> ov, fn, kn, kt, gn, gt;
+  fabric_h5::Contacts c;
   for (const Contact& k : fab.contacts) {
-    ci.push_back(k.i), cj.push_back(k.j), sl.push_back(k.sliding ? 1 : 0);
-    l.push_back(k.branch), nn.push_back(k.normal), ft.push_back(k.f_t);
-    ov.push_back(k.overlap), fn.push_back(k.f_n), kn.push_back(k.k_n), kt.push_back(k.k_t);
-    gn.push_back(k.gamma_n), gt.push_back(k.gamma_t);
+    c.i.push_back(k.i), c.j.push_back(k.j), c.sliding.push_back(k.sliding ? 1 : 0);
+    append(c.branch, k.branch), append(c.normal, k.normal), append(c.f_t, k.f_t);
+    c.overlap.push_back(k.overlap), c.f_n.push_back(k.f_n), c.k_n.push_back(k.k_n), c.k_t.push_back(k.k_t);
+    c.gamma_n.push_back(k.gamma_n), c.gamma_t.push_back(k.gamma_t);
   }
-  f.write("fabric/i", ci, {n_c});
-  f.write("fabric/j", cj, {n_c});
-  f.write("fabric/branch", flatten(l), {n_c, 3}, "m");
-  f.write("fabric/normal", flatten(nn), {n_c, 3}, "1");
-  f.write("fabric/overlap", ov, {n_c}, "m");
-  f.write("fabric/f_n", fn, {n_c}, "N");
-  f.write("fabric/f_t", flatten(ft), {n_c, 3}, "N");
-  f.write("fabric/k_n", kn, {n_c}, "N/m");
-  f.write("fabric/k_t", kt, {n_c}, "N/m");
-  f.write("fabric/gamma_n", gn, {n_c}, "kg/s");
-  f.write("fabric/gamma_t", gt, {n_c}, "kg/s");
-  f.write("fabric/sliding", sl, {n_c});
+  fabric_h5::write_contacts(f, c);
   write_walls(f, fab);
   if (fab.wall_contacts.empty()) return;
-  const std::size_t n_w = fab.wall_contacts.size();
-  std::vector<std::int64_t> wp, ww;
-  std::vector<std::uint8_t> wsl;
-  std::vector<Eigen::Vector3d> wn;
-  std::vector<double> wov, wfn, wkn, wkt, wgn, wgt;
-  for (const WallContact& w : fab.wall_contacts) {
-    wp.push_back(w.particle), ww.push_back(w.wall), wsl.push_back(w.sliding ? 1 : 0), wn.push_back(w.normal);
-    wov.push_back(w.overlap), wfn.push_back(w.f_n), wkn.push_back(w.k_n), wkt.push_back(w.k_t);
-    wgn.push_back(w.gamma_n), wgt.push_back(w.gamma_t);
+  fabric_h5::WallContacts w;
+  for (const WallContact& k : fab.wall_contacts) {
+    w.particle.push_back(k.particle), w.wall.push_back(k.wall), w.sliding.push_back(k.sliding ? 1 : 0);
+    append(w.normal, k.normal);
+    w.overlap.push_back(k.overlap), w.f_n.push_back(k.f_n), w.k_n.push_back(k.k_n), w.k_t.push_back(k.k_t);
+    w.gamma_n.push_back(k.gamma_n), w.gamma_t.push_back(k.gamma_t);
   }
-  f.write("fabric/walls/particle", wp, {n_w});
-  f.write("fabric/walls/wall", ww, {n_w});
-  f.write("fabric/walls/normal", flatten(wn), {n_w, 3}, "1");
-  f.write("fabric/walls/overlap", wov, {n_w}, "m");
-  f.write("fabric/walls/f_n", wfn, {n_w}, "N");
-  f.write("fabric/walls/k_n", wkn, {n_w}, "N/m");
-  f.write("fabric/walls/k_t", wkt, {n_w}, "N/m");
-  f.write("fabric/walls/sliding", wsl, {n_w});
-  f.write("fabric/walls/gamma_n", wgn, {n_w}, "kg/s");
-  f.write("fabric/walls/gamma_t", wgt, {n_w}, "kg/s");
+  fabric_h5::write_wall_contacts(f, w);
 }
 
 Fabric simple_cubic_fabric(const LatticeSpec& spec) {

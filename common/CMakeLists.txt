@@ -10,6 +10,7 @@ add_library(gw_common STATIC
   stiffness_schema.cpp
   dataset_reads.cpp
   probe_schema.cpp
+  fabric_schema.cpp
 )
 add_library(gw::common ALIAS gw_common)
 add_library(grainwave::common ALIAS gw_common)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/fabric_schema.h"
 #include "common/probe_schema.h"
 #include "dem/energy_balance.h"
 
@@ -16,61 +17,32 @@ std::vector<double> flatten(const std::vector<Vec3>& v) {
   return out;
 }
 
+void append(std::vector<double>& out, const Vec3& x) { out.insert(out.end(), {x.x, x.y, x.z}); }
+
 void write_fabric(h5::File& f, const System& s, const std::string& p) {
   const Fabric fab = extract_fabric(s);
-  const std::size_t n = fab.contacts.size();
-  std::vector<std::int64_t> ci, cj;
-  std::vector<Vec3> branch, normal, ft;
-  std::vector<double> overlap, fn;
-  std::vector<std::uint8_t> sliding;
-  for (const auto& c : fab.contacts) {
-    ci.push_back(c.i);
-    cj.push_back(c.j);
-    branch.push_back(c.branch);
-    normal.push_back(c.normal);
-    ft.push_back(c.f_t);
-    overlap.push_back(c.overlap);
-    fn.push_back(c.f_n);
-    sliding.push_back(c.sliding ? 1 : 0);
-  }
   const bool fr = s.frictional();
-  f.write(p + "fabric/i", ci, {n});
-  f.write(p + "fabric/j", cj, {n});
-  f.write(p + "fabric/branch", flatten(branch), {n, 3}, "m");
-  f.write(p + "fabric/normal", flatten(normal), {n, 3}, "1");
-  f.write(p + "fabric/overlap", overlap, {n}, "m");
-  f.write(p + "fabric/f_n", fn, {n}, "N");
-  f.write(p + "fabric/f_t", flatten(ft), {n, 3}, "N");
-  f.write(p + "fabric/k_n", std::vector<double>(n, s.params.k_n), {n}, "N/m");
-  f.write(p + "fabric/k_t", std::vector<double>(n, fr ? s.params.k_t : 0.0), {n}, "N/m");
-  f.write(p + "fabric/gamma_n", std::vector<double>(n, s.params.gamma_n), {n}, "kg/s");
-  f.write(p + "fabric/gamma_t", std::vector<double>(n, fr ? s.params.gamma_t : 0.0), {n}, "kg/s");
-  f.write(p + "fabric/sliding", sliding, {n});
-  const std::size_t nw = fab.wall_contacts.size();
-  std::vector<std::int64_t> wp, ww;
-  std::vector<Vec3> wn;
-  std::vector<double> wo, wf;
-  std::vector<std::uint8_t> wsl;
-  for (const auto& c : fab.wall_contacts) {
-    wp.push_back(c.particle);
-    ww.push_back(c.wall);
-    wn.push_back(c.normal);
-    wo.push_back(c.overlap);
-    wf.push_back(c.f_n);
-    wsl.push_back(c.sliding ? 1 : 0);
-  }
-  f.write(p + "fabric/walls/particle", wp, {nw});
-  f.write(p + "fabric/walls/wall", ww, {nw});
-  f.write(p + "fabric/walls/normal", flatten(wn), {nw, 3}, "1");
-  f.write(p + "fabric/walls/overlap", wo, {nw}, "m");
-  f.write(p + "fabric/walls/f_n", wf, {nw}, "N");
   // Walls reuse the pair law (design.md §3): the same stiffnesses and dashpots per contact.
-  f.write(p + "fabric/walls/k_n", std::vector<double>(nw, s.params.k_n), {nw}, "N/m");
-  f.write(p + "fabric/walls/k_t", std::vector<double>(nw, fr ? s.params.k_t : 0.0), {nw}, "N/m");
-  f.write(p + "fabric/walls/gamma_n", std::vector<double>(nw, s.params.gamma_n), {nw}, "kg/s");
-  f.write(p + "fabric/walls/gamma_t", std::vector<double>(nw, fr ? s.params.gamma_t : 0.0), {nw}, "kg/s");
-  f.write(p + "fabric/walls/sliding", wsl, {nw});
-  f.set_attr(p + "fabric", "time", s.time);
+  const double k_t = fr ? s.params.k_t : 0.0, gamma_t = fr ? s.params.gamma_t : 0.0;
+  fabric_h5::Contacts c;
+  for (const auto& k : fab.contacts) {
+    c.i.push_back(k.i), c.j.push_back(k.j), c.sliding.push_back(k.sliding ? 1 : 0);
+    append(c.branch, k.branch), append(c.normal, k.normal), append(c.f_t, k.f_t);
+    c.overlap.push_back(k.overlap), c.f_n.push_back(k.f_n);
+  }
+  const std::size_t n = c.size();
+  c.k_n.assign(n, s.params.k_n), c.k_t.assign(n, k_t), c.gamma_n.assign(n, s.params.gamma_n), c.gamma_t.assign(n, gamma_t);
+  fabric_h5::write_contacts(f, c, p);
+  fabric_h5::WallContacts w;
+  for (const auto& k : fab.wall_contacts) {
+    w.particle.push_back(k.particle), w.wall.push_back(k.wall), w.sliding.push_back(k.sliding ? 1 : 0);
+    append(w.normal, k.normal);
+    w.overlap.push_back(k.overlap), w.f_n.push_back(k.f_n);
+  }
+  const std::size_t nw = w.size();
+  w.k_n.assign(nw, s.params.k_n), w.k_t.assign(nw, k_t), w.gamma_n.assign(nw, s.params.gamma_n), w.gamma_t.assign(nw, gamma_t);
+  fabric_h5::write_wall_contacts(f, w, p);
+  f.set_attr(p + fabric_h5::kFabric, fabric_h5::kTime, s.time);
 }
 
 /// /walls: every wall's inward normal, position at t = 0 and at the end of the run (the fabric snapshot).

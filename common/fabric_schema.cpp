@@ -1,0 +1,138 @@
+/// \file fabric_schema.cpp
+/// See fabric_schema.h.
+#include "common/fabric_schema.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/dataset_reads.h"
+#include "common/errors.h"
+#include "common/h5_file.h"
+
+namespace gw::fabric_h5 {
+namespace {
+
+/// Column `name` of `n` rows (`width` 0: one value per row, else n x width), every entry finite.
+std::vector<double> column(const h5::File& f, const char* name, std::size_t n, std::size_t width = 0) {
+  return h5::read_finite(f, name, width ? std::vector<std::size_t>{n, width} : std::vector<std::size_t>{n});
+}
+
+/// Throws for the first entry of `v` that fails `ok`, saying what is allowed.
+template <class Ok>
+void require_each(const h5::File& f, const char* name, const std::vector<double>& v, Ok ok, const char* allowed) {
+  const auto bad = std::find_if_not(v.begin(), v.end(), ok);
+  if (bad == v.end()) return;
+  char msg[200];
+  std::snprintf(msg, sizeof msg, "row %td: %.6g (allowed: %s)", bad - v.begin(), *bad, allowed);
+  throw InputError(f.path(), name, msg);
+}
+
+std::vector<double> stiffness(const h5::File& f, const char* name, std::size_t n, bool positive) {
+  std::vector<double> v = column(f, name, n);
+  if (positive) require_each(f, name, v, [](double x) { return x > 0; }, "> 0 N/m");
+  else require_each(f, name, v, [](double x) { return x >= 0; }, ">= 0 N/m");
+  return v;
+}
+
+std::vector<double> dashpot(const h5::File& f, const char* name, std::size_t n) {
+  std::vector<double> v = column(f, name, n);
+  require_each(f, name, v, [](double x) { return x >= 0; }, ">= 0 kg/s");
+  return v;
+}
+
+std::vector<std::uint8_t> flags(const h5::File& f, const char* name, std::size_t n) {
+  const std::vector<double> v = column(f, name, n);
+  require_each(f, name, v, [](double x) { return x == 0 || x == 1; }, "0 or 1");
+  return std::vector<std::uint8_t>(v.begin(), v.end());
+}
+
+/// Unit normals (n x 3) to 1e-6; with `along_axis`, along a box axis (to 1e-9, as the DEM writes them).
+std::vector<double> normals(const h5::File& f, const char* name, std::size_t n, bool along_axis) {
+  std::vector<double> v = column(f, name, n, 3);
+  for (std::size_t r = 0; r < n; ++r) {
+    const double x = v[3 * r], y = v[3 * r + 1], z = v[3 * r + 2];
+    const double largest = std::max({std::abs(x), std::abs(y), std::abs(z)});
+    if (std::abs(std::hypot(x, y, z) - 1.0) > 1e-6 || (along_axis && largest < 1.0 - 1e-9))
+      throw InputError(f.path(), name, "row " + std::to_string(r) + ": not a unit vector" +
+                                           (along_axis ? " along a box axis" : "") + " (allowed: |n| = 1 to 1e-6)");
+  }
+  return v;
+}
+
+}  // namespace
+
+void write_contacts(h5::File& f, const Contacts& c, const std::string& p) {
+  const std::size_t n = c.size();
+  f.write(p + kI, c.i, {n});
+  f.write(p + kJ, c.j, {n});
+  f.write(p + kBranch, c.branch, {n, 3}, "m");
+  f.write(p + kNormal, c.normal, {n, 3}, "1");
+  f.write(p + kOverlap, c.overlap, {n}, "m");
+  f.write(p + kFN, c.f_n, {n}, "N");
+  f.write(p + kFT, c.f_t, {n, 3}, "N");
+  f.write(p + kKN, c.k_n, {n}, "N/m");
+  f.write(p + kKT, c.k_t, {n}, "N/m");
+  f.write(p + kGammaN, c.gamma_n, {n}, "kg/s");
+  f.write(p + kGammaT, c.gamma_t, {n}, "kg/s");
+  f.write(p + kSliding, c.sliding, {n});
+}
+
+void write_wall_contacts(h5::File& f, const WallContacts& w, const std::string& p) {
+  const std::size_t n = w.size();
+  f.write(p + kWallParticle, w.particle, {n});
+  f.write(p + kWallWall, w.wall, {n});
+  f.write(p + kWallNormal, w.normal, {n, 3}, "1");
+  f.write(p + kWallOverlap, w.overlap, {n}, "m");
+  f.write(p + kWallFN, w.f_n, {n}, "N");
+  // Walls reuse the pair law (design.md §3): stiffnesses and dashpots per contact.
+  f.write(p + kWallKN, w.k_n, {n}, "N/m");
+  f.write(p + kWallKT, w.k_t, {n}, "N/m");
+  f.write(p + kWallGammaN, w.gamma_n, {n}, "kg/s");
+  f.write(p + kWallGammaT, w.gamma_t, {n}, "kg/s");
+  f.write(p + kWallSliding, w.sliding, {n});
+}
+
+Contacts read_contacts(const h5::File& f, std::size_t n_particles) {
+  Contacts c;
+  c.i = h5::read_indices(f, kI, h5::kAnyExtent, n_particles, "particle");
+  const std::size_t n = c.i.size();
+  c.j = h5::read_indices(f, kJ, n, n_particles, "particle");
+  for (std::size_t r = 0; r < n; ++r)
+    if (c.i[r] == c.j[r])
+      throw InputError(f.path(), kJ, "row " + std::to_string(r) + ": particle " + std::to_string(c.j[r]) +
+                                         " in contact with itself (allowed: j != i)");
+  c.branch = column(f, kBranch, n, 3);
+  for (std::size_t r = 0; r < n; ++r)
+    if (c.branch[3 * r] == 0 && c.branch[3 * r + 1] == 0 && c.branch[3 * r + 2] == 0)
+      throw InputError(f.path(), kBranch, "row " + std::to_string(r) + ": zero branch vector (allowed: |l| > 0)");
+  c.normal = normals(f, kNormal, n, false);
+  c.overlap = column(f, kOverlap, n);
+  c.f_n = column(f, kFN, n);
+  c.f_t = column(f, kFT, n, 3);
+  c.k_n = stiffness(f, kKN, n, true);
+  c.k_t = stiffness(f, kKT, n, false);
+  c.sliding = flags(f, kSliding, n);
+  c.has_gamma = f.exists(kGammaN);
+  if (c.has_gamma) c.gamma_n = dashpot(f, kGammaN, n), c.gamma_t = dashpot(f, kGammaT, n);
+  return c;
+}
+
+WallContacts read_wall_contacts(const h5::File& f, std::size_t n_particles, std::size_t n_walls) {
+  WallContacts w;
+  w.has_k = w.has_gamma = false;
+  if (!f.exists(kWallParticle)) return w;
+  w.particle = h5::read_indices(f, kWallParticle, h5::kAnyExtent, n_particles, "particle");
+  const std::size_t n = w.particle.size();
+  w.wall = h5::read_indices(f, kWallWall, n, n_walls, "wall");
+  w.normal = normals(f, kWallNormal, n, true);
+  w.overlap = column(f, kWallOverlap, n);
+  w.f_n = column(f, kWallFN, n);
+  w.has_k = f.exists(kWallKN);
+  if (w.has_k) w.k_n = stiffness(f, kWallKN, n, true), w.k_t = stiffness(f, kWallKT, n, false), w.sliding = flags(f, kWallSliding, n);
+  w.has_gamma = f.exists(kWallGammaN);
+  if (w.has_gamma) w.gamma_n = dashpot(f, kWallGammaN, n), w.gamma_t = dashpot(f, kWallGammaT, n);
+  return w;
+}
+
+}  // namespace gw::fabric_h5

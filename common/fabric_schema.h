@@ -1,0 +1,80 @@
+#pragma once
+/// \file fabric_schema.h
+/// The one owner of run.h5's contact-fabric layout `/fabric` and `/fabric/walls` (docs/hdf5_schema.md,
+/// `run.h5`): the names of its datasets and attributes, its writers (dem/run_writer.cpp, and
+/// analysis/fabric.cpp's write_fabric for fabricated run files) and its validating reads (analysis/fabric.cpp's
+/// read_fabric). A dataset of the wrong shape, a value not finite, an index out of range or a value out
+/// of its physical range is a one-line gw::InputError naming the file and the dataset; an unreadable file
+/// a gw::IoError. No Eigen types, so every room may include it.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gw::h5 { class File; }
+
+namespace gw::fabric_h5 {
+
+// Names from the run's root (a sweep's run sits under a prefix such as "sweep/000/").
+inline constexpr char kFabric[] = "fabric";            ///< group; attr kTime
+inline constexpr char kTime[] = "time";                ///< time of the snapshot [s]
+inline constexpr char kI[] = "fabric/i";               ///< n_c particle ids (i < j)
+inline constexpr char kJ[] = "fabric/j";               ///< n_c particle ids
+inline constexpr char kBranch[] = "fabric/branch";     ///< n_c x 3, l = x_i − x_j (minimum image) [m]
+inline constexpr char kNormal[] = "fabric/normal";     ///< n_c x 3 unit normal from j to i [1]
+inline constexpr char kOverlap[] = "fabric/overlap";   ///< n_c, δ = a_i + a_j − |l| [m]
+inline constexpr char kFN[] = "fabric/f_n";            ///< n_c normal force on i [N]
+inline constexpr char kFT[] = "fabric/f_t";            ///< n_c x 3 tangential force on i [N]
+inline constexpr char kKN[] = "fabric/k_n";            ///< n_c [N/m], > 0
+inline constexpr char kKT[] = "fabric/k_t";            ///< n_c [N/m], >= 0
+inline constexpr char kGammaN[] = "fabric/gamma_n";    ///< n_c [kg/s], >= 0 (absent in older files)
+inline constexpr char kGammaT[] = "fabric/gamma_t";    ///< n_c [kg/s], >= 0 (absent in older files)
+inline constexpr char kSliding[] = "fabric/sliding";   ///< n_c, 0 or 1 (uint8)
+inline constexpr char kWalls[] = "fabric/walls";                 ///< group of the particle–wall contacts
+inline constexpr char kWallParticle[] = "fabric/walls/particle"; ///< n_w particle ids
+inline constexpr char kWallWall[] = "fabric/walls/wall";         ///< n_w wall indices
+inline constexpr char kWallNormal[] = "fabric/walls/normal";     ///< n_w x 3 from the wall into the particle [1]
+inline constexpr char kWallOverlap[] = "fabric/walls/overlap";   ///< n_w [m]
+inline constexpr char kWallFN[] = "fabric/walls/f_n";            ///< n_w [N]
+inline constexpr char kWallKN[] = "fabric/walls/k_n";            ///< n_w [N/m] (absent in older files)
+inline constexpr char kWallKT[] = "fabric/walls/k_t";            ///< n_w [N/m] (absent in older files)
+inline constexpr char kWallSliding[] = "fabric/walls/sliding";   ///< n_w, 0 or 1 (absent in older files)
+inline constexpr char kWallGammaN[] = "fabric/walls/gamma_n";    ///< n_w [kg/s] (absent in older files)
+inline constexpr char kWallGammaT[] = "fabric/walls/gamma_t";    ///< n_w [kg/s] (absent in older files)
+
+/// The particle–particle contacts, one row each (vectors n x 3, row-major).
+struct Contacts {
+  std::vector<std::int64_t> i, j;
+  std::vector<double> branch, normal, f_t;                        ///< n x 3
+  std::vector<double> overlap, f_n, k_n, k_t, gamma_n, gamma_t;  ///< n each
+  std::vector<std::uint8_t> sliding;                              ///< n, 0 or 1
+  bool has_gamma = true;  ///< read: false for a file without gamma_n, gamma_t (then both empty)
+  std::size_t size() const { return i.size(); }
+};
+
+/// The particle–wall contacts, one row each.
+struct WallContacts {
+  std::vector<std::int64_t> particle, wall;
+  std::vector<double> normal;                                     ///< n x 3
+  std::vector<double> overlap, f_n, k_n, k_t, gamma_n, gamma_t;  ///< n each
+  std::vector<std::uint8_t> sliding;                              ///< n, 0 or 1
+  bool has_k = true;      ///< read: false for a file without k_n, k_t, sliding (then all three empty)
+  bool has_gamma = true;  ///< read: false for a file without gamma_n, gamma_t (then both empty)
+  std::size_t size() const { return particle.size(); }
+};
+
+/// Writes the pair contacts under `prefix` ("" or e.g. "sweep/000/").
+void write_contacts(h5::File& f, const Contacts& c, const std::string& prefix = "");
+/// Writes the wall contacts under `prefix`.
+void write_wall_contacts(h5::File& f, const WallContacts& w, const std::string& prefix = "");
+
+/// Reads and validates /fabric's pair contacts of a packing of `n_particles`: every column n_c rows (n_c
+/// from kI) of the documented width; i, j integers in 0..n_particles-1 with i != j; every value finite;
+/// branch non-zero; normal of unit length (to 1e-6); k_n > 0; k_t, gamma_n, gamma_t >= 0; sliding 0 or 1.
+Contacts read_contacts(const h5::File& f, std::size_t n_particles);
+/// Reads and validates /fabric/walls (none when the file has no kWallParticle): particle in
+/// 0..n_particles-1, wall in 0..n_walls-1, finite values, unit normal along a box axis, k_n > 0, k_t,
+/// gamma_n, gamma_t >= 0, sliding 0 or 1 (each of the optional columns when present).
+WallContacts read_wall_contacts(const h5::File& f, std::size_t n_particles, std::size_t n_walls);
+
+}  // namespace gw::fabric_h5

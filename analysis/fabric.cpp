@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <random>
-#include <sstream>
 
 #include "common/errors.h"
 #include "common/fabric_schema.h"
@@ -120,51 +119,36 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
 /// /walls (optional, docs/hdf5_schema.md): inward normals along a box axis, positions at t = 0 and at
 /// the snapshot, names.
 void read_walls(const h5::File& f, Fabric& fab) {
-  if (!f.exists("walls/position0")) return;
-  std::size_t n = 0, n_chk = 0, n_pos = 0;
-  const std::vector<double> x0 = read_table(f, "walls/position0", 0, &n);
-  const std::vector<double> x = read_table(f, "walls/position", 0, &n_pos);
-  const std::vector<double> nn = read_table(f, "walls/normal", 3, &n_chk);
-  if (n_pos != n || n_chk != n) throw InputError(f.path(), "walls", "position0, position and normal sizes differ");
-  std::vector<std::string> names;
-  std::stringstream ss(f.has_attr("walls", "names") ? f.get_attr_string("walls", "names") : "");
-  for (std::string item; std::getline(ss, item, ',');) names.push_back(item);
-  fab.walls.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
+  const fabric_h5::WallPlanes in = fabric_h5::read_wall_planes(f);
+  fab.walls.resize(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) {
     WallPlane& w = fab.walls[k];
-    const Eigen::Vector3d normal = row3(nn, k);
+    const Eigen::Vector3d normal = row3(in.normal, k);
     Eigen::Index a = 0;
     normal.cwiseAbs().maxCoeff(&a);
-    if (std::abs(std::abs(normal[a]) - 1.0) > 1e-9 || std::abs(normal.norm() - 1.0) > 1e-9)
-      throw InputError(f.path(), "walls/normal", "wall " + std::to_string(k) + ": not a unit vector along a box axis");
     w.axis = static_cast<int>(a);
     w.side = normal[a] > 0 ? -1 : 1;  // the inward normal of a lower wall points along +axis
-    w.position0 = x0[k];
-    w.position = x[k];
-    w.name = k < names.size() ? names[k] : "wall" + std::to_string(k);
+    w.position0 = in.position0[k];
+    w.position = in.position[k];
+    w.name = k < in.names.size() ? in.names[k] : "wall" + std::to_string(k);
   }
-}
-
-/// Writes /walls (see read_walls).
-void write_walls(h5::File& f, const Fabric& fab) {
-  if (fab.walls.empty()) return;
-  std::vector<double> x0, x, nn;
-  std::string names;
-  for (const WallPlane& w : fab.walls) {
-    x0.push_back(w.position0);
-    x.push_back(w.position);
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    n[w.axis] = -static_cast<double>(w.side);
-    nn.insert(nn.end(), {n[0], n[1], n[2]});
-    names += (names.empty() ? "" : ",") + w.name;
-  }
-  f.write("walls/position0", x0, "m");
-  f.write("walls/position", x, "m");
-  f.write("walls/normal", nn, {fab.walls.size(), 3}, "1");
-  f.set_attr("walls", "names", names);
 }
 
 void append(std::vector<double>& out, const Eigen::Vector3d& x) { out.insert(out.end(), {x[0], x[1], x[2]}); }
+
+/// Writes /walls (see read_walls).
+void write_walls(h5::File& f, const Fabric& fab) {
+  fabric_h5::WallPlanes out;
+  for (const WallPlane& w : fab.walls) {
+    out.position0.push_back(w.position0);
+    out.position.push_back(w.position);
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    n[w.axis] = -static_cast<double>(w.side);
+    append(out.normal, n);
+    out.names.push_back(w.name);
+  }
+  fabric_h5::write_wall_planes(f, out);
+}
 
 std::vector<double> flatten(const std::vector<Eigen::Vector3d>& v) {
   std::vector<double> out;

@@ -49,4 +49,28 @@ std::vector<std::int64_t> read_indices(const File& f, const std::string& name, s
   return out;
 }
 
+std::vector<std::string> read_names(const File& f, const std::string& object, const char* name, std::size_t n,
+                                    const char* what) {
+  const std::string key = object + "." + name;
+  if (!f.has_attr(object, name)) throw InputError(f.path(), key, std::string("missing attribute (one name per ") + what + ")");
+  const std::string joined = f.get_attr_string(object, name);
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k <= joined.size(); ++k)
+    if (k == joined.size() || joined[k] == ',') {
+      out.push_back(joined.substr(start, k - start));
+      start = k + 1;
+    }
+  if (out.size() != n)
+    throw InputError(f.path(), key, std::to_string(out.size()) + " names for " + std::to_string(n) + " " + what +
+                                        "s (allowed: one name per " + what + ")");
+  return out;
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) out += (k ? "," : "") + names[k];
+  return out;
+}
+
 }  // namespace gw::h5

@@ -29,4 +29,10 @@ std::vector<double> read_finite(const File& f, const std::string& name, const st
 std::vector<std::int64_t> read_indices(const File& f, const std::string& name, std::size_t n_rows, std::size_t bound,
                                        const char* what);
 
+/// The names of a comma-separated list attribute `object.name`, `n` of them (one per `what`, e.g. "wall").
+std::vector<std::string> read_names(const File& f, const std::string& object, const char* name, std::size_t n,
+                                    const char* what);
+/// `names` joined by commas, as read_names() reads them.
+std::string join_names(const std::vector<std::string>& names);
+
 }  // namespace gw::h5

@@ -62,6 +62,26 @@ std::vector<double> normals(const h5::File& f, const char* name, std::size_t n, 
 
 }  // namespace
 
+void write_wall_planes(h5::File& f, const WallPlanes& w, const std::string& p) {
+  const std::size_t n = w.size();
+  if (n == 0) return;
+  f.write(p + kRunWallPosition0, w.position0, {n}, "m");
+  f.write(p + kRunWallPosition, w.position, {n}, "m");
+  f.write(p + kRunWallNormal, w.normal, {n, 3}, "1");
+  f.set_attr(p + kRunWalls, kNames, h5::join_names(w.names));
+}
+
+WallPlanes read_wall_planes(const h5::File& f) {
+  WallPlanes w;
+  if (!f.exists(kRunWallPosition0)) return w;
+  w.position0 = h5::read_finite(f, kRunWallPosition0, {h5::kAnyExtent});
+  const std::size_t n = w.size();
+  w.position = column(f, kRunWallPosition, n);
+  w.normal = normals(f, kRunWallNormal, n, true);
+  if (f.has_attr(kRunWalls, kNames)) w.names = h5::read_names(f, kRunWalls, kNames, n, "wall");
+  return w;
+}
+
 void write_contacts(h5::File& f, const Contacts& c, const std::string& p) {
   const std::size_t n = c.size();
   f.write(p + kI, c.i, {n});

@@ -1,11 +1,12 @@
 #pragma once
 /// \file fabric_schema.h
-/// The one owner of run.h5's contact-fabric layout `/fabric` and `/fabric/walls` (docs/hdf5_schema.md,
-/// `run.h5`): the names of its datasets and attributes, its writers (dem/run_writer.cpp, and
-/// analysis/fabric.cpp's write_fabric for fabricated run files) and its validating reads (analysis/fabric.cpp's
-/// read_fabric). A dataset of the wrong shape, a value not finite, an index out of range or a value out
-/// of its physical range is a one-line gw::InputError naming the file and the dataset; an unreadable file
-/// a gw::IoError. No Eigen types, so every room may include it.
+/// The one owner of run.h5's contact-fabric layout `/fabric`, `/fabric/walls` and of the walls `/walls`
+/// (docs/hdf5_schema.md, `run.h5`): the names of its datasets and attributes, its writers
+/// (dem/run_writer.cpp, and analysis/fabric.cpp's write_fabric for fabricated run files) and its
+/// validating reads (analysis/fabric.cpp's read_fabric). A dataset of the wrong shape, a value not
+/// finite, an index out of range or a value out of its physical range is a one-line gw::InputError
+/// naming the file and the dataset; an unreadable file a gw::IoError. No Eigen types, so every room may
+/// include it.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -42,6 +43,13 @@ inline constexpr char kWallSliding[] = "fabric/walls/sliding";   ///< n_w, 0 or 
 inline constexpr char kWallGammaN[] = "fabric/walls/gamma_n";    ///< n_w [kg/s] (absent in older files)
 inline constexpr char kWallGammaT[] = "fabric/walls/gamma_t";    ///< n_w [kg/s] (absent in older files)
 
+// The run's walls (run.h5 /walls), which the wall contacts' indices point into.
+inline constexpr char kRunWalls[] = "walls";                     ///< group; attr kNames (absent: no walls)
+inline constexpr char kRunWallPosition0[] = "walls/position0";   ///< n_walls, along the axis at t = 0 [m]
+inline constexpr char kRunWallPosition[] = "walls/position";     ///< n_walls, at the snapshot [m]
+inline constexpr char kRunWallNormal[] = "walls/normal";         ///< n_walls x 3 inward, along a box axis [1]
+inline constexpr char kNames[] = "names";                        ///< comma-separated, one per wall
+
 /// The particle–particle contacts, one row each (vectors n x 3, row-major).
 struct Contacts {
   std::vector<std::int64_t> i, j;
@@ -62,6 +70,21 @@ struct WallContacts {
   bool has_gamma = true;  ///< read: false for a file without gamma_n, gamma_t (then both empty)
   std::size_t size() const { return particle.size(); }
 };
+
+/// The run's planar walls, one row each.
+struct WallPlanes {
+  std::vector<double> position0, position;  ///< n each [m]
+  std::vector<double> normal;               ///< n x 3, inward unit normal along a box axis
+  std::vector<std::string> names;           ///< n; read: empty when the file names none
+  std::size_t size() const { return position0.size(); }
+};
+
+/// Writes /walls under `prefix` (nothing for no walls).
+void write_wall_planes(h5::File& f, const WallPlanes& w, const std::string& prefix = "");
+/// Reads and validates /walls (none when the file has no kRunWallPosition0): position0, position n finite
+/// values, normal n x 3 unit vectors along a box axis, and, when the names attribute is present, one
+/// name per wall.
+WallPlanes read_wall_planes(const h5::File& f);
 
 /// Writes the pair contacts under `prefix` ("" or e.g. "sweep/000/").
 void write_contacts(h5::File& f, const Contacts& c, const std::string& prefix = "");

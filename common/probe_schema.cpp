@@ -14,18 +14,6 @@ namespace {
 
 constexpr std::size_t kAny = h5::kAnyExtent;
 
-/// Splits the comma-separated `names` attribute.
-std::vector<std::string> split_names(const std::string& joined) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (std::size_t k = 0; k <= joined.size(); ++k)
-    if (k == joined.size() || joined[k] == ',') {
-      out.push_back(joined.substr(start, k - start));
-      start = k + 1;
-    }
-  return out;
-}
-
 /// The axis attribute of `group` as 0..2.
 int read_axis(const h5::File& f, const std::string& group) {
   const std::string key = group + "." + kAxis;
@@ -59,11 +47,7 @@ Walls read_walls(const h5::File& f, const std::string& group, std::size_t n_t) {
   const std::string sigma = path(group, kSigmaN);
   std::vector<std::size_t> dims;
   w.sigma_n = h5::read_finite(f, sigma, {n_t, kAny}, &dims);
-  if (!f.has_attr(sigma, kNames)) throw InputError(f.path(), sigma + "." + kNames, "missing attribute (one name per wall)");
-  w.names = split_names(f.get_attr_string(sigma, kNames));
-  if (w.names.size() != dims[1])
-    throw InputError(f.path(), sigma + "." + kNames, std::to_string(w.names.size()) + " names for " +
-                                                         std::to_string(dims[1]) + " walls (allowed: one name per wall)");
+  w.names = h5::read_names(f, sigma, kNames, dims[1], "wall");
   w.position = h5::read_finite(f, path(group, kWallPosition), {n_t, dims[1]});
   if (f.has_attr(sigma, kP0)) w.p0 = read_non_negative_attr(f, sigma, kP0, "Pa");
   return w;
@@ -96,9 +80,7 @@ void write_walls(h5::File& f, const std::string& group, std::size_t n_t, const s
   const std::string sigma = path(group, kSigmaN);
   f.write(sigma, sigma_n, {n_t, n_w}, "Pa");
   f.write(path(group, kWallPosition), position, {n_t, n_w}, "m");
-  std::string joined;
-  for (const std::string& name : names) joined += (joined.empty() ? "" : ",") + name;
-  f.set_attr(sigma, kNames, joined);
+  f.set_attr(sigma, kNames, h5::join_names(names));
   f.set_attr(sigma, kP0, p0);
   if (scaled && p0 > 0) {  // the seed's Fig. 2 and 3 plot σ_n / P0
     std::vector<double> v(sigma_n);

@@ -47,22 +47,16 @@ void write_fabric(h5::File& f, const System& s, const std::string& p) {
 
 /// /walls: every wall's inward normal, position at t = 0 and at the end of the run (the fabric snapshot).
 void write_walls(h5::File& f, const System& s, const std::string& p) {
-  if (s.walls.empty()) return;
-  const std::size_t nw = s.walls.size();
-  std::vector<double> x0, x, normal;
-  std::string names;
+  fabric_h5::WallPlanes out;
   for (const Wall& w : s.walls) {
-    x0.push_back(w.position0);
-    x.push_back(w.position);
+    out.position0.push_back(w.position0);
+    out.position.push_back(w.position);
     Vec3 n{};
     n[w.axis] = w.inward();
-    normal.insert(normal.end(), {n.x, n.y, n.z});
-    names += (names.empty() ? "" : ",") + w.name;
+    append(out.normal, n);
+    out.names.push_back(w.name);
   }
-  f.write(p + "walls/position0", x0, {nw}, "m");
-  f.write(p + "walls/position", x, {nw}, "m");
-  f.write(p + "walls/normal", normal, {nw, 3}, "1");
-  f.set_attr(p + "walls", "names", names);
+  fabric_h5::write_wall_planes(f, out, p);
 }
 
 void write_probes(h5::File& f, const System& s, const RunSettings& rs, const RunRecord& r, const std::string& p) {

@@ -1,8 +1,9 @@
 /// \file test_fabric_schema.cpp
-/// run.h5's contact fabric `/fabric`, `/fabric/walls` (common/fabric_schema.h): what the writers write
-/// reads back exactly, and each hostile file written here — an index out of range or equal to its
-/// partner, a NaN, a wrong shape, a non-unit normal, k_n <= 0, a negative dashpot, a sliding flag of 2 —
-/// is a one-line gw::InputError naming the file and the dataset and what is allowed.
+/// run.h5's contact fabric `/fabric`, `/fabric/walls` and its walls `/walls` (common/fabric_schema.h):
+/// what the writers write reads back exactly, and each hostile file written here — an index out of range
+/// or equal to its partner, a NaN, a wrong shape, a non-unit normal, k_n <= 0, a negative dashpot, a
+/// sliding flag of 2, a wall count that disagrees with the names — is a one-line gw::InputError naming
+/// the file and the dataset and what is allowed.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -175,5 +176,38 @@ TEST_CASE("fabric: hostile files name the file and the dataset", "[common][fabri
   require_error(fh::kWallKN, "entry 0 is not finite");
   write_file(replace(fh::kWallGammaN, {1.0, 1.0}));
   require_error(fh::kWallGammaN, "expected 1, found 2");
+  std::remove(kPath.c_str());
+}
+
+TEST_CASE("fabric: the run's walls read back, and hostile ones name the file and the dataset", "[common][fabric_h5]") {
+  fh::WallPlanes planes;
+  planes.position0 = {0.0, 0.02};
+  planes.position = {0.0, 0.019};
+  planes.normal = {0, 0, 1, 0, 0, -1};
+  planes.names = {"bottom", "top"};
+  const auto write_planes = [&](const std::function<void(gw::h5::File&)>& edit) {
+    write_file([&](gw::h5::File& f) {
+      fh::write_wall_planes(f, planes);
+      if (edit) edit(f);
+    });
+  };
+  const auto read_planes = [](const gw::h5::File& f) { fh::read_wall_planes(f); };
+  write_planes({});
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    const fh::WallPlanes w = fh::read_wall_planes(f);
+    CHECK(w.position0 == planes.position0);
+    CHECK(w.position == planes.position);
+    CHECK(w.normal == planes.normal);
+    CHECK(w.names == planes.names);
+  }
+  write_planes([](gw::h5::File& f) { f.write(fh::kRunWallPosition, std::vector<double>{0.0, std::nan("")}, "m"); });
+  gw::test::require_schema_error(kPath, read_planes, fh::kRunWallPosition, "entry 1 is not finite");
+  write_planes([](gw::h5::File& f) { f.write(fh::kRunWallPosition, std::vector<double>{0.0}, "m"); });
+  gw::test::require_schema_error(kPath, read_planes, fh::kRunWallPosition, "expected 2, found 1");
+  write_planes([](gw::h5::File& f) { f.write(fh::kRunWallNormal, std::vector<double>{0, 0, 1, 0, 0.6, -0.8}, {2, 3}, "1"); });
+  gw::test::require_schema_error(kPath, read_planes, fh::kRunWallNormal, "row 1: not a unit vector along a box axis");
+  write_planes([](gw::h5::File& f) { f.set_attr(fh::kRunWalls, fh::kNames, std::string("bottom")); });
+  gw::test::require_schema_error(kPath, read_planes, "walls.names", "1 names for 2 walls");
   std::remove(kPath.c_str());
 }

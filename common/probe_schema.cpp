@@ -58,9 +58,11 @@ void read_geometry(const h5::File& f, const std::string& group, Layers* l) {
   const std::string name = path(group, kThickness);
   l->thickness = h5::read_finite(f, name, {l->z.size()});
   for (std::size_t k = 0; k < l->thickness.size(); ++k)
-    if (!(l->thickness[k] >= 0.0))
-      throw InputError(f.path(), name, "entry " + std::to_string(k) + " is " + std::to_string(l->thickness[k]) +
-                                           " m (allowed: > 0 for a slab, 0 for a plane)");
+    if (!(l->thickness[k] >= 0.0)) {
+      char msg[160];
+      std::snprintf(msg, sizeof msg, "entry %zu is %.6g m (allowed: > 0 for a slab, 0 for a plane)", k, l->thickness[k]);
+      throw InputError(f.path(), name, msg);
+    }
 }
 
 }  // namespace

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/h5_file.h"
+#include "common/probe_schema.h"
 
 namespace {
 
@@ -57,16 +57,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double window = argc > 2 ? std::atof(argv[2]) : 2e-5;
-  gw::h5::File f(argv[1], gw::h5::File::Mode::kRead);
-  const std::vector<double> t = f.read_double("probes/time");
-  std::vector<std::size_t> dims;
-  const std::vector<double> sig = f.read_double("probes/walls/sigma_n", &dims);
-  const double p0 = f.get_attr_double("probes/walls/sigma_n", "P0");
-  std::stringstream names(f.get_attr_string("probes/walls/sigma_n", "names"));
-  const std::size_t nt = dims.at(0), nw = dims.at(1);
+  const gw::h5::File f(argv[1], gw::h5::File::Mode::kRead);
+  const gw::probe_h5::Series probes = gw::probe_h5::read(f);
+  const std::vector<double>& t = probes.time;
+  const std::vector<double>& sig = probes.walls.sigma_n;
+  const double p0 = probes.walls.p0;
+  const std::size_t nt = t.size(), nw = probes.walls.names.size();
+  if (nt < 2 || nw == 0 || !(p0 > 0)) {
+    std::fprintf(stderr, "probe_report: %s has no wall probes of two samples or more at a P0 > 0\n", argv[1]);
+    return 2;
+  }
   for (std::size_t w = 0; w < nw; ++w) {
-    std::string name;
-    std::getline(names, name, ',');
+    const std::string& name = probes.walls.names[w];
     std::vector<double> s(nt);
     for (std::size_t i = 0; i < nt; ++i) s[i] = (sig[i * nw + w] - sig[w]) / p0;
     std::printf("wall %s (P0 = %.4g Pa):\n", name.c_str(), p0);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "common/errors.h"
 #include "common/fabric_schema.h"
@@ -10,43 +11,23 @@
 namespace gw::analysis {
 namespace {
 
-/// Reads a dataset that must exist with `n_cols` columns (0 = 1-D); returns it flat and sets n_rows.
-std::vector<double> read_table(const h5::File& f, const std::string& name, std::size_t n_cols,
-                               std::size_t* n_rows) {
-  if (!f.exists(name)) throw InputError(f.path(), name, "missing dataset (required by docs/hdf5_schema.md)");
-  std::vector<std::size_t> dims;
-  std::vector<double> v = f.read_double(name, &dims);
-  const bool ok = n_cols == 0 ? dims.size() == 1 : (dims.size() == 2 && dims[1] == n_cols);
-  if (!ok) throw InputError(f.path(), name, "unexpected shape (want " + std::string(n_cols ? "n×3" : "1-D") + ")");
-  *n_rows = dims.empty() ? 0 : dims[0];
-  return v;
-}
-
 Eigen::Vector3d row3(const std::vector<double>& v, std::size_t r) { return {v[3 * r], v[3 * r + 1], v[3 * r + 2]}; }
 
 void read_box(const h5::File& f, Fabric& fab) {
-  if (!f.exists("box")) throw InputError(f.path(), "box", "missing group /box");
-  const std::vector<double> lo = f.get_attr_doubles("box", "lo");
-  const std::vector<double> hi = f.get_attr_doubles("box", "hi");
-  const std::vector<double> per = f.get_attr_doubles("box", "periodic");
-  if (lo.size() != 3 || hi.size() != 3 || per.size() != 3)
-    throw InputError(f.path(), "box", "attributes lo, hi, periodic must have 3 entries");
+  const fabric_h5::Box box = fabric_h5::read_box(f);
   for (int a = 0; a < 3; ++a) {
-    fab.lo[a] = lo[a];
-    fab.hi[a] = hi[a];
-    fab.periodic[a] = per[a] != 0.0;
+    fab.lo[a] = box.lo[a];
+    fab.hi[a] = box.hi[a];
+    fab.periodic[a] = box.periodic[a];
   }
 }
 
 void read_particles(const h5::File& f, Fabric& fab) {
-  std::size_t n = 0, n_r = 0, n_m = 0;
-  const std::vector<double> x = read_table(f, "particles/position", 3, &n);
-  fab.radius = read_table(f, "particles/radius", 0, &n_r);
-  fab.mass = read_table(f, "particles/mass", 0, &n_m);
-  if (n_r != n || n_m != n) throw InputError(f.path(), "particles", "position, radius and mass sizes differ");
-  if (n == 0) throw InputError(f.path(), "particles", "the packing has no particles");
-  fab.position.resize(n);
-  for (std::size_t p = 0; p < n; ++p) fab.position[p] = row3(x, p);
+  fabric_h5::Particles in = fabric_h5::read_particles(f);
+  fab.radius = std::move(in.radius);
+  fab.mass = std::move(in.mass);
+  fab.position.resize(fab.radius.size());
+  for (std::size_t p = 0; p < fab.position.size(); ++p) fab.position[p] = row3(in.position, p);
 }
 
 /// A /material attribute, or `fallback` when the file has none.
@@ -243,16 +224,14 @@ Fabric read_fabric(const h5::File& f) {
 }
 
 void write_fabric(h5::File& f, const Fabric& fab) {
-  f.set_attr("box", "lo", std::vector<double>{fab.lo[0], fab.lo[1], fab.lo[2]});
-  f.set_attr("box", "hi", std::vector<double>{fab.hi[0], fab.hi[1], fab.hi[2]});
-  std::vector<double> per;
-  for (bool p : fab.periodic) per.push_back(p ? 1.0 : 0.0);
-  f.set_attr("box", "periodic", per);
+  fabric_h5::Box box;
+  for (int a = 0; a < 3; ++a) box.lo[a] = fab.lo[a], box.hi[a] = fab.hi[a], box.periodic[a] = fab.periodic[a];
+  fabric_h5::write_box(f, box);
   const std::size_t n = fab.n_particles();
-  f.write("particles/position", flatten(fab.position), {n, 3}, "m");
-  f.write("particles/position0", flatten(fab.position), {n, 3}, "m");
-  f.write("particles/radius", fab.radius, "m");
-  f.write("particles/mass", fab.mass, "kg");
+  f.write(fabric_h5::kPosition, flatten(fab.position), {n, 3}, "m");
+  f.write(fabric_h5::kPosition0, flatten(fab.position), {n, 3}, "m");
+  f.write(fabric_h5::kRadius, fab.radius, "m");
+  f.write(fabric_h5::kMass, fab.mass, "kg");
   fabric_h5::Contacts c;
   for (const Contact& k : fab.contacts) {
     c.i.push_back(k.i), c.j.push_back(k.j), c.sliding.push_back(k.sliding ? 1 : 0);

@@ -49,6 +49,14 @@ std::vector<std::int64_t> read_indices(const File& f, const std::string& name, s
   return out;
 }
 
+std::array<double, 3> read_point(const File& f, const std::string& object, const char* name) {
+  const std::vector<double> v = f.get_attr_doubles(object, name);
+  if (v.size() != 3 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    throw InputError(f.path(), object + "." + name, "expected 3 finite coordinates [m], found " + std::to_string(v.size()) +
+                                                        " entries" + (v.size() == 3 ? " not all finite" : ""));
+  return {{v[0], v[1], v[2]}};
+}
+
 std::vector<std::string> read_names(const File& f, const std::string& object, const char* name, std::size_t n,
                                     const char* what) {
   const std::string key = object + "." + name;

@@ -4,6 +4,7 @@
 /// fabric_schema.h): a dataset of a required shape whose entries are all finite, or integer indices in a
 /// range. A missing dataset, a wrong shape or a bad entry is a one-line gw::InputError naming the file
 /// and the dataset; an unreadable file a gw::IoError (from h5::File).
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -28,6 +29,9 @@ std::vector<double> read_finite(const File& f, const std::string& name, const st
 /// becomes an index (1e300, -1 or 0.5 cannot). `what` names the indexed thing in the message.
 std::vector<std::int64_t> read_indices(const File& f, const std::string& name, std::size_t n_rows, std::size_t bound,
                                        const char* what);
+
+/// Attribute `object.name` as 3 finite coordinates [m] (a box corner, a point).
+std::array<double, 3> read_point(const File& f, const std::string& object, const char* name);
 
 /// The names of a comma-separated list attribute `object.name`, `n` of them (one per `what`, e.g. "wall").
 std::vector<std::string> read_names(const File& f, const std::string& object, const char* name, std::size_t n,

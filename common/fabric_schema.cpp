@@ -62,6 +62,39 @@ std::vector<double> normals(const h5::File& f, const char* name, std::size_t n, 
 
 }  // namespace
 
+void write_box(h5::File& f, const Box& b, const std::string& p) {
+  f.set_attr(p + kBox, kLo, std::vector<double>(b.lo.begin(), b.lo.end()));
+  f.set_attr(p + kBox, kHi, std::vector<double>(b.hi.begin(), b.hi.end()));
+  f.set_attr(p + kBox, kPeriodic, std::vector<double>{double(b.periodic[0]), double(b.periodic[1]), double(b.periodic[2])});
+}
+
+Box read_box(const h5::File& f) {
+  if (!f.exists(kBox)) throw InputError(f.path(), kBox, "group missing: not a run.h5?");
+  Box b;
+  b.lo = h5::read_point(f, kBox, kLo);
+  b.hi = h5::read_point(f, kBox, kHi);
+  for (int a = 0; a < 3; ++a)
+    if (!(b.hi[a] > b.lo[a]))
+      throw InputError(f.path(), std::string(kBox) + "." + kHi, "must exceed lo on every axis (axis " + std::to_string(a) + ")");
+  const std::vector<double> per = f.get_attr_doubles(kBox, kPeriodic);
+  if (per.size() != 3 || !std::all_of(per.begin(), per.end(), [](double x) { return x == 0 || x == 1; }))
+    throw InputError(f.path(), std::string(kBox) + "." + kPeriodic, "expected 3 entries, each 0 or 1");
+  for (int a = 0; a < 3; ++a) b.periodic[a] = per[a] == 1;
+  return b;
+}
+
+Particles read_particles(const h5::File& f) {
+  Particles p;
+  p.radius = h5::read_finite(f, kRadius, {h5::kAnyExtent});
+  const std::size_t n = p.size();
+  if (n == 0) throw InputError(f.path(), kRadius, "the packing has no particles");
+  require_each(f, kRadius, p.radius, [](double x) { return x > 0; }, "> 0 m");
+  p.mass = column(f, kMass, n);
+  require_each(f, kMass, p.mass, [](double x) { return x > 0; }, "> 0 kg");
+  p.position = column(f, kPosition, n, 3);
+  return p;
+}
+
 void write_wall_planes(h5::File& f, const WallPlanes& w, const std::string& p) {
   const std::size_t n = w.size();
   if (n == 0) return;

@@ -1,12 +1,13 @@
 #pragma once
 /// \file fabric_schema.h
-/// The one owner of run.h5's contact-fabric layout `/fabric`, `/fabric/walls` and of the walls `/walls`
-/// (docs/hdf5_schema.md, `run.h5`): the names of its datasets and attributes, its writers
+/// The one owner of run.h5's contact-fabric layout `/fabric`, `/fabric/walls`, of the walls `/walls` and
+/// of the packing `/box`, `/particles` it belongs to (docs/hdf5_schema.md, `run.h5`): the names of its datasets and attributes, its writers
 /// (dem/run_writer.cpp, and analysis/fabric.cpp's write_fabric for fabricated run files) and its
 /// validating reads (analysis/fabric.cpp's read_fabric). A dataset of the wrong shape, a value not
 /// finite, an index out of range or a value out of its physical range is a one-line gw::InputError
 /// naming the file and the dataset; an unreadable file a gw::IoError. No Eigen types, so every room may
 /// include it.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -43,6 +44,18 @@ inline constexpr char kWallSliding[] = "fabric/walls/sliding";   ///< n_w, 0 or 
 inline constexpr char kWallGammaN[] = "fabric/walls/gamma_n";    ///< n_w [kg/s] (absent in older files)
 inline constexpr char kWallGammaT[] = "fabric/walls/gamma_t";    ///< n_w [kg/s] (absent in older files)
 
+// The packing the fabric belongs to: the box and the particles.
+inline constexpr char kBox[] = "box";                            ///< group; attrs kLo, kHi, kPeriodic
+inline constexpr char kLo[] = "lo";                              ///< 3 [m]
+inline constexpr char kHi[] = "hi";                              ///< 3 [m], > lo
+inline constexpr char kPeriodic[] = "periodic";                  ///< 3, 0 or 1
+inline constexpr char kPosition[] = "particles/position";        ///< N x 3 at the snapshot, wrapped [m]
+inline constexpr char kPosition0[] = "particles/position0";      ///< N x 3 at t = 0 [m]
+inline constexpr char kRadius[] = "particles/radius";            ///< N [m], > 0
+inline constexpr char kMass[] = "particles/mass";                ///< N [kg], > 0
+inline constexpr char kVelocity[] = "particles/velocity";        ///< N x 3 at the snapshot [m/s]
+inline constexpr char kAngularVelocity[] = "particles/angular_velocity";  ///< N x 3 at the snapshot [rad/s]
+
 // The run's walls (run.h5 /walls), which the wall contacts' indices point into.
 inline constexpr char kRunWalls[] = "walls";                     ///< group; attr kNames (absent: no walls)
 inline constexpr char kRunWallPosition0[] = "walls/position0";   ///< n_walls, along the axis at t = 0 [m]
@@ -70,6 +83,28 @@ struct WallContacts {
   bool has_gamma = true;  ///< read: false for a file without gamma_n, gamma_t (then both empty)
   std::size_t size() const { return particle.size(); }
 };
+
+/// The simulation box.
+struct Box {
+  std::array<double, 3> lo{}, hi{};       ///< [m]
+  std::array<bool, 3> periodic{};         ///< per axis
+};
+
+/// The particles of the snapshot, one row each.
+struct Particles {
+  std::vector<double> position;           ///< N x 3 [m]
+  std::vector<double> radius, mass;       ///< N each [m], [kg]
+  std::size_t size() const { return radius.size(); }
+};
+
+/// Writes /box under `prefix`.
+void write_box(h5::File& f, const Box& box, const std::string& prefix = "");
+/// Reads and validates /box: lo, hi 3 finite entries each with hi > lo on every axis, periodic 3
+/// entries 0 or 1.
+Box read_box(const h5::File& f);
+/// Reads and validates /particles: position N x 3, radius and mass N (N > 0), all finite, radius and
+/// mass > 0.
+Particles read_particles(const h5::File& f);
 
 /// The run's planar walls, one row each.
 struct WallPlanes {

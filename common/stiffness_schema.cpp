@@ -23,15 +23,6 @@ double read_positive_attr(const h5::File& f, const char* group, const char* name
   throw InputError(f.path(), std::string(group) + "." + name, msg);
 }
 
-/// Attribute `group.name` as 3 finite numbers.
-std::array<double, 3> read_point(const h5::File& f, const std::string& group, const char* name) {
-  const std::vector<double> v = f.get_attr_doubles(group, name);
-  if (v.size() != 3 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
-    throw InputError(f.path(), group + "." + name, "expected 3 finite coordinates [m], found " + std::to_string(v.size()) +
-                                                       " entries" + (v.size() == 3 ? " not all finite" : ""));
-  return {{v[0], v[1], v[2]}};
-}
-
 }  // namespace
 
 std::string tensor_group(const std::string& tensor) { return std::string(kStiffness) + "/" + tensor; }
@@ -61,7 +52,7 @@ double read_volume(const h5::File& f) { return read_positive_attr(f, kStiffness,
 std::optional<Box> read_column(const h5::File& f) {
   const char* group = f.exists(kColumn) ? kColumn : f.exists(kBox) ? kBox : nullptr;
   if (!group) return std::nullopt;
-  Box b{read_point(f, group, kLo), read_point(f, group, kHi), group};
+  Box b{h5::read_point(f, group, kLo), h5::read_point(f, group, kHi), group};
   for (int a = 0; a < 3; ++a)
     if (!(b.hi[a] > b.lo[a]))
       throw InputError(f.path(), std::string(group) + "." + kHi, "must exceed " + std::string(kLo) + " on every axis (axis " +

@@ -86,10 +86,8 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
                double t_c, double restitution, const std::string& group) {
   const std::string p = group.empty() ? "" : group + "/";
   const std::string root = group.empty() ? "/" : group;
-  f.set_attr(p + "box", "lo", std::vector<double>{s.box.lo.x, s.box.lo.y, s.box.lo.z});
-  f.set_attr(p + "box", "hi", std::vector<double>{s.box.hi.x, s.box.hi.y, s.box.hi.z});
-  f.set_attr(p + "box", "periodic", std::vector<double>{double(s.box.periodic[0]), double(s.box.periodic[1]),
-                                                    double(s.box.periodic[2])});
+  fabric_h5::write_box(f, {{{s.box.lo.x, s.box.lo.y, s.box.lo.z}}, {{s.box.hi.x, s.box.hi.y, s.box.hi.z}},
+                           {{s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]}}}, p);
   f.set_attr(p + "material", "density", s.density);
   f.set_attr(p + "material", "k_n", s.params.k_n);
   f.set_attr(p + "material", "k_t", s.params.k_t);
@@ -100,14 +98,14 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
   f.set_attr(p + "material", "restitution", restitution);
   f.set_attr(p + "material", "dt", rs.dt);
   const std::size_t n = s.particles.size();
-  f.write(p + "particles/radius", s.particles.radius, {n}, "m");
-  f.write(p + "particles/mass", s.particles.mass, {n}, "kg");
-  f.write(p + "particles/position0", flatten(r.position0), {n, 3}, "m");
+  f.write(p + fabric_h5::kRadius, s.particles.radius, {n}, "m");
+  f.write(p + fabric_h5::kMass, s.particles.mass, {n}, "kg");
+  f.write(p + fabric_h5::kPosition0, flatten(r.position0), {n, 3}, "m");
   std::vector<Vec3> wrapped;
   for (const Vec3& x : s.particles.position) wrapped.push_back(s.box.wrap(x));
-  f.write(p + "particles/position", flatten(wrapped), {n, 3}, "m");
-  f.write(p + "particles/velocity", flatten(s.particles.velocity), {n, 3}, "m/s");
-  f.write(p + "particles/angular_velocity",
+  f.write(p + fabric_h5::kPosition, flatten(wrapped), {n, 3}, "m");
+  f.write(p + fabric_h5::kVelocity, flatten(s.particles.velocity), {n, 3}, "m/s");
+  f.write(p + fabric_h5::kAngularVelocity,
           flatten(s.particles.has_rotation() ? s.particles.omega : std::vector<Vec3>(n)), {n, 3}, "rad/s");
   write_fabric(f, s, p);
   write_walls(f, s, p);

@@ -1,11 +1,13 @@
 /// \file test_fabric_schema.cpp
-/// run.h5's contact fabric `/fabric`, `/fabric/walls` and its walls `/walls` (common/fabric_schema.h):
-/// what the writers write reads back exactly, and each hostile file written here — an index out of range
-/// or equal to its partner, a NaN, a wrong shape, a non-unit normal, k_n <= 0, a negative dashpot, a
-/// sliding flag of 2, a wall count that disagrees with the names — is a one-line gw::InputError naming
-/// the file and the dataset and what is allowed.
+/// run.h5's contact fabric `/fabric`, `/fabric/walls`, its walls `/walls` and its packing `/box`,
+/// `/particles` (common/fabric_schema.h): what the writers write reads back exactly, and each hostile
+/// file written here — an index out of range or equal to its partner, a NaN, a wrong shape, a non-unit
+/// normal, k_n <= 0, a negative dashpot, a sliding flag of 2, a wall count that disagrees with the names,
+/// a box with hi <= lo, a radius of 0 — is a one-line gw::InputError naming the file and the dataset and
+/// what is allowed.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -209,5 +211,47 @@ TEST_CASE("fabric: the run's walls read back, and hostile ones name the file and
   gw::test::require_schema_error(kPath, read_planes, fh::kRunWallNormal, "row 1: not a unit vector along a box axis");
   write_planes([](gw::h5::File& f) { f.set_attr(fh::kRunWalls, fh::kNames, std::string("bottom")); });
   gw::test::require_schema_error(kPath, read_planes, "walls.names", "1 names for 2 walls");
+  std::remove(kPath.c_str());
+}
+
+TEST_CASE("fabric: the packing's box and particles read back, and hostile ones name the file and the dataset", "[common][fabric_h5]") {
+  const auto write_packing = [](const std::function<void(gw::h5::File&)>& edit) {
+    write_file([&](gw::h5::File& f) {
+      fh::write_box(f, {{{0.0, 0.0, 0.0}}, {{0.01, 0.01, 0.02}}, {{true, true, false}}});
+      f.write(fh::kRadius, std::vector<double>{1e-3, 1e-3, 1.5e-3}, "m");
+      f.write(fh::kMass, std::vector<double>{8e-6, 8e-6, 2.7e-5}, "kg");
+      f.write(fh::kPosition, std::vector<double>{1e-3, 1e-3, 1e-3, 3e-3, 1e-3, 1e-3, 3e-3, 1e-3, 3e-3}, {3, 3}, "m");
+      if (edit) edit(f);
+    });
+  };
+  const auto read_packing = [](const gw::h5::File& f) {
+    fh::read_box(f);
+    fh::read_particles(f);
+  };
+  write_packing({});
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    const fh::Box b = fh::read_box(f);
+    CHECK(b.hi[2] == 0.02);
+    CHECK(b.periodic == std::array<bool, 3>{{true, true, false}});
+    const fh::Particles p = fh::read_particles(f);
+    CHECK(p.size() == kNParticles);
+    CHECK(p.radius[2] == 1.5e-3);
+    CHECK(p.position[7] == 1e-3);
+  }
+  write_packing([](gw::h5::File& f) { f.set_attr(fh::kBox, fh::kHi, std::vector<double>{0.01, 0.0, 0.02}); });
+  gw::test::require_schema_error(kPath, read_packing, "box.hi", "must exceed lo on every axis (axis 1)");
+  write_packing([](gw::h5::File& f) { f.set_attr(fh::kBox, fh::kLo, std::vector<double>{0.0, std::nan(""), 0.0}); });
+  gw::test::require_schema_error(kPath, read_packing, "box.lo", "expected 3 finite coordinates");
+  write_packing([](gw::h5::File& f) { f.set_attr(fh::kBox, fh::kPeriodic, std::vector<double>{1, 1, 2}); });
+  gw::test::require_schema_error(kPath, read_packing, "box.periodic", "each 0 or 1");
+  write_packing([](gw::h5::File& f) { f.write(fh::kRadius, std::vector<double>{1e-3, 0.0, 1e-3}, "m"); });
+  gw::test::require_schema_error(kPath, read_packing, fh::kRadius, "row 1: 0 (allowed: > 0 m)");
+  write_packing([](gw::h5::File& f) { f.write(fh::kMass, std::vector<double>{8e-6, 8e-6}, "kg"); });
+  gw::test::require_schema_error(kPath, read_packing, fh::kMass, "expected 3, found 2");
+  write_packing([](gw::h5::File& f) { f.write(fh::kPosition, std::vector<double>(9, std::nan("")), {3, 3}, "m"); });
+  gw::test::require_schema_error(kPath, read_packing, fh::kPosition, "entry 0 is not finite");
+  write_packing([](gw::h5::File& f) { f.write(fh::kRadius, std::vector<double>{}, "m"); });
+  gw::test::require_schema_error(kPath, read_packing, fh::kRadius, "no particles");
   std::remove(kPath.c_str());
 }

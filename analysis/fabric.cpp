@@ -30,30 +30,9 @@ void read_particles(const h5::File& f, Fabric& fab) {
   for (std::size_t p = 0; p < fab.position.size(); ++p) fab.position[p] = row3(in.position, p);
 }
 
-/// A /material attribute, or `fallback` when the file has none.
-double material_or(const h5::File& f, const char* name, double fallback) {
-  return f.has_attr("material", name) ? f.get_attr_double("material", name) : fallback;
-}
-
-/// The run's pair law from /material, for per-contact columns an older file lacks (zeros without
-/// /material): the tangential law acts only when frictional, μ > 0 and k_t > 0 (dem/contact_params.h).
-struct LawFallback {
-  double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0;  ///< [N/m], [N/m], [kg/s], [kg/s]
-};
-LawFallback material_law(const h5::File& f) {
-  LawFallback law;
-  law.k_n = material_or(f, "k_n", 0.0);
-  law.gamma_n = material_or(f, "gamma_n", 0.0);
-  if (material_or(f, "mu", 0.0) > 0 && material_or(f, "k_t", 0.0) > 0) {
-    law.k_t = material_or(f, "k_t", 0.0);
-    law.gamma_t = material_or(f, "gamma_t", 0.0);
-  }
-  return law;
-}
-
 void read_contacts(const h5::File& f, Fabric& fab) {
   const fabric_h5::Contacts in = fabric_h5::read_contacts(f, fab.n_particles());
-  const LawFallback law = material_law(f);
+  const fabric_h5::PairLaw law = in.has_gamma ? fabric_h5::PairLaw{} : fabric_h5::read_material_law(f);
   fab.contacts.resize(in.size());
   for (std::size_t c = 0; c < in.size(); ++c) {
     Contact& k = fab.contacts[c];
@@ -77,9 +56,9 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
   // Walls are the run's /walls entries; a file without them may still name up to a box's six faces.
   const std::size_t n_walls = fab.walls.empty() ? 6 : fab.walls.size();
   const fabric_h5::WallContacts in = fabric_h5::read_wall_contacts(f, fab.n_particles(), n_walls);
-  if (!in.has_k && in.size() > 0 && !f.exists("material"))
-    throw InputError(f.path(), "material", "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
-  const LawFallback law = material_law(f);
+  if (!in.has_k && in.size() > 0 && !f.exists(fabric_h5::kMaterial))
+    throw InputError(f.path(), fabric_h5::kMaterial, "wall contacts without /fabric/walls/k_n need /material k_n, k_t, mu");
+  const fabric_h5::PairLaw law = in.has_k && in.has_gamma ? fabric_h5::PairLaw{} : fabric_h5::read_material_law(f);
   fab.wall_contacts.resize(in.size());
   for (std::size_t c = 0; c < in.size(); ++c) {
     WallContact& w = fab.wall_contacts[c];

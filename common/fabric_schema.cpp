@@ -60,7 +60,28 @@ std::vector<double> normals(const h5::File& f, const char* name, std::size_t n, 
   return v;
 }
 
+/// Attribute `kMaterial.name`, 0 when absent; finite and >= 0.
+double material_attr(const h5::File& f, const char* name, const char* units) {
+  if (!f.exists(kMaterial) || !f.has_attr(kMaterial, name)) return 0.0;
+  const double v = f.get_attr_double(kMaterial, name);
+  if (std::isfinite(v) && v >= 0) return v;
+  char msg[160];
+  std::snprintf(msg, sizeof msg, "%.6g%s%s (allowed: 0 <= %s < inf)", v, *units ? " " : "", units, name);
+  throw InputError(f.path(), std::string(kMaterial) + "." + name, msg);
+}
+
 }  // namespace
+
+PairLaw read_material_law(const h5::File& f) {
+  PairLaw law;
+  law.k_n = material_attr(f, kMaterialKN, "N/m");
+  law.gamma_n = material_attr(f, kMaterialGammaN, "kg/s");
+  if (material_attr(f, kMu, "") > 0 && material_attr(f, kMaterialKT, "N/m") > 0) {
+    law.k_t = material_attr(f, kMaterialKT, "N/m");
+    law.gamma_t = material_attr(f, kMaterialGammaT, "kg/s");
+  }
+  return law;
+}
 
 void write_box(h5::File& f, const Box& b, const std::string& p) {
   f.set_attr(p + kBox, kLo, std::vector<double>(b.lo.begin(), b.lo.end()));

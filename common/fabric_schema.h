@@ -1,12 +1,12 @@
 #pragma once
 /// \file fabric_schema.h
 /// The one owner of run.h5's contact-fabric layout `/fabric`, `/fabric/walls`, of the walls `/walls` and
-/// of the packing `/box`, `/particles` it belongs to (docs/hdf5_schema.md, `run.h5`): the names of its datasets and attributes, its writers
-/// (dem/run_writer.cpp, and analysis/fabric.cpp's write_fabric for fabricated run files) and its
-/// validating reads (analysis/fabric.cpp's read_fabric). A dataset of the wrong shape, a value not
-/// finite, an index out of range or a value out of its physical range is a one-line gw::InputError
-/// naming the file and the dataset; an unreadable file a gw::IoError. No Eigen types, so every room may
-/// include it.
+/// of the packing `/box`, `/material`, `/particles` it belongs to (docs/hdf5_schema.md, `run.h5`): the
+/// names of its datasets and attributes, its writers (dem/run_writer.cpp, and analysis/fabric.cpp's
+/// write_fabric for fabricated run files) and its validating reads (analysis/fabric.cpp's read_fabric).
+/// A dataset of the wrong shape, a value not finite, an index out of range or a value out of its
+/// physical range is a one-line gw::InputError naming the file and the dataset (an attribute as
+/// `group.name`); an unreadable file a gw::IoError. No Eigen types, so every room may include it.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -56,6 +56,18 @@ inline constexpr char kMass[] = "particles/mass";                ///< N [kg], > 
 inline constexpr char kVelocity[] = "particles/velocity";        ///< N x 3 at the snapshot [m/s]
 inline constexpr char kAngularVelocity[] = "particles/angular_velocity";  ///< N x 3 at the snapshot [rad/s]
 
+// The run's material: the pair law the per-contact columns of older files fall back on.
+inline constexpr char kMaterial[] = "material";         ///< group; the attrs below
+inline constexpr char kDensity[] = "density";           ///< [kg/m³]
+inline constexpr char kMaterialKN[] = "k_n";            ///< [N/m]
+inline constexpr char kMaterialKT[] = "k_t";            ///< [N/m]
+inline constexpr char kMaterialGammaN[] = "gamma_n";    ///< [kg/s]
+inline constexpr char kMaterialGammaT[] = "gamma_t";    ///< [kg/s]
+inline constexpr char kMu[] = "mu";                     ///< friction coefficient [1]
+inline constexpr char kContactTime[] = "t_c";           ///< [s]
+inline constexpr char kRestitution[] = "restitution";   ///< [1]
+inline constexpr char kDt[] = "dt";                     ///< [s]
+
 // The run's walls (run.h5 /walls), which the wall contacts' indices point into.
 inline constexpr char kRunWalls[] = "walls";                     ///< group; attr kNames (absent: no walls)
 inline constexpr char kRunWallPosition0[] = "walls/position0";   ///< n_walls, along the axis at t = 0 [m]
@@ -96,6 +108,16 @@ struct Particles {
   std::vector<double> radius, mass;       ///< N each [m], [kg]
   std::size_t size() const { return radius.size(); }
 };
+
+/// The pair law of the run.
+struct PairLaw {
+  double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0;  ///< [N/m], [N/m], [kg/s], [kg/s]
+};
+
+/// The pair law /material records, for the per-contact columns an older file lacks: k_n, gamma_n, and
+/// k_t, gamma_t when mu > 0 and k_t > 0 (the tangential law acts only then, dem/contact_params.h); an
+/// absent attribute (or group) reads 0. Each attribute read must be finite and >= 0.
+PairLaw read_material_law(const h5::File& f);
 
 /// Writes /box under `prefix`.
 void write_box(h5::File& f, const Box& box, const std::string& prefix = "");

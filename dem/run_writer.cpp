@@ -88,15 +88,16 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
   const std::string root = group.empty() ? "/" : group;
   fabric_h5::write_box(f, {{{s.box.lo.x, s.box.lo.y, s.box.lo.z}}, {{s.box.hi.x, s.box.hi.y, s.box.hi.z}},
                            {{s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]}}}, p);
-  f.set_attr(p + "material", "density", s.density);
-  f.set_attr(p + "material", "k_n", s.params.k_n);
-  f.set_attr(p + "material", "k_t", s.params.k_t);
-  f.set_attr(p + "material", "gamma_n", s.params.gamma_n);
-  f.set_attr(p + "material", "gamma_t", s.params.gamma_t);
-  f.set_attr(p + "material", "mu", s.params.mu);
-  f.set_attr(p + "material", "t_c", t_c);
-  f.set_attr(p + "material", "restitution", restitution);
-  f.set_attr(p + "material", "dt", rs.dt);
+  const std::string material = p + fabric_h5::kMaterial;
+  f.set_attr(material, fabric_h5::kDensity, s.density);
+  f.set_attr(material, fabric_h5::kMaterialKN, s.params.k_n);
+  f.set_attr(material, fabric_h5::kMaterialKT, s.params.k_t);
+  f.set_attr(material, fabric_h5::kMaterialGammaN, s.params.gamma_n);
+  f.set_attr(material, fabric_h5::kMaterialGammaT, s.params.gamma_t);
+  f.set_attr(material, fabric_h5::kMu, s.params.mu);
+  f.set_attr(material, fabric_h5::kContactTime, t_c);
+  f.set_attr(material, fabric_h5::kRestitution, restitution);
+  f.set_attr(material, fabric_h5::kDt, rs.dt);
   const std::size_t n = s.particles.size();
   f.write(p + fabric_h5::kRadius, s.particles.radius, {n}, "m");
   f.write(p + fabric_h5::kMass, s.particles.mass, {n}, "kg");

@@ -255,3 +255,37 @@ TEST_CASE("fabric: the packing's box and particles read back, and hostile ones n
   gw::test::require_schema_error(kPath, read_packing, fh::kRadius, "no particles");
   std::remove(kPath.c_str());
 }
+
+TEST_CASE("fabric: the material's pair law, the fallback of older files, is read validated", "[common][fabric_h5]") {
+  const auto write_material = [](double mu, double k_t) {
+    write_file([&](gw::h5::File& f) {
+      f.set_attr(fh::kMaterial, fh::kMaterialKN, 1e5);
+      f.set_attr(fh::kMaterial, fh::kMaterialKT, k_t);
+      f.set_attr(fh::kMaterial, fh::kMaterialGammaN, 0.5);
+      f.set_attr(fh::kMaterial, fh::kMaterialGammaT, 0.25);
+      f.set_attr(fh::kMaterial, fh::kMu, mu);
+    });
+  };
+  write_material(0.5, 5e4);
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    const fh::PairLaw law = fh::read_material_law(f);
+    CHECK(law.k_n == 1e5);
+    CHECK(law.k_t == 5e4);
+    CHECK(law.gamma_t == 0.25);
+  }
+  write_material(0.0, 5e4);  // frictionless: no tangential law
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    const fh::PairLaw law = fh::read_material_law(f);
+    CHECK(law.k_t == 0);
+    CHECK(law.gamma_t == 0);
+    CHECK(law.gamma_n == 0.5);
+  }
+  const auto read_law = [](const gw::h5::File& f) { fh::read_material_law(f); };
+  write_material(std::nan(""), 5e4);
+  gw::test::require_schema_error(kPath, read_law, "material.mu", "nan (allowed: 0 <= mu < inf)");
+  write_material(0.5, -5e4);
+  gw::test::require_schema_error(kPath, read_law, "material.k_t", "-50000 N/m (allowed: 0 <= k_t < inf)");
+  std::remove(kPath.c_str());
+}

@@ -1,7 +1,10 @@
 #include "dem/run_writer.h"
 
+#include <cmath>
 #include <string>
 
+#include "common/fabric_schema.h"
+#include "common/probe_schema.h"
 #include "dem/energy_balance.h"
 
 namespace gw::dem {
@@ -14,101 +17,57 @@ std::vector<double> flatten(const std::vector<Vec3>& v) {
   return out;
 }
 
+void append(std::vector<double>& out, const Vec3& x) { out.insert(out.end(), {x.x, x.y, x.z}); }
+
 void write_fabric(h5::File& f, const System& s, const std::string& p) {
   const Fabric fab = extract_fabric(s);
-  const std::size_t n = fab.contacts.size();
-  std::vector<std::int64_t> ci, cj;
-  std::vector<Vec3> branch, normal, ft;
-  std::vector<double> overlap, fn;
-  std::vector<std::uint8_t> sliding;
-  for (const auto& c : fab.contacts) {
-    ci.push_back(c.i);
-    cj.push_back(c.j);
-    branch.push_back(c.branch);
-    normal.push_back(c.normal);
-    ft.push_back(c.f_t);
-    overlap.push_back(c.overlap);
-    fn.push_back(c.f_n);
-    sliding.push_back(c.sliding ? 1 : 0);
-  }
   const bool fr = s.frictional();
-  f.write(p + "fabric/i", ci, {n});
-  f.write(p + "fabric/j", cj, {n});
-  f.write(p + "fabric/branch", flatten(branch), {n, 3}, "m");
-  f.write(p + "fabric/normal", flatten(normal), {n, 3}, "1");
-  f.write(p + "fabric/overlap", overlap, {n}, "m");
-  f.write(p + "fabric/f_n", fn, {n}, "N");
-  f.write(p + "fabric/f_t", flatten(ft), {n, 3}, "N");
-  f.write(p + "fabric/k_n", std::vector<double>(n, s.params.k_n), {n}, "N/m");
-  f.write(p + "fabric/k_t", std::vector<double>(n, fr ? s.params.k_t : 0.0), {n}, "N/m");
-  f.write(p + "fabric/gamma_n", std::vector<double>(n, s.params.gamma_n), {n}, "kg/s");
-  f.write(p + "fabric/gamma_t", std::vector<double>(n, fr ? s.params.gamma_t : 0.0), {n}, "kg/s");
-  f.write(p + "fabric/sliding", sliding, {n});
-  const std::size_t nw = fab.wall_contacts.size();
-  std::vector<std::int64_t> wp, ww;
-  std::vector<Vec3> wn;
-  std::vector<double> wo, wf;
-  std::vector<std::uint8_t> wsl;
-  for (const auto& c : fab.wall_contacts) {
-    wp.push_back(c.particle);
-    ww.push_back(c.wall);
-    wn.push_back(c.normal);
-    wo.push_back(c.overlap);
-    wf.push_back(c.f_n);
-    wsl.push_back(c.sliding ? 1 : 0);
-  }
-  f.write(p + "fabric/walls/particle", wp, {nw});
-  f.write(p + "fabric/walls/wall", ww, {nw});
-  f.write(p + "fabric/walls/normal", flatten(wn), {nw, 3}, "1");
-  f.write(p + "fabric/walls/overlap", wo, {nw}, "m");
-  f.write(p + "fabric/walls/f_n", wf, {nw}, "N");
   // Walls reuse the pair law (design.md §3): the same stiffnesses and dashpots per contact.
-  f.write(p + "fabric/walls/k_n", std::vector<double>(nw, s.params.k_n), {nw}, "N/m");
-  f.write(p + "fabric/walls/k_t", std::vector<double>(nw, fr ? s.params.k_t : 0.0), {nw}, "N/m");
-  f.write(p + "fabric/walls/gamma_n", std::vector<double>(nw, s.params.gamma_n), {nw}, "kg/s");
-  f.write(p + "fabric/walls/gamma_t", std::vector<double>(nw, fr ? s.params.gamma_t : 0.0), {nw}, "kg/s");
-  f.write(p + "fabric/walls/sliding", wsl, {nw});
-  f.set_attr(p + "fabric", "time", s.time);
+  const double k_t = fr ? s.params.k_t : 0.0, gamma_t = fr ? s.params.gamma_t : 0.0;
+  fabric_h5::Contacts c;
+  for (const auto& k : fab.contacts) {
+    c.i.push_back(k.i), c.j.push_back(k.j), c.sliding.push_back(k.sliding ? 1 : 0);
+    append(c.branch, k.branch), append(c.normal, k.normal), append(c.f_t, k.f_t);
+    c.overlap.push_back(k.overlap), c.f_n.push_back(k.f_n);
+  }
+  const std::size_t n = c.size();
+  c.k_n.assign(n, s.params.k_n), c.k_t.assign(n, k_t), c.gamma_n.assign(n, s.params.gamma_n), c.gamma_t.assign(n, gamma_t);
+  fabric_h5::write_contacts(f, c, p);
+  fabric_h5::WallContacts w;
+  for (const auto& k : fab.wall_contacts) {
+    w.particle.push_back(k.particle), w.wall.push_back(k.wall), w.sliding.push_back(k.sliding ? 1 : 0);
+    append(w.normal, k.normal);
+    w.overlap.push_back(k.overlap), w.f_n.push_back(k.f_n);
+  }
+  const std::size_t nw = w.size();
+  w.k_n.assign(nw, s.params.k_n), w.k_t.assign(nw, k_t), w.gamma_n.assign(nw, s.params.gamma_n), w.gamma_t.assign(nw, gamma_t);
+  fabric_h5::write_wall_contacts(f, w, p);
+  f.set_attr(p + fabric_h5::kFabric, fabric_h5::kTime, s.time);
 }
 
 /// /walls: every wall's inward normal, position at t = 0 and at the end of the run (the fabric snapshot).
 void write_walls(h5::File& f, const System& s, const std::string& p) {
-  if (s.walls.empty()) return;
-  const std::size_t nw = s.walls.size();
-  std::vector<double> x0, x, normal;
-  std::string names;
+  fabric_h5::WallPlanes out;
   for (const Wall& w : s.walls) {
-    x0.push_back(w.position0);
-    x.push_back(w.position);
+    out.position0.push_back(w.position0);
+    out.position.push_back(w.position);
     Vec3 n{};
     n[w.axis] = w.inward();
-    normal.insert(normal.end(), {n.x, n.y, n.z});
-    names += (names.empty() ? "" : ",") + w.name;
+    append(out.normal, n);
+    out.names.push_back(w.name);
   }
-  f.write(p + "walls/position0", x0, {nw}, "m");
-  f.write(p + "walls/position", x, {nw}, "m");
-  f.write(p + "walls/normal", normal, {nw, 3}, "1");
-  f.set_attr(p + "walls", "names", names);
+  fabric_h5::write_wall_planes(f, out, p);
 }
 
 void write_probes(h5::File& f, const System& s, const RunSettings& rs, const RunRecord& r, const std::string& p) {
-  const std::size_t nt = r.probe_time.size(), nw = s.walls.size(), nl = rs.slabs.size();
-  f.write(p + "probes/time", r.probe_time, {nt}, "s");
-  f.set_attr(p + "probes", "axis", std::string("xyz").substr(rs.slabs.axis, 1));
-  if (rs.perturbation.kind != LayerPerturbation::Kind::kNone)
-    f.set_attr(p + "probes", "source", rs.source_position());
-  if (nw) {
-    f.write(p + "probes/walls/sigma_n", r.wall_stress, {nt, nw}, "Pa");
-    f.write(p + "probes/walls/position", r.wall_position, {nt, nw}, "m");
-    std::string names;
-    for (const Wall& w : s.walls) names += (names.empty() ? "" : ",") + w.name;
-    f.set_attr(p + "probes/walls/sigma_n", "names", names);
-    f.set_attr(p + "probes/walls/sigma_n", "P0", rs.pressure);
-    if (rs.pressure > 0) {  // the seed's Fig. 2 and 3 plot σ_n / P0
-      std::vector<double> scaled(r.wall_stress);
-      for (double& v : scaled) v /= rs.pressure;
-      f.write(p + "probes/walls/sigma_n_over_P0", scaled, {nt, nw}, "1");
-    }
+  const std::size_t nt = r.probe_time.size(), nl = rs.slabs.size();
+  const std::string g = probe_h5::group_path(p.empty() ? "" : p.substr(0, p.size() - 1));
+  const bool sourced = rs.perturbation.kind != LayerPerturbation::Kind::kNone;
+  probe_h5::write_time(f, g, r.probe_time, rs.slabs.axis, sourced ? rs.source_position() : std::nan(""));
+  if (!s.walls.empty()) {
+    std::vector<std::string> names;
+    for (const Wall& w : s.walls) names.push_back(w.name);
+    probe_h5::write_walls(f, g, nt, names, r.wall_stress, r.wall_position, rs.pressure, true);
   }
   if (nl) {
     std::vector<double> z, th;
@@ -116,12 +75,8 @@ void write_probes(h5::File& f, const System& s, const RunSettings& rs, const Run
       z.push_back(rs.slabs.centre(k));
       th.push_back(rs.slabs.thickness(k));
     }
-    f.write(p + "probes/layers/z", z, {nl}, "m");
-    f.write(p + "probes/layers/thickness", th, {nl}, "m");
-    f.write(p + "probes/layers/stress", r.layer_stress, {nt, nl, 6}, "Pa");
-    f.write(p + "probes/layers/displacement", r.layer_displacement, {nt, nl, 3}, "m");
-    f.write(p + "probes/layers/velocity", r.layer_velocity, {nt, nl, 3}, "m/s");
-    f.write(p + "probes/layers/angular_velocity", r.layer_angular_velocity, {nt, nl, 3}, "rad/s");
+    probe_h5::write_layers(f, g, nt, z, th, r.layer_stress, r.layer_displacement, r.layer_velocity,
+                           &r.layer_angular_velocity);
   }
 }
 
@@ -131,28 +86,27 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
                double t_c, double restitution, const std::string& group) {
   const std::string p = group.empty() ? "" : group + "/";
   const std::string root = group.empty() ? "/" : group;
-  f.set_attr(p + "box", "lo", std::vector<double>{s.box.lo.x, s.box.lo.y, s.box.lo.z});
-  f.set_attr(p + "box", "hi", std::vector<double>{s.box.hi.x, s.box.hi.y, s.box.hi.z});
-  f.set_attr(p + "box", "periodic", std::vector<double>{double(s.box.periodic[0]), double(s.box.periodic[1]),
-                                                    double(s.box.periodic[2])});
-  f.set_attr(p + "material", "density", s.density);
-  f.set_attr(p + "material", "k_n", s.params.k_n);
-  f.set_attr(p + "material", "k_t", s.params.k_t);
-  f.set_attr(p + "material", "gamma_n", s.params.gamma_n);
-  f.set_attr(p + "material", "gamma_t", s.params.gamma_t);
-  f.set_attr(p + "material", "mu", s.params.mu);
-  f.set_attr(p + "material", "t_c", t_c);
-  f.set_attr(p + "material", "restitution", restitution);
-  f.set_attr(p + "material", "dt", rs.dt);
+  fabric_h5::write_box(f, {{{s.box.lo.x, s.box.lo.y, s.box.lo.z}}, {{s.box.hi.x, s.box.hi.y, s.box.hi.z}},
+                           {{s.box.periodic[0], s.box.periodic[1], s.box.periodic[2]}}}, p);
+  const std::string material = p + fabric_h5::kMaterial;
+  f.set_attr(material, fabric_h5::kDensity, s.density);
+  f.set_attr(material, fabric_h5::kMaterialKN, s.params.k_n);
+  f.set_attr(material, fabric_h5::kMaterialKT, s.params.k_t);
+  f.set_attr(material, fabric_h5::kMaterialGammaN, s.params.gamma_n);
+  f.set_attr(material, fabric_h5::kMaterialGammaT, s.params.gamma_t);
+  f.set_attr(material, fabric_h5::kMu, s.params.mu);
+  f.set_attr(material, fabric_h5::kContactTime, t_c);
+  f.set_attr(material, fabric_h5::kRestitution, restitution);
+  f.set_attr(material, fabric_h5::kDt, rs.dt);
   const std::size_t n = s.particles.size();
-  f.write(p + "particles/radius", s.particles.radius, {n}, "m");
-  f.write(p + "particles/mass", s.particles.mass, {n}, "kg");
-  f.write(p + "particles/position0", flatten(r.position0), {n, 3}, "m");
+  f.write(p + fabric_h5::kRadius, s.particles.radius, {n}, "m");
+  f.write(p + fabric_h5::kMass, s.particles.mass, {n}, "kg");
+  f.write(p + fabric_h5::kPosition0, flatten(r.position0), {n, 3}, "m");
   std::vector<Vec3> wrapped;
   for (const Vec3& x : s.particles.position) wrapped.push_back(s.box.wrap(x));
-  f.write(p + "particles/position", flatten(wrapped), {n, 3}, "m");
-  f.write(p + "particles/velocity", flatten(s.particles.velocity), {n, 3}, "m/s");
-  f.write(p + "particles/angular_velocity",
+  f.write(p + fabric_h5::kPosition, flatten(wrapped), {n, 3}, "m");
+  f.write(p + fabric_h5::kVelocity, flatten(s.particles.velocity), {n, 3}, "m/s");
+  f.write(p + fabric_h5::kAngularVelocity,
           flatten(s.particles.has_rotation() ? s.particles.omega : std::vector<Vec3>(n)), {n, 3}, "rad/s");
   write_fabric(f, s, p);
   write_walls(f, s, p);

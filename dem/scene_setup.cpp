@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "common/pulse.h"
 #include "common/step_count.h"
 #include "dem/contact_params.h"
+#include "dem/particle_order.h"
 #include "dem/regular_packing.h"
 #include "dem/random_scene.h"
 
@@ -301,7 +303,15 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
     sc.fail("probes.n_slabs", "only for random, file and list packings: a regular packing's slabs are its layers (packing.n_layers)");
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double skin = sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m");
-  s.list = NeighbourList(skin);
+  if (!s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs()) {
+    // A frictional preparation's (or packing file's) springs, carried over to the run's list (the
+    // Engine keeps springs that match its list, engine.h): the numbering stays, the list is rebuilt.
+    std::vector<std::uint32_t> same(s.particles.size());
+    std::iota(same.begin(), same.end(), 0u);
+    renumber(s, same, skin);
+  } else {
+    s.list = NeighbourList(skin);
+  }
   check_particles(sc, s, type, skin);
   check_overlaps(sc, s, sc.get_double("packing.max_initial_overlap", 0.05, Range::closed(0.0, 1.0), "radii"));
 

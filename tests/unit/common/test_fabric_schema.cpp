@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <unistd.h>
 #include <tuple>
 #include <vector>
 
@@ -25,7 +26,8 @@ namespace fh = gw::fabric_h5;
 
 namespace {
 
-const std::string kPath = "test_fabric_schema.h5";
+// One file per process: CTest runs each test case in its own process, side by side (-j).
+const std::string kPath = "test_fabric_schema." + std::to_string(getpid()) + ".h5";
 constexpr std::size_t kNParticles = 3, kNWalls = 2;
 
 /// Two pair contacts (0-1 along x, 1-2 along z) and one wall contact (particle 2 on wall 1, normal -z).
@@ -116,7 +118,7 @@ TEST_CASE("fabric: an older file without dashpots or wall contacts reads with th
   {  // drop the dashpots: copy every column but them
     const gw::h5::File in(kPath, gw::h5::File::Mode::kRead);
     const fh::Contacts c = fh::read_contacts(in, kNParticles);
-    gw::h5::File f("test_fabric_schema_old.h5", gw::h5::File::Mode::kCreate);
+    gw::h5::File f("test_fabric_schema_old." + std::to_string(getpid()) + ".h5", gw::h5::File::Mode::kCreate);
     f.write(fh::kI, c.i, {2});
     f.write(fh::kJ, c.j, {2});
     for (const auto& [name, v, w] : {std::tuple{fh::kBranch, c.branch, 3}, std::tuple{fh::kNormal, c.normal, 3},
@@ -126,13 +128,13 @@ TEST_CASE("fabric: an older file without dashpots or wall contacts reads with th
     f.write(fh::kSliding, c.sliding, {2});
     f.close();
   }
-  const gw::h5::File f("test_fabric_schema_old.h5", gw::h5::File::Mode::kRead);
+  const gw::h5::File f("test_fabric_schema_old." + std::to_string(getpid()) + ".h5", gw::h5::File::Mode::kRead);
   const fh::Contacts c = fh::read_contacts(f, kNParticles);
   CHECK_FALSE(c.has_gamma);
   CHECK(c.gamma_n.empty());
   const fh::WallContacts w = fh::read_wall_contacts(f, kNParticles, kNWalls);
   CHECK(w.size() == 0);
-  std::remove("test_fabric_schema_old.h5");
+  std::remove(("test_fabric_schema_old." + std::to_string(getpid()) + ".h5").c_str());
   std::remove(kPath.c_str());
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "common/errors.h"
@@ -21,7 +22,8 @@ namespace ph = gw::probe_h5;
 
 namespace {
 
-const std::string kPath = "test_probe_schema.h5";
+// One file per process: CTest runs each test case in its own process, side by side (-j).
+const std::string kPath = "test_probe_schema." + std::to_string(getpid()) + ".h5";
 constexpr std::size_t kNt = 4, kNl = 3, kNw = 2;
 
 /// Entry k of a series = offset + k / 8 (exact in binary), so a wrong stride or swap shows.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "common/errors.h"
@@ -19,7 +20,8 @@ namespace sh = gw::stiffness_h5;
 
 namespace {
 
-const std::string kPath = "test_stiffness_schema.h5";
+// One file per process: CTest runs each test case in its own process, side by side (-j).
+const std::string kPath = "test_stiffness_schema." + std::to_string(getpid()) + ".h5";
 
 /// A minimal stiffness.h5: the relaxed Voigt tensor (entry k = k + 1), rho_bulk, volume, a column and
 /// the scene direction; `edit` then changes it.

@@ -166,7 +166,9 @@ TEST_CASE("between walls a stress-controlled top wall brings both walls and the 
 }
 
 TEST_CASE("friction during preparation gives a looser, less connected packing", "[preparation]") {
-  System fr = build(scene(500, 62e3, kPoly, "mu = 1.0\n")), fl = build(scene(500, 62e3, kPoly, "mu = 0.0\n"));
+  std::string frictional = scene(500, 62e3, kPoly, "mu = 1.0\n");
+  frictional.insert(frictional.find("[packing]"), "mu = 1.0\n");  // the run frictional too: it keeps the springs
+  System fr = build(frictional), fl = build(scene(500, 62e3, kPoly, "mu = 0.0\n"));
   const PackingStats a = packing_stats(fr, 2), b = packing_stats(fl, 4);  // rattlers: < 2 contacts with friction (the summary's rule), < 4 without
   INFO("mu_prep = 1: phi " << a.volume_fraction << ", Z' " << a.coordination_no_rattlers << "; mu_prep = 0: phi "
                            << b.volume_fraction << ", Z' " << b.coordination_no_rattlers);
@@ -184,4 +186,39 @@ TEST_CASE("friction during preparation gives a looser, less connected packing", 
     INFO("axis " << k << ": " << a.stress[k] << " Pa");
     CHECK(std::abs(a.stress[k] - 62e3) <= 0.02 * 62e3);
   }
+}
+
+TEST_CASE("a frictional packing read from its file starts with the springs it was prepared with", "[preparation]") {
+  // packing.save writes the springs (docs/hdf5_schema.md /packing/springs); packing.type = "file" reads
+  // them onto the list built from the stored positions, and the run's Engine keeps them. The state is
+  // the same numbers either way, so the forces at t = 0 agree bit for bit (the list is built from the
+  // same positions in the same order, the sums run in the same order).
+  const std::string path = "prep_friction_springs.h5";
+  std::remove(path.c_str());
+  std::string text = scene(300, 62e3, kPoly, "mu = 1.0\n");
+  text.insert(text.find("[packing.radii]"), "save = \"" + path + "\"\n");  // a key of [packing]
+  text.insert(text.find("[packing]"), "mu = 0.5\n");                       // a frictional run: a key of [material]
+  System a = build(text);
+  const std::string file_scene =
+      "[material]\ndensity = 2000.0\nk_n = 1.0e5\ngamma_n = 0.04\nk_t_ratio = 0.2\nmu = 0.5\n[packing]\ntype = \"file\"\nfile = \"" +
+      path + "\"\n[time]\nn_steps = 0\n";
+  System b = build(file_scene);
+  REQUIRE(a.particles.size() == b.particles.size());
+  REQUIRE(a.pair_spring.size() == a.list.n_pairs());
+  REQUIRE(b.pair_spring.size() == b.list.n_pairs());
+  REQUIRE(a.list.n_pairs() == b.list.n_pairs());
+  double norm = 0;
+  for (std::size_t e = 0; e < a.list.n_pairs(); ++e) {
+    CHECK(a.list.first()[e] == b.list.first()[e]);
+    CHECK(a.list.partner()[e] == b.list.partner()[e]);
+    CHECK(a.pair_spring.list()[e].x == b.pair_spring.list()[e].x);
+    CHECK(a.pair_spring.list()[e].z == b.pair_spring.list()[e].z);
+    norm += a.pair_spring.list()[e].x * a.pair_spring.list()[e].x;
+  }
+  CHECK(norm > 0);  // the preparation's springs are there, not zeros
+  for (std::size_t i = 0; i < a.particles.size(); ++i) {
+    CHECK(a.particles.force[i].x == b.particles.force[i].x);
+    CHECK(a.particles.force[i].z == b.particles.force[i].z);
+  }
+  std::remove(path.c_str());
 }

@@ -51,7 +51,24 @@ int signal_dof(ProbeField field, int component, int axis) {
   }
 }
 
+namespace {
+double lattice_bound(const Fabric& fabric, int axis, int dof);
+}  // namespace
+
 double lattice_speed_bound(const Fabric& fabric, int axis, int dof) {
+  // A degenerate cell (e.g. the fabric a run left after its contacts slid apart: no bond along the axis)
+  // has no lattice bound: 0, the estimates unlabelled, rather than an error that ends the tool outside
+  // its exit-code contract after the run.
+  try {
+    return lattice_bound(fabric, axis, dof);
+  } catch (const std::invalid_argument&) {
+    return 0.0;
+  }
+}
+
+namespace {
+/// lattice_speed_bound() without the guard.
+double lattice_bound(const Fabric& fabric, int axis, int dof) {
   if (fabric.n_particles() == 0 || fabric.contacts.empty()) return 0.0;
   Eigen::Vector3d dir = Eigen::Vector3d::Zero();
   dir[axis] = 1.0;
@@ -72,6 +89,7 @@ double lattice_speed_bound(const Fabric& fabric, int axis, int dof) {
   bulk.wall_contacts.clear();
   return max_group_velocity(primitive_cell(bulk, p), dir, dof).v_max;
 }
+}  // namespace
 
 double disordered_speed_bound(const Fabric& fabric, int axis, int dof) {
   if (dof > 2 || fabric.contacts.empty()) return 0.0;

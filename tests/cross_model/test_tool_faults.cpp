@@ -396,3 +396,21 @@ TEST_CASE("continuum_wave: a stiffness file's absurd density, or a run of too ma
   CHECK(gw::test::run_tool(cont + " --stiffness " + st, log) == 0);
   fs::remove_all(dir);
 }
+
+TEST_CASE("dem_run: a tangential dashpot of 1e300 is a blow-up (4) with the run kept, not a crash after it", "[cross_model][faults]") {
+  // Issue 17 defect 1's reproduce command. The Coulomb limit caps the force, the state turns non-finite,
+  // the blow-up check stops the run and the file is written; then the summary's lattice speed bound met
+  // a fabric whose contacts had all opened (no bond along the axis) and its std::invalid_argument ended
+  // dem_run with exit 1. Now the bound is absent for such a fabric and the exit code is the contract's.
+  const fs::path dir = scratch("gamma_t");
+  const std::string out = (dir / "g.h5").string(), log = (dir / "g.log").string();
+  const int code = gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig4_periodic.toml -o " + out +
+                                          " --set material.gamma_t=1e300 --set time.duration=4e-5 --set packing.n_x=4 --set packing.n_y=4",
+                                      log);
+  const std::string text = gw::test::slurp(log);
+  INFO(text);
+  CHECK(code == 4);
+  CHECK(text.find("numerical blow-up") != std::string::npos);
+  CHECK(fs::exists(out));
+  fs::remove_all(dir);
+}

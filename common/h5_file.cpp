@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <limits>
+#include <set>
 
 #include "common/errors.h"
 
@@ -23,6 +24,15 @@ const QuietErrors quiet_errors;
 
 /// deflate's largest compression ratio (zlib's technical details: 1032:1), rounded up.
 constexpr double kMaxCompression = 1100.0;
+
+/// The open files (ids) whose link lookup HDF5 failed on. libhdf5 1.10's state after such a failure (a
+/// corrupt group heap claiming exabytes: the allocation fails) is unreliable, and a later lookup in the same
+/// file can segfault inside the library (tests/fuzz/crashes/stiffness_h5/crash-a408…, third lookup), so
+/// such a file is refused from then on. The files of one process are read from one thread.
+std::set<long long>& corrupt_files() {
+  static std::set<long long> ids;
+  return ids;
+}
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw IoError("HDF5 file '" + path + "': " + what);
@@ -165,12 +175,15 @@ File::File(const std::string& name, const void* image, std::size_t size) : path_
 }
 
 File::~File() {
-  if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+  if (id_ < 0) return;
+  corrupt_files().erase(id_);
+  H5Fclose(static_cast<hid_t>(id_));
 }
 
 void File::close() {
   if (id_ < 0) return;
   const hid_t id = static_cast<hid_t>(id_);
+  corrupt_files().erase(id_);
   id_ = -1;
   // H5Fflush first: it reports a failed write of the cached metadata, and a failed H5Fclose alone can
   // leave the library holding the half-written file until exit.
@@ -233,11 +246,23 @@ void File::set_attr(const std::string& object, const std::string& name, const st
 
 bool File::exists(const std::string& name) const {
   if (name == "/") return true;
+  const auto refuse = [&] {
+    throw InputError(path_, name, "HDF5 cannot read the groups on this path (corrupt file?)");
+  };
+  if (corrupt_files().count(id_)) refuse();
+  // H5Lexists: > 0 present, 0 absent, < 0 the lookup failed (not the same as absent).
+  const auto link = [&](const std::string& n) {
+    const htri_t e = H5Lexists(id_, n.c_str(), H5P_DEFAULT);
+    if (e < 0) {
+      corrupt_files().insert(id_);
+      refuse();
+    }
+    return e > 0;
+  };
   std::size_t pos = 0;
-  while ((pos = name.find('/', pos + 1)) != std::string::npos) {
-    if (H5Lexists(id_, name.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
-  }
-  return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0;
+  while ((pos = name.find('/', pos + 1)) != std::string::npos)
+    if (!link(name.substr(0, pos))) return false;
+  return link(name);
 }
 
 std::vector<double> File::read_double(const std::string& name, std::vector<std::size_t>* dims) const {

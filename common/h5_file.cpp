@@ -25,10 +25,11 @@ const QuietErrors quiet_errors;
 /// deflate's largest compression ratio (zlib's technical details: 1032:1), rounded up.
 constexpr double kMaxCompression = 1100.0;
 
-/// The open files (ids) whose link lookup HDF5 failed on. libhdf5 1.10's state after such a failure (a
-/// corrupt group heap claiming exabytes: the allocation fails) is unreliable, and a later lookup in the same
-/// file can segfault inside the library (tests/fuzz/crashes/stiffness_h5/crash-a408…, third lookup), so
-/// such a file is refused from then on. The files of one process are read from one thread.
+/// The open files (ids) that HDF5 failed to read (a lookup, an open, a read). libhdf5 1.10's state after
+/// such a failure on a corrupt file (a group heap claiming exabytes: the allocation fails) is unreliable,
+/// and a later lookup in the same file can segfault inside the library (tests/fuzz/crashes/stiffness_h5/:
+/// crash-a408… after two failed lookups, crash-78e0… after a failed open), so such a file is refused from
+/// then on. The files of one process are read from one thread.
 std::set<long long>& corrupt_files() {
   static std::set<long long> ids;
   return ids;
@@ -36,6 +37,18 @@ std::set<long long>& corrupt_files() {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw IoError("HDF5 file '" + path + "': " + what);
+}
+
+/// A read of `file` that HDF5 failed: reported, and the file refused from then on (corrupt_files).
+[[noreturn]] void fail_read(hid_t file, const std::string& path, const std::string& what) {
+  corrupt_files().insert(file);
+  fail(path, what);
+}
+
+/// Refuses to read `name` from a file that HDF5 failed to read before.
+void check_readable(hid_t file, const std::string& path, const std::string& name) {
+  if (corrupt_files().count(file))
+    throw InputError(path, name, "not read: HDF5 failed to read this file before (corrupt file?)");
 }
 
 template <class T>
@@ -95,8 +108,9 @@ void write_impl(hid_t file, const std::string& path, const std::string& name, co
 template <class T>
 std::vector<T> read_impl(hid_t file, const std::string& path, const std::string& name,
                          std::vector<std::size_t>* dims) {
+  check_readable(file, path, name);
   hid_t ds = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  if (ds < 0) fail(path, "missing dataset '" + name + "'");
+  if (ds < 0) fail_read(file, path, "missing dataset '" + name + "'");
   // Numbers of at most 8 bytes, as every grainwave file stores them: HDF5 converts any other float or
   // integer width, allocating a conversion buffer of at least one element (a corrupt type can claim
   // hundreds of MB per element).
@@ -135,14 +149,15 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   herr_t st = n ? H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Sclose(space);
   H5Dclose(ds);
-  if (st < 0) fail(path, "cannot read dataset '" + name + "'");
+  if (st < 0) fail_read(file, path, "cannot read dataset '" + name + "'");
   if (dims) dims->assign(hd.begin(), hd.end());
   return out;
 }
 
 hid_t open_object(hid_t file, const std::string& path, const std::string& object) {
+  check_readable(file, path, object);
   hid_t obj = H5Oopen(file, object.c_str(), H5P_DEFAULT);
-  if (obj < 0) fail(path, "missing object '" + object + "'");
+  if (obj < 0) fail_read(file, path, "missing object '" + object + "'");
   return obj;
 }
 
@@ -246,16 +261,13 @@ void File::set_attr(const std::string& object, const std::string& name, const st
 
 bool File::exists(const std::string& name) const {
   if (name == "/") return true;
-  const auto refuse = [&] {
-    throw InputError(path_, name, "HDF5 cannot read the groups on this path (corrupt file?)");
-  };
-  if (corrupt_files().count(id_)) refuse();
+  check_readable(id_, path_, name);
   // H5Lexists: > 0 present, 0 absent, < 0 the lookup failed (not the same as absent).
   const auto link = [&](const std::string& n) {
     const htri_t e = H5Lexists(id_, n.c_str(), H5P_DEFAULT);
     if (e < 0) {
       corrupt_files().insert(id_);
-      refuse();
+      throw InputError(path_, name, "HDF5 cannot read the groups on this path (corrupt file?)");
     }
     return e > 0;
   };
@@ -278,7 +290,7 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
     H5Oclose(obj);
-    fail(path_, "missing attribute '" + name + "' on '" + object + "'");
+    fail_read(id_, path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t type = H5Aget_type(attr);
   // One string of the stored size: a file may claim another shape or a size larger than it stores, and
@@ -305,7 +317,7 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
   H5Tclose(type);
   H5Aclose(attr);
   H5Oclose(obj);
-  if (st < 0) fail(path_, "cannot read attribute '" + name + "'");
+  if (st < 0) fail_read(id_, path_, "cannot read attribute '" + name + "'");
   while (!out.empty() && out.back() == '\0') out.pop_back();
   return out;
 }
@@ -315,7 +327,7 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
     H5Oclose(obj);
-    fail(path_, "missing attribute '" + name + "' on '" + object + "'");
+    fail_read(id_, path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t space = H5Aget_space(attr);
   hssize_t n = H5Sget_simple_extent_npoints(space);
@@ -324,7 +336,7 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
   H5Sclose(space);
   H5Aclose(attr);
   H5Oclose(obj);
-  if (st < 0) fail(path_, "cannot read attribute '" + name + "'");
+  if (st < 0) fail_read(id_, path_, "cannot read attribute '" + name + "'");
   return out;
 }
 
@@ -333,6 +345,7 @@ bool File::has_attr(const std::string& object, const std::string& name) const {
   hid_t obj = open_object(id_, path_, object);
   const htri_t yes = H5Aexists(obj, name.c_str());
   H5Oclose(obj);
+  if (yes < 0) fail_read(id_, path_, "cannot read the attributes of '" + object + "'");
   return yes > 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <set>
@@ -136,7 +137,11 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   // The shape is only a claim of the file: before allocating, it must fit the bytes the file stores for
   // the dataset (times the best ratio HDF5's deflate filter reaches, for compressed datasets).
   const double claimed = static_cast<double>(n) * static_cast<double>(sizeof(T));
-  const double stored = static_cast<double>(H5Dget_storage_size(ds));
+  // A corrupt layout can claim a storage size beyond the file itself (tests/fuzz/crashes/continuum_h5/
+  // crash-4051…: 35 TB claimed in a 23 KB file), so the stored bytes count up to the file's size only.
+  hsize_t file_size = 0;
+  if (H5Fget_filesize(file, &file_size) < 0) file_size = 0;
+  const double stored = std::min(static_cast<double>(H5Dget_storage_size(ds)), static_cast<double>(file_size));
   if (overflow || claimed > kMaxCompression * stored + 64.0) {
     H5Sclose(space);
     H5Dclose(ds);

@@ -2,8 +2,10 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <set>
 
 #include "common/errors.h"
 
@@ -24,8 +26,30 @@ const QuietErrors quiet_errors;
 /// deflate's largest compression ratio (zlib's technical details: 1032:1), rounded up.
 constexpr double kMaxCompression = 1100.0;
 
+/// The open files (ids) that HDF5 failed to read (a lookup, an open, a read). libhdf5 1.10's state after
+/// such a failure on a corrupt file (a group heap claiming exabytes: the allocation fails) is unreliable,
+/// and a later lookup in the same file can segfault inside the library (tests/fuzz/crashes/stiffness_h5/:
+/// crash-a408… after two failed lookups, crash-78e0… after a failed open), so such a file is refused from
+/// then on. The files of one process are read from one thread.
+std::set<long long>& corrupt_files() {
+  static std::set<long long> ids;
+  return ids;
+}
+
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw IoError("HDF5 file '" + path + "': " + what);
+}
+
+/// A read of `file` that HDF5 failed: reported, and the file refused from then on (corrupt_files).
+[[noreturn]] void fail_read(hid_t file, const std::string& path, const std::string& what) {
+  corrupt_files().insert(file);
+  fail(path, what);
+}
+
+/// Refuses to read `name` from a file that HDF5 failed to read before.
+void check_readable(hid_t file, const std::string& path, const std::string& name) {
+  if (corrupt_files().count(file))
+    throw InputError(path, name, "not read: HDF5 failed to read this file before (corrupt file?)");
 }
 
 template <class T>
@@ -85,8 +109,9 @@ void write_impl(hid_t file, const std::string& path, const std::string& name, co
 template <class T>
 std::vector<T> read_impl(hid_t file, const std::string& path, const std::string& name,
                          std::vector<std::size_t>* dims) {
+  check_readable(file, path, name);
   hid_t ds = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  if (ds < 0) fail(path, "missing dataset '" + name + "'");
+  if (ds < 0) fail_read(file, path, "missing dataset '" + name + "'");
   // Numbers of at most 8 bytes, as every grainwave file stores them: HDF5 converts any other float or
   // integer width, allocating a conversion buffer of at least one element (a corrupt type can claim
   // hundreds of MB per element).
@@ -112,7 +137,11 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   // The shape is only a claim of the file: before allocating, it must fit the bytes the file stores for
   // the dataset (times the best ratio HDF5's deflate filter reaches, for compressed datasets).
   const double claimed = static_cast<double>(n) * static_cast<double>(sizeof(T));
-  const double stored = static_cast<double>(H5Dget_storage_size(ds));
+  // A corrupt layout can claim a storage size beyond the file itself (tests/fuzz/crashes/continuum_h5/
+  // crash-4051…: 35 TB claimed in a 23 KB file), so the stored bytes count up to the file's size only.
+  hsize_t file_size = 0;
+  if (H5Fget_filesize(file, &file_size) < 0) file_size = 0;
+  const double stored = std::min(static_cast<double>(H5Dget_storage_size(ds)), static_cast<double>(file_size));
   if (overflow || claimed > kMaxCompression * stored + 64.0) {
     H5Sclose(space);
     H5Dclose(ds);
@@ -125,14 +154,15 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   herr_t st = n ? H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Sclose(space);
   H5Dclose(ds);
-  if (st < 0) fail(path, "cannot read dataset '" + name + "'");
+  if (st < 0) fail_read(file, path, "cannot read dataset '" + name + "'");
   if (dims) dims->assign(hd.begin(), hd.end());
   return out;
 }
 
 hid_t open_object(hid_t file, const std::string& path, const std::string& object) {
+  check_readable(file, path, object);
   hid_t obj = H5Oopen(file, object.c_str(), H5P_DEFAULT);
-  if (obj < 0) fail(path, "missing object '" + object + "'");
+  if (obj < 0) fail_read(file, path, "missing object '" + object + "'");
   return obj;
 }
 
@@ -165,12 +195,15 @@ File::File(const std::string& name, const void* image, std::size_t size) : path_
 }
 
 File::~File() {
-  if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+  if (id_ < 0) return;
+  corrupt_files().erase(id_);
+  H5Fclose(static_cast<hid_t>(id_));
 }
 
 void File::close() {
   if (id_ < 0) return;
   const hid_t id = static_cast<hid_t>(id_);
+  corrupt_files().erase(id_);
   id_ = -1;
   // H5Fflush first: it reports a failed write of the cached metadata, and a failed H5Fclose alone can
   // leave the library holding the half-written file until exit.
@@ -233,11 +266,20 @@ void File::set_attr(const std::string& object, const std::string& name, const st
 
 bool File::exists(const std::string& name) const {
   if (name == "/") return true;
+  check_readable(id_, path_, name);
+  // H5Lexists: > 0 present, 0 absent, < 0 the lookup failed (not the same as absent).
+  const auto link = [&](const std::string& n) {
+    const htri_t e = H5Lexists(id_, n.c_str(), H5P_DEFAULT);
+    if (e < 0) {
+      corrupt_files().insert(id_);
+      throw InputError(path_, name, "HDF5 cannot read the groups on this path (corrupt file?)");
+    }
+    return e > 0;
+  };
   std::size_t pos = 0;
-  while ((pos = name.find('/', pos + 1)) != std::string::npos) {
-    if (H5Lexists(id_, name.substr(0, pos).c_str(), H5P_DEFAULT) <= 0) return false;
-  }
-  return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0;
+  while ((pos = name.find('/', pos + 1)) != std::string::npos)
+    if (!link(name.substr(0, pos))) return false;
+  return link(name);
 }
 
 std::vector<double> File::read_double(const std::string& name, std::vector<std::size_t>* dims) const {
@@ -253,7 +295,7 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
     H5Oclose(obj);
-    fail(path_, "missing attribute '" + name + "' on '" + object + "'");
+    fail_read(id_, path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t type = H5Aget_type(attr);
   // One string of the stored size: a file may claim another shape or a size larger than it stores, and
@@ -280,7 +322,7 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
   H5Tclose(type);
   H5Aclose(attr);
   H5Oclose(obj);
-  if (st < 0) fail(path_, "cannot read attribute '" + name + "'");
+  if (st < 0) fail_read(id_, path_, "cannot read attribute '" + name + "'");
   while (!out.empty() && out.back() == '\0') out.pop_back();
   return out;
 }
@@ -290,7 +332,7 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
     H5Oclose(obj);
-    fail(path_, "missing attribute '" + name + "' on '" + object + "'");
+    fail_read(id_, path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t space = H5Aget_space(attr);
   hssize_t n = H5Sget_simple_extent_npoints(space);
@@ -299,7 +341,7 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
   H5Sclose(space);
   H5Aclose(attr);
   H5Oclose(obj);
-  if (st < 0) fail(path_, "cannot read attribute '" + name + "'");
+  if (st < 0) fail_read(id_, path_, "cannot read attribute '" + name + "'");
   return out;
 }
 
@@ -308,6 +350,7 @@ bool File::has_attr(const std::string& object, const std::string& name) const {
   hid_t obj = open_object(id_, path_, object);
   const htri_t yes = H5Aexists(obj, name.c_str());
   H5Oclose(obj);
+  if (yes < 0) fail_read(id_, path_, "cannot read the attributes of '" + object + "'");
   return yes > 0;
 }
 

@@ -68,14 +68,8 @@ std::vector<ProbePair> probe_pairs(const ProbeSeries& pr, const PairSpec& spec) 
     }
   }
   if (spec.positions.size() == 2 && pr.n_l() > 0) {
-    const std::vector<double>* field = nullptr;
     std::size_t width = 3;
-    switch (spec.signal.field) {
-      case ProbeField::kStress: field = &pr.stress; width = 6; break;
-      case ProbeField::kDisplacement: field = &pr.displacement; break;
-      case ProbeField::kVelocity: field = &pr.velocity; break;
-      case ProbeField::kAngularVelocity: field = &pr.angular_velocity; break;
-    }
+    const std::vector<double>* field = &probe_field(pr, spec.signal.field, &width);
     if (field->size() != nt * pr.n_l() * width) return out;  // e.g. no angular velocities in a continuum file
     const std::size_t l0 = pr.nearest_layer(spec.positions[0]), l1 = pr.nearest_layer(spec.positions[1]);
     const auto c = static_cast<std::size_t>(spec.signal.component);

@@ -83,17 +83,22 @@ ProbeSeries read_probe_series(const h5::File& f, const std::string& group) {
   return s;
 }
 
-LayerSignals layer_signals(const ProbeSeries& pr, ProbeField field, int component) {
-  const std::vector<double>* src = nullptr;
-  int width = 3;
+const std::vector<double>& probe_field(const ProbeSeries& pr, ProbeField field, std::size_t* width) {
+  *width = field == ProbeField::kStress ? 6 : 3;
   switch (field) {
-    case ProbeField::kStress: src = &pr.stress; width = 6; break;
-    case ProbeField::kDisplacement: src = &pr.displacement; break;
-    case ProbeField::kVelocity: src = &pr.velocity; break;
-    case ProbeField::kAngularVelocity: src = &pr.angular_velocity; break;
+    case ProbeField::kStress: return pr.stress;
+    case ProbeField::kDisplacement: return pr.displacement;
+    case ProbeField::kVelocity: return pr.velocity;
+    case ProbeField::kAngularVelocity: return pr.angular_velocity;
   }
-  if (component < 0 || component >= width) throw InputError("", "component", "component out of range");
-  const std::size_t nt = pr.n_t(), nl = pr.n_l(), w = static_cast<std::size_t>(width);
+  return pr.velocity;  // not reached: every enumerator is handled
+}
+
+LayerSignals layer_signals(const ProbeSeries& pr, ProbeField field, int component) {
+  std::size_t w = 3;
+  const std::vector<double>* src = &probe_field(pr, field, &w);
+  if (component < 0 || static_cast<std::size_t>(component) >= w) throw InputError("", "component", "component out of range");
+  const std::size_t nt = pr.n_t(), nl = pr.n_l();
   if (src->size() != nt * nl * w) throw InputError("", probe_h5::kProbes, "the field is missing or has the wrong size");
   LayerSignals s;
   s.n_t = nt;

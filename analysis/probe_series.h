@@ -64,6 +64,10 @@ ProbeSeries read_probe_series(const h5::File& f, const std::string& group = "");
 /// Which probed field a layer signal comes from.
 enum class ProbeField { kStress, kDisplacement, kVelocity, kAngularVelocity };
 
+/// The n_t × n_l × width array of `field` in `probes` (empty when the file has none, e.g. a continuum's
+/// angular velocity) and its width: 6 for stress, 3 otherwise.
+const std::vector<double>& probe_field(const ProbeSeries& probes, ProbeField field, std::size_t* width);
+
 /// Component `component` (0–5 for stress in Voigt order, 0–2 otherwise) of `field` as layer signals.
 /// Needs uniform sampling and uniformly spaced layers (relative tolerance 1e-6, the float round-off of
 /// written times); throws gw::InputError otherwise or for a missing field. The column is taken as

@@ -18,15 +18,9 @@ constexpr std::size_t kMaxTimes = 400, kMaxPlanes = 240;
 
 /// The layer field a model's speeds are timed on, at layer l over time.
 std::vector<double> timed_series(const ModelProbes& m, std::size_t l) {
-  const an::ProbeSeries& p = m.probes;
-  const auto c = static_cast<std::size_t>(m.spec.signal.component);
-  switch (m.spec.signal.field) {
-    case an::ProbeField::kVelocity: return p.layer_series(p.velocity, 3, l, c);
-    case an::ProbeField::kDisplacement: return p.layer_series(p.displacement, 3, l, c);
-    case an::ProbeField::kAngularVelocity: return p.layer_series(p.angular_velocity, 3, l, c);
-    case an::ProbeField::kStress: return p.layer_series(p.stress, 6, l, c);
-  }
-  return {};
+  std::size_t width = 3;
+  const std::vector<double>& field = an::probe_field(m.probes, m.spec.signal.field, &width);
+  return m.probes.layer_series(field, width, l, static_cast<std::size_t>(m.spec.signal.component));
 }
 
 }  // namespace
@@ -54,7 +48,8 @@ json space_time_section(const std::vector<const ModelProbes*>& models, const std
   for (const ModelProbes* m : models) {
     const an::ProbeSeries& q = m->probes;
     if (q.n_l() < 8 || q.n_t() < 16) continue;  // a continuum with two probe planes has no picture
-    if (m->spec.signal.field == an::ProbeField::kAngularVelocity && q.angular_velocity.empty()) continue;
+    std::size_t width = 3;
+    if (an::probe_field(q, m->spec.signal.field, &width).size() != q.n_t() * q.n_l() * width) continue;  // e.g. no spins
     // Shown up to three transits of the column at its slowest measured front (the picture of the first
     // crossings; a record for a dispersion fit may hold dozens), else the whole record.
     std::size_t n_t = q.n_t();

@@ -156,14 +156,15 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
 }
 
 std::optional<KelvinVoigt> continuum_material(const gw::h5::File& f, int axis, int component) {
-  if (!f.exists("continuum/C_voigt") || !f.has_attr("continuum", "rho")) return std::nullopt;
+  const std::optional<ContinuumVoigt> m = read_continuum_voigt(f);
+  if (!m) return std::nullopt;
   // The modulus of a plane wave along `axis` polarized along `component`: C_{a c a c} in Voigt form.
   static const int voigt[3][3] = {{0, 5, 4}, {5, 1, 3}, {4, 3, 2}};
-  const int v = voigt[axis][component];
+  const auto v = static_cast<std::size_t>(voigt[axis][component]);
   KelvinVoigt kv;
-  kv.modulus = f.read_double("continuum/C_voigt")[static_cast<std::size_t>(v * 6 + v)];
-  kv.viscosity = f.exists("continuum/eta_voigt") ? f.read_double("continuum/eta_voigt")[static_cast<std::size_t>(v * 6 + v)] : 0.0;
-  kv.rho = f.get_attr_double("continuum", "rho");
+  kv.modulus = m->c[v * 6 + v];
+  kv.viscosity = m->eta.empty() ? 0.0 : m->eta[v * 6 + v];
+  kv.rho = m->rho;
   return kv;
 }
 

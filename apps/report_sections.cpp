@@ -9,6 +9,7 @@
 
 #include "analysis/group_velocity.h"
 #include "analysis/spectrum.h"
+#include "common/dataset_reads.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/scene.h"
@@ -150,12 +151,24 @@ json layer_section(const std::vector<const ModelProbes*>& models, const an::Band
   return out;
 }
 
+std::optional<ContinuumVoigt> read_continuum_voigt(const gw::h5::File& f) {
+  if (!f.exists("continuum/C_voigt")) return std::nullopt;
+  ContinuumVoigt m;
+  m.c = gw::h5::read_finite(f, "continuum/C_voigt", {6, 6});
+  if (f.exists("continuum/eta_voigt")) m.eta = gw::h5::read_finite(f, "continuum/eta_voigt", {6, 6});
+  m.rho = f.has_attr("continuum", "rho") ? f.get_attr_double("continuum", "rho") : 0.0;
+  if (!(m.rho > 0) || !std::isfinite(m.rho))
+    throw gw::InputError(f.path(), "continuum.rho", "the continuum's density must be finite and > 0 kg/m^3");
+  return m;
+}
+
 std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& cont) {
   const gw::h5::File f(path, gw::h5::File::Mode::kRead);
   gw::Scene scene = scene_of(f);
-  if (scene.get_string("perturbation.type", "none", {}).rfind("layer_", 0) != 0 || cont.probes.n_l() == 0 ||
-      !f.exists("continuum/C_voigt"))
+  if (scene.get_string("perturbation.type", "none", {}).rfind("layer_", 0) != 0 || cont.probes.n_l() == 0)
     return std::nullopt;
+  const std::optional<ContinuumVoigt> material = read_continuum_voigt(f);
+  if (!material) return std::nullopt;
   const int axis = cont.probes.axis;
   const int dof = an::signal_dof(cont.spec.signal.field, cont.spec.signal.component, axis);
   if (dof > 2) return std::nullopt;  // a rotation: the Cauchy continuum has none
@@ -163,10 +176,11 @@ std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& 
   const double n_layers = static_cast<double>(regular ? scene.get_int("packing.n_layers", 60, 2, 1000000)
                                                       : scene.get_int("probes.n_slabs", 2, 2, 1000000));
   const std::vector<double> lo = f.get_attr_doubles("box", "lo"), hi = f.get_attr_doubles("box", "hi");
-  const std::vector<double> c = f.read_double("continuum/C_voigt"), n_cells = f.get_attr_doubles("continuum", "n_cells");
-  const double rho = f.get_attr_double("continuum", "rho"), degree = f.get_attr_double("continuum", "degree");
-  if (lo.size() != 3 || hi.size() != 3 || c.size() != 36 || n_cells.size() != 3 || !(rho > 0))
-    throw gw::InputError(path, "continuum", "C_voigt (36), rho > 0, n_cells (3) and box lo, hi (3) expected");
+  const std::vector<double>& c = material->c;
+  const std::vector<double> n_cells = f.get_attr_doubles("continuum", "n_cells");
+  const double rho = material->rho, degree = f.get_attr_double("continuum", "degree");
+  if (lo.size() != 3 || hi.size() != 3 || n_cells.size() != 3)
+    throw gw::InputError(path, "continuum", "n_cells (3) and box lo, hi (3) expected");
   const double length = hi[static_cast<std::size_t>(axis)] - lo[static_cast<std::size_t>(axis)], h = length / n_layers;
   // Christoffel along the axis: Γ_ik = C_{i a k a} (Voigt index of the pair (i, a): i = a ? i : 6 − i − a).
   const auto voigt = [](int i, int j) { return i == j ? i : 6 - i - j; };

@@ -11,12 +11,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "common/h5_file.h"
 #include "tool_run.h"
 
 namespace {
@@ -161,7 +163,24 @@ TEST_CASE("wave_report: a periodic column through every tool, figures and the sp
 
   REQUIRE(gw::test::run_tool(kReport + " --gallery .", log) == 0);
   CHECK(gw::test::slurp("index.html").find("rp_report/index.html") != std::string::npos);
-  for (const char* f : {"rp.h5", "rp.json", "rp.st.h5", "rp.st.json", "rp.c.h5", "index.html"}) std::remove(f);
+  // A continuum file whose material is not a 6 x 6 tensor, or whose density is not positive: bad input (2)
+  // naming the file and the dataset, not a read past the data.
+  for (int k = 0; k < 2; ++k) {
+    std::filesystem::copy_file("rp.c.h5", "rp_bad.c.h5", std::filesystem::copy_options::overwrite_existing);
+    {
+      gw::h5::File f("rp_bad.c.h5", gw::h5::File::Mode::kAppend);
+      if (k == 0) f.write("continuum/C_voigt", std::vector<double>{1.0}, "Pa");
+      else f.set_attr("continuum", "rho", -1.0);
+      f.close();
+    }
+    CHECK(gw::test::run_tool(kReport + " rp.h5 --stiffness rp.st.h5 --continuum rp_bad.c.h5 -o rp_bad_report", log) == 2);
+    const std::string text = gw::test::slurp(log);
+    INFO(text);
+    CHECK(text.find("rp_bad.c.h5") != std::string::npos);
+    CHECK(text.find(k == 0 ? "continuum/C_voigt" : "continuum.rho") != std::string::npos);
+  }
+  std::filesystem::remove_all("rp_bad_report");
+  for (const char* f : {"rp.h5", "rp.json", "rp.st.h5", "rp.st.json", "rp.c.h5", "rp_bad.c.h5", "index.html"}) std::remove(f);
   std::remove(log.c_str());
 }
 

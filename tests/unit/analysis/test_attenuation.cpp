@@ -45,19 +45,7 @@ std::vector<double> propagate(const std::vector<double>& x, double dt, const Lay
     Y[k] = X[k] * std::exp(std::complex<double>(-dw.alpha * z, -dw.wavenumber * z));
   }
   Y[0] = X[0];
-  std::vector<double> y(n, 0.0);
-  for (std::size_t m = 0; m < n; ++m) {
-    std::complex<double> s = 0.0;
-    const std::complex<double> step = std::polar(1.0, 2 * M_PI * static_cast<double>(m) / static_cast<double>(n));
-    std::complex<double> ph = 1.0;
-    for (std::size_t k = 0; k < Y.size(); ++k) {
-      const double weight = (k == 0 || 2 * k == n) ? 1.0 : 2.0;
-      s += weight * Y[k] * ph;
-      ph *= step;
-    }
-    y[m] = s.real() / static_cast<double>(n);
-  }
-  return y;
+  return inverse_real_fft(Y, n);
 }
 
 }  // namespace

@@ -201,7 +201,7 @@ Engine::Engine(System& system, double dt) : system_(&system), dt_(dt) {
   // preparation's, or a packing file's, dem/packing_file.h), are the contacts' history: they are kept
   // (and carried through the rebuild), so that the packing starts in the equilibrium it was relaxed to.
   // Anything else starts from xi = 0.
-  const bool carry = fr && !s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs();
+  const bool carry = fr && s.has_list_springs();
   const bool carry_walls = fr && s.wall_spring.size() == s.walls.size() &&
                            std::all_of(s.wall_spring.begin(), s.wall_spring.end(),
                                        [&](const std::vector<Vec3>& w) { return w.size() == s.particles.size(); });

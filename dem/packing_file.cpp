@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <unistd.h>
 #include <vector>
 
@@ -10,6 +9,7 @@
 #include "common/h5_file.h"
 #include "common/provenance.h"
 #include "dem/engine.h"
+#include "dem/particle_order.h"
 
 namespace gw::dem {
 
@@ -52,7 +52,7 @@ void write_contents(h5::File& f, const System& s, const PackingStats& st, const 
   f.set_attr(g, "mean_normal_force", st.mean_normal_force);
   // The tangential springs of a frictional preparation (one per pair of the list, and per particle and
   // wall), so that a run that reads the packing starts from the state a run that prepared it starts from.
-  if (!s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs()) {
+  if (s.has_list_springs()) {
     std::vector<std::int64_t> pairs;
     std::vector<double> xi;
     for (std::size_t e = 0; e < s.list.n_pairs(); ++e) {
@@ -98,8 +98,7 @@ void read_walls(const h5::File& f, System& s) {
 }
 
 /// The springs of /packing/springs onto the list of the packing as read (built here; the run's Engine
-/// keeps springs that match its list, dem/engine.h). Pairs are matched by their particles (i < j), the
-/// sign of a spring flipping with the pair's orientation (xi is odd under i <-> j).
+/// keeps springs that match its list, dem/engine.h), matched by their particles (assign_springs_by_pair).
 void read_springs(const h5::File& f, System& s, const std::string& path, const std::string& scene_file, const std::string& key) {
   if (!f.exists("packing/springs/xi")) return;
   std::vector<std::size_t> dp, dx;
@@ -108,7 +107,8 @@ void read_springs(const h5::File& f, System& s, const std::string& path, const s
   const std::size_t n = s.particles.size();
   if (dp.size() != 2 || dp[1] != 2 || dx.size() != 2 || dx[1] != 3 || dx[0] != dp[0])
     throw InputError(scene_file, key, path + ": /packing/springs/pairs must be M x 2 and /packing/springs/xi M x 3");
-  std::map<std::pair<std::uint32_t, std::uint32_t>, Vec3> by_pair;
+  std::vector<PairSpring> springs;
+  springs.reserve(dp[0]);
   for (std::size_t e = 0; e < dp[0]; ++e) {
     const std::int64_t i = pairs[2 * e], j = pairs[2 * e + 1];
     if (i < 0 || j < 0 || i >= static_cast<std::int64_t>(n) || j >= static_cast<std::int64_t>(n) || i == j)
@@ -117,17 +117,11 @@ void read_springs(const h5::File& f, System& s, const std::string& path, const s
     const Vec3 v{xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]};
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
       throw InputError(scene_file, key, path + ": /packing/springs/xi row " + std::to_string(e) + " is not finite");
-    if (i < j) by_pair[{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)}] = v;
-    else by_pair[{static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i)}] = -1.0 * v;
+    const auto a = static_cast<std::uint32_t>(i), b = static_cast<std::uint32_t>(j);
+    springs.push_back(a < b ? PairSpring{a, b, v} : PairSpring{b, a, -v});
   }
   rebuild_lists(s);
-  std::vector<Vec3>& out = s.pair_spring.edit();
-  out.assign(s.list.n_pairs(), Vec3{});
-  for (std::size_t e = 0; e < s.list.n_pairs(); ++e) {
-    const std::uint32_t i = s.list.first()[e], j = s.list.partner()[e];
-    const auto it = by_pair.find({std::min(i, j), std::max(i, j)});
-    if (it != by_pair.end()) out[e] = i < j ? it->second : -1.0 * it->second;
-  }
+  assign_springs_by_pair(s, std::move(springs));
   if (f.exists("packing/springs/walls")) {
     std::vector<std::size_t> dw;
     const std::vector<double> w = f.read_double("packing/springs/walls", &dw);

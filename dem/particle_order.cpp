@@ -31,17 +31,6 @@ std::vector<std::uint32_t> strip_order(const Particles& p, const Box& box) {
   return order;
 }
 
-namespace {
-
-/// A pair spring under the new numbering: (i, j) with i < j and ξ for that orientation.
-struct MovedSpring {
-  std::uint32_t i, j;
-  Vec3 xi;
-  bool operator<(const MovedSpring& o) const { return i != o.i ? i < o.i : j < o.j; }
-};
-
-}  // namespace
-
 void renumber(System& s, const std::vector<std::uint32_t>& order, double new_skin) {
   const std::size_t n = s.particles.size();
   if (order.size() != n) throw std::invalid_argument("renumber: the order must have one entry per sphere");
@@ -52,16 +41,15 @@ void renumber(System& s, const std::vector<std::uint32_t>& order, double new_ski
     new_index[order[k]] = k;
   }
   // The pair springs by their pairs' new numbers (the list's pairs are unique, so (i, j) identifies one).
-  std::vector<MovedSpring> moved;
-  const bool springs = !s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs();
+  std::vector<PairSpring> moved;
+  const bool springs = s.has_list_springs();
   if (springs) {
     const std::vector<Vec3>& xi = s.pair_spring.list();
     moved.reserve(xi.size());
     for (std::size_t e = 0; e < xi.size(); ++e) {
       const std::uint32_t i = new_index[s.list.first()[e]], j = new_index[s.list.partner()[e]];
-      moved.push_back(i < j ? MovedSpring{i, j, xi[e]} : MovedSpring{j, i, -xi[e]});
+      moved.push_back(i < j ? PairSpring{i, j, xi[e]} : PairSpring{j, i, -xi[e]});
     }
-    std::sort(moved.begin(), moved.end());
   }
   s.particles.reorder(order);
   for (auto& w : s.wall_spring)
@@ -73,15 +61,18 @@ void renumber(System& s, const std::vector<std::uint32_t>& order, double new_ski
   s.pair_spring.edit().clear();  // nothing to carry by the old numbers
   if (new_skin > 0) s.list = NeighbourList(new_skin);
   rebuild_lists(s);
-  if (!springs) return;
-  // The new list's pairs come in (i, j) order too: one merge puts each spring back on its pair.
+  if (springs) assign_springs_by_pair(s, std::move(moved));
+}
+
+void assign_springs_by_pair(System& s, std::vector<PairSpring> springs) {
+  std::sort(springs.begin(), springs.end());
   std::vector<Vec3>& xi = s.pair_spring.edit();
   xi.assign(s.list.n_pairs(), Vec3{});
-  std::size_t m = 0;
   for (std::size_t e = 0; e < xi.size(); ++e) {
-    const MovedSpring key{s.list.first()[e], s.list.partner()[e], {}};
-    while (m < moved.size() && moved[m] < key) ++m;
-    if (m < moved.size() && !(key < moved[m])) xi[e] = moved[m].xi;
+    const std::uint32_t i = s.list.first()[e], j = s.list.partner()[e];
+    const PairSpring key{std::min(i, j), std::max(i, j), {}};
+    const auto it = std::lower_bound(springs.begin(), springs.end(), key);
+    if (it != springs.end() && !(key < *it)) xi[e] = i < j ? it->xi : -it->xi;
   }
 }
 

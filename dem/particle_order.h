@@ -34,4 +34,15 @@ std::vector<std::uint32_t> strip_order(const Particles& p, const Box& box);
 /// the neighbour list by one with that skin (the pair springs carried over to its pairs all the same).
 void renumber(System& s, const std::vector<std::uint32_t>& order, double new_skin = 0);
 
+/// A tangential spring by the particles of its pair: i < j, ξ on i relative to j (odd under i <-> j).
+struct PairSpring {
+  std::uint32_t i, j;
+  Vec3 xi;
+  bool operator<(const PairSpring& o) const { return i != o.i ? i < o.i : j < o.j; }
+};
+
+/// Puts `springs` on the pairs of s.list as it stands (negated where a pair is listed as j, i), zero for
+/// the pairs not among them; what is not a pair of the list is dropped.
+void assign_springs_by_pair(System& s, std::vector<PairSpring> springs);
+
 }  // namespace gw::dem

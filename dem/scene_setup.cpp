@@ -303,7 +303,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
     sc.fail("probes.n_slabs", "only for random, file and list packings: a regular packing's slabs are its layers (packing.n_layers)");
   const double a_min = *std::min_element(s.particles.radius.begin(), s.particles.radius.end());
   const double skin = sc.get_double("neighbour.skin", 0.2 * a_min, kPos, "m");
-  if (!s.pair_spring.empty() && s.pair_spring.size() == s.list.n_pairs()) {
+  if (s.has_list_springs()) {
     // A frictional preparation's (or packing file's) springs, carried over to the run's list (the
     // Engine keeps springs that match its list, engine.h): the numbering stays, the list is rebuilt.
     std::vector<std::uint32_t> same(s.particles.size());

@@ -51,6 +51,8 @@ struct System {
 
   bool frictional() const { return params.frictional(); }
   bool has_walls() const { return !walls.empty(); }
+  /// One tangential spring per pair of the current neighbour list (a frictional history to carry).
+  bool has_list_springs() const { return !pair_spring.empty() && pair_spring.size() == list.n_pairs(); }
 };
 
 }  // namespace gw::dem

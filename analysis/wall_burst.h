@@ -7,11 +7,16 @@
 /// Windows. With the driven wall at z_w (at t = 0), the far wall at z_f, the first receiver at z_a and
 /// the last at z_b (z_w < z_a < z_b < z_f along the axis, or mirrored), and c_ref the largest speed in
 /// the medium (the long-wave speed of a lattice, whose group velocities are all below it; of a
-/// continuum, its wave speed), receiver j's window starts at
-///   s_j = t_source + |z_j − z_w| / c_ref − margin
-/// (nothing can have arrived earlier) and all windows last T = 2 |z_f − z_b| / c_ref: the echo from the
-/// far wall cannot reach z_b before s_b + margin + T, nor any nearer receiver before its own window ends.
-/// T is shortened to the record where the record ends first (`record_limited`).
+/// continuum, its wave speed), the first unwanted arrival at z_b (the echo) comes T0 = 2 |z_f − z_b| / c_ref
+/// after the earliest direct one. Receiver j's window starts at
+///   s_j = t_source + |z_j − z_w| / c_ref − lead,   lead = margin + (r/2) T0 / (1 − r/2)
+/// (nothing can have arrived earlier, and the start taper of fraction r, r T / 2 long, weighs only that
+/// quiet lead), and all windows last T = T0 + lead − margin: each ends `margin` before its receiver's
+/// first unwanted arrival. Where the record starts less than `lead` before the first arrival, the window
+/// starts with the record, keeps its end, and its start taper shrinks to the quiet samples there are.
+/// T is shortened to the record where the record ends first (`record_limited`). Every series is taken
+/// less its first sample (its rest value). The direct burst must have passed z_b by the end taper: the
+/// caller's geometry.
 #include <cstddef>
 #include <vector>
 

@@ -75,11 +75,9 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
     setup.position0 = walls ? m->spec.positions[0] : p.source + std::copysign(lead_in, to_far);
     setup.source_extent = (m->source_half_width + 0.5) * std::abs(dz);  // layers source ± W, each dz thick
     setup.period = m->spec.period;
-    // Tukey taper 10 % (wall_burst.h: the start taper sees only the quiet lead, shortened when the record
-    // starts sooner). Measured on seed_fig4_periodic: the undamped continuum's |alpha| <= 0.08 Np/m at
-    // 10 %, 0.011 at 20 %, 0.002 at 60 %, while the DEM's departure from the exact chain grows from
-    // -8..+2 % to +-13 % and +-21 % (longer tapers weigh the lattice's dispersed tail differently at near
-    // and far receivers).
+    // Tukey taper 10 % (wall_burst.h: the start taper sees only the quiet lead). Longer tapers lower the
+    // continuum's leakage floor but weigh the lattice's dispersed tail differently at near and far
+    // receivers (docs/seed_experiments.md gives both for seed_fig4_periodic).
     setup.taper = 0.1;
     if (freqs.empty()) {
       f_top = 0.25 / dt;

@@ -84,7 +84,7 @@ json mode_points(const an::LayerSignals& s, int n_components) {
   return {{"k", k}, {"omega", omega}};
 }
 
-/// The rotational branch as far as a periodic column measures it (issue 19 item 1: it has a cut-off and
+/// The rotational branch as far as a periodic column measures it (it has a cut-off and
 /// a near-zero group velocity at long waves, so no time of flight): its frequency at every mode
 /// k_n = 2 pi n / L from the mode fits (of the two coupled frequencies, the one nearest the lattice's
 /// rotational branch, else the higher: the S branch starts at 0) and the group velocity

@@ -1,5 +1,5 @@
 /// \file report_space_time.cpp
-/// The report's space–time picture (issue 18 item 5): the timed layer field over z and t for each model
+/// The report's space–time picture: the timed layer field over z and t for each model
 /// side by side, with the wave fronts of the measured speeds drawn over it.
 #include <algorithm>
 #include <cmath>

@@ -366,7 +366,8 @@ ColumnRun column_from_scene(Scene& scene, const h5::File* stiffness, const std::
   // centre too (after the scene's own planes, which keep their positions): the attenuation estimate needs
   // receivers downstream of the source (apps/report_attenuation.cpp), and the first probe plane of such a
   // scene is the perturbed layer itself. continuum.probe_layers = false keeps only probes.positions.
-  if (run.layer_height > 0.0 && scene.get_bool("continuum.probe_layers", true)) {
+  const bool probe_layers = scene.get_bool("continuum.probe_layers", true);  // read in every scene (a known key)
+  if (run.layer_height > 0.0 && probe_layers) {
     const double h = run.layer_height, lo = run.problem.lo[2];
     const auto n_layers = static_cast<long long>(std::llround((run.problem.hi[2] - lo) / h));
     std::vector<double>& planes = run.problem.probe_z;

@@ -166,4 +166,12 @@ TEST_CASE("pulse from scene reads keys and reports errors", "[pulse]") {
   auto noamp = gw::Scene::from_string("[drive]\nshape = \"step\"\nduration = 1.0\n", "a.toml");
   CHECK_THROWS_WITH(Pulse::from_scene(noamp, "drive", "m/s"), Catch::Contains("drive.amplitude"));
   CHECK_THROWS_AS(Pulse(Shape::kStep, 1.0, 0.0), std::invalid_argument);
+  // A tone burst's cycles: read (default 5), whole numbers 1..1000, the key named otherwise.
+  auto burst = gw::Scene::from_string("[drive]\nshape = \"tone_burst\"\namplitude = 1.0\nduration = 1e-4\ncycles = 3\n", "t.toml");
+  CHECK(Pulse::from_scene(burst, "drive", "m").cycles() == 3);
+  for (const char* cycles : {"0", "1001", "2.5"}) {
+    auto b = gw::Scene::from_string(std::string("[drive]\nshape = \"tone_burst\"\namplitude = 1.0\nduration = 1e-4\ncycles = ") + cycles + "\n", "t.toml");
+    INFO("cycles = " << cycles);
+    CHECK_THROWS_WITH(Pulse::from_scene(b, "drive", "m"), Catch::Contains("drive.cycles"));
+  }
 }

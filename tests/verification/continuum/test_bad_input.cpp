@@ -108,6 +108,10 @@ TEST_CASE("bad continuum input: clear errors naming the key", "[continuum][input
                 {"perturbation.type", "layer_shift or layer_kick"});
   require_error(kIsotropic + kBox + "[boundary]\nz = \"periodic\"\n[time]\nduration = 1.0\n"
                 "[perturbation]\ntype = \"layer_spin\"\namplitude = 1.0\n", "", {"layer_spin"});
+  // continuum.probe_layers is a boolean.
+  require_error(kIsotropic + kBox + "[boundary]\nz = \"periodic\"\n[time]\nduration = 1.0\n"
+                "[perturbation]\ntype = \"layer_shift\"\namplitude = 1.0e-6\n[continuum]\nprobe_layers = \"yes\"\n", "",
+                {"continuum.probe_layers"});
 }
 
 TEST_CASE("a mesh too coarse for the pulse is a warning with its nodes per wavelength", "[continuum][input]") {

@@ -28,8 +28,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
+#include "common/h5_file.h"
 #include "common/scene.h"
 #include "dem/engine.h"
 #include "dem/packing_preparation.h"
@@ -220,5 +222,28 @@ TEST_CASE("a frictional packing read from its file starts with the springs it wa
     CHECK(a.particles.force[i].x == b.particles.force[i].x);
     CHECK(a.particles.force[i].z == b.particles.force[i].z);
   }
+  // Hostile springs: a pair of one particle with itself, a non-finite spring, a wrong shape. Each is bad
+  // input naming the scene's key and the dataset.
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kAppend);
+    std::vector<std::size_t> dims;
+    std::vector<std::int64_t> pairs = f.read_int("packing/springs/pairs", &dims);
+    pairs.at(0) = pairs.at(1) = 0;  // row 0: particle 0 with itself
+    f.write("packing/springs/pairs", pairs, dims);
+    f.close();
+  }
+  CHECK_THROWS_WITH(build(file_scene), Catch::Contains("packing.file") && Catch::Contains("/packing/springs/pairs row 0"));
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kAppend);
+    std::vector<std::size_t> dims;
+    std::vector<std::int64_t> pairs = f.read_int("packing/springs/pairs", &dims);
+    pairs.at(1) = 1;  // a valid pair again
+    f.write("packing/springs/pairs", pairs, dims);
+    std::vector<double> xi = f.read_double("packing/springs/xi", &dims);
+    xi.at(0) = std::nan("");
+    f.write("packing/springs/xi", xi, dims, "m");
+    f.close();
+  }
+  CHECK_THROWS_WITH(build(file_scene), Catch::Contains("/packing/springs/xi row 0 is not finite"));
   std::remove(path.c_str());
 }

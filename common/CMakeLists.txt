@@ -1,6 +1,7 @@
 # gw_common: the small pieces every room may use (errors, Vec3, HDF5 wrapper, scene reader, provenance).
 add_library(gw_common STATIC
   h5_file.cpp
+  h5_read_driver.cpp
   scene.cpp
   provenance.cpp
   pulse.cpp

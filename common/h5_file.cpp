@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/errors.h"
+#include "common/h5_read_driver.h"
 
 namespace gw::h5 {
 namespace {
@@ -177,19 +178,21 @@ File::File(const std::string& path, Mode mode) : path_(path) {
     H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
     id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     H5Pclose(fapl);
+  } else if (mode == Mode::kRead) {
+    // Reads go through the checked driver (h5_read_driver.h): a corrupt file is an error, not a crash.
+    const hid_t fapl = static_cast<hid_t>(checked_read_fapl());
+    if (fapl >= 0) id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+    if (fapl >= 0) H5Pclose(fapl);
   } else {
-    id_ = H5Fopen(path.c_str(), mode == Mode::kRead ? H5F_ACC_RDONLY : H5F_ACC_RDWR, H5P_DEFAULT);
+    id_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   }
   if (id_ < 0) fail(path, mode == Mode::kCreate ? "cannot create" : "cannot open (missing or not HDF5)");
 }
 
 File::File(const std::string& name, const void* image, std::size_t size) : path_(name) {
-  // The core (memory) driver without a backing store, started from a copy of the image: H5Fopen reads
-  // the image and never opens `name` on disk.
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  const bool ok = fapl >= 0 && H5Pset_fapl_core(fapl, 64 * 1024, 0) >= 0 &&
-                  H5Pset_file_image(fapl, const_cast<void*>(image), size) >= 0;
-  if (ok && size > 0) id_ = H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl);
+  // The checked read driver started from a copy of the image: H5Fopen never opens `name` on disk.
+  const hid_t fapl = size > 0 ? static_cast<hid_t>(checked_read_fapl(image, size)) : -1;
+  if (fapl >= 0) id_ = H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl);
   if (fapl >= 0) H5Pclose(fapl);
   if (id_ < 0) fail(name, "cannot open (not HDF5)");
 }

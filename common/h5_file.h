@@ -1,6 +1,7 @@
 #pragma once
 /// \file h5_file.h
-/// A small RAII wrapper over the HDF5 C API: the only place that includes hdf5.h.
+/// A small RAII wrapper over the HDF5 C API: with its read driver (h5_read_driver.h), the only place that
+/// includes hdf5.h.
 /// Datasets are row-major double/int64/uint8 arrays with a `units` attribute; groups are created
 /// on demand from slash-separated paths ("probes/walls/sigma_n").
 #include <cstdint>

@@ -228,6 +228,23 @@ TEST_CASE("wave_report: a run file without /probes/time is bad input (2) naming 
   fs::remove_all(dir);
 }
 
+TEST_CASE("wave_report: corrupt files that crash libhdf5's own tools are bad input (2) read from disk", "[cross_model][faults]") {
+  // Two fuzzer findings whose object headers point at undefined addresses: h5dump segfaults on both
+  // (libhdf5 1.10's metadata accumulator); read through the checked driver they are errors naming the file.
+  const fs::path dir = scratch("corrupt_h5");
+  const std::string log = (dir / "log").string(), out = " --no-figures -o " + (dir / "report").string();
+  const std::string crashes = std::string(GW_SOURCE_DIR) + "/tests/fuzz/crashes/";
+  const std::string run = crashes + "../corpus/run_h5/periodic_column.h5";
+  const std::string continuum = crashes + "continuum_h5/crash-5de0b3867de19e10d727e28c8a15bbdefda47a8f";
+  const std::string stiffness = crashes + "stiffness_h5/crash-ab8359ac38f44741fbf314a9abc16fcc4f94756e";
+  for (const std::string& option : {" --continuum " + continuum, " --stiffness " + stiffness}) {
+    CHECK(gw::test::run_tool(kReport + " " + run + option + out, log) == 2);
+    INFO(gw::test::slurp(log));
+    CHECK(gw::test::slurp(log).find("crash-") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a duration and time step that make no step or too many are refused naming the key (2)", "[cross_model][faults]") {
   const fs::path dir = scratch("steps");
   const std::string log = (dir / "log").string(), out = " -q -o " + (dir / "out.h5").string();

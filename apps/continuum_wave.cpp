@@ -25,6 +25,7 @@
 #include "common/provenance.h"
 #include "common/scene.h"
 #include "common/temp_output.h"
+#include "common/continuum_schema.h"
 #include "continuum/column_setup.h"
 #include "continuum/elastic_wave_solver.h"
 #include "continuum/probe_writer.h"
@@ -61,19 +62,16 @@ void write_output(const Options& o, const gw::Scene& scene, const gc::ColumnRun&
     for (const auto& s : scene.overrides()) overrides += s + "\n";
     gw::write_provenance(f, "continuum_wave", scene.file(), scene.text(), overrides);
     const auto& p = run.problem;
-    f.set_attr("box", "lo", std::vector<double>(p.lo.begin(), p.lo.end()));
-    f.set_attr("box", "hi", std::vector<double>(p.hi.begin(), p.hi.end()));
-    f.set_attr("box", "periodic", std::vector<double>{1.0, 1.0, p.periodic_z ? 1.0 : 0.0});
-    f.set_attr("continuum", "degree", static_cast<double>(p.degree));
-    f.set_attr("continuum", "scheme", std::string(p.scheme == gc::TimeScheme::kLeapfrog ? "leapfrog" : "fourth_order"));
-    f.set_attr("continuum", "n_cells", std::vector<double>(p.n_cells.begin(), p.n_cells.end()));
-    f.set_attr("continuum", "dt", solver.dt());
-    f.set_attr("continuum", "rho", p.rho);
-    f.set_attr("continuum", "material", run.material_source);
-    f.set_attr("continuum", "viscosity", run.viscosity_source);
-    f.set_attr("continuum", "column", run.column_source);
-    f.write("continuum/C_voigt", flat(p.stiffness), {6, 6}, "Pa");
-    if (p.viscosity) f.write("continuum/eta_voigt", flat(*p.viscosity), {6, 6}, "Pa s");
+    gw::continuum_h5::Model m;
+    m.box = {{p.lo[0], p.lo[1], p.lo[2]}, {p.hi[0], p.hi[1], p.hi[2]}, {true, true, p.periodic_z}};
+    m.degree = static_cast<int>(p.degree);
+    m.scheme = p.scheme == gc::TimeScheme::kLeapfrog ? "leapfrog" : "fourth_order";
+    m.n_cells = {double(p.n_cells[0]), double(p.n_cells[1]), double(p.n_cells[2])};
+    m.dt = solver.dt(), m.rho = p.rho;
+    m.material = run.material_source, m.viscosity = run.viscosity_source, m.column = run.column_source;
+    m.c = flat(p.stiffness);
+    if (p.viscosity) m.eta = flat(*p.viscosity);
+    gw::continuum_h5::write_model(f, m);
     rec.write(f);
     // As run.h5 (docs/hdf5_schema.md): after a blow-up the file holds the samples up to the last finite one.
     f.set_attr("/", "steps_done", static_cast<double>(outcome.steps_done));

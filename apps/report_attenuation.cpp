@@ -10,6 +10,7 @@
 #include "analysis/damped_waves.h"
 #include "analysis/wall_burst.h"
 #include "apps/report_sections.h"
+#include "common/continuum_schema.h"
 #include "common/errors.h"
 
 namespace an = gw::analysis;
@@ -154,7 +155,7 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
 }
 
 std::optional<KelvinVoigt> continuum_material(const gw::h5::File& f, int axis, int component) {
-  const std::optional<ContinuumVoigt> m = read_continuum_voigt(f);
+  const std::optional<gw::continuum_h5::Model> m = gw::continuum_h5::read_model(f);
   if (!m) return std::nullopt;
   // The modulus of a plane wave along `axis` polarized along `component`: C_{a c a c} in Voigt form.
   static const int voigt[3][3] = {{0, 5, 4}, {5, 1, 3}, {4, 3, 2}};

@@ -9,6 +9,7 @@
 
 #include "analysis/group_velocity.h"
 #include "analysis/spectrum.h"
+#include "common/continuum_schema.h"
 #include "common/dataset_reads.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
@@ -64,12 +65,10 @@ ModelProbes read_model(const std::string& path, const std::string& label, const 
   const gw::h5::File f(path, gw::h5::File::Mode::kRead);
   gw::Scene scene = scene_of(f);
   m.scene_name = scene.get_string("scene.name", f.get_attr_string_or("/", "scene_file", ""), {});
-  const std::string box = group.empty() ? "box" : group + "/box";  // a sweep keeps one box per run
-  const std::vector<double> lo = f.get_attr_doubles(box, "lo"), hi = f.get_attr_doubles(box, "hi"),
-                            periodic = f.get_attr_doubles(box, "periodic");
-  if (lo.size() != 3 || hi.size() != 3 || periodic.size() != 3) throw gw::InputError(path, box, "lo, hi, periodic of size 3 expected");
+  // A sweep keeps one box per run.
+  const gw::fabric_h5::Box box = gw::fabric_h5::read_box(f, group.empty() ? "" : group + "/");
   const auto ax = static_cast<std::size_t>(m.probes.axis);
-  m.spec = an::pair_spec(scene, periodic[ax] != 0, hi[ax] - lo[ax]);
+  m.spec = an::pair_spec(scene, box.periodic[ax], box.hi[ax] - box.lo[ax]);
   m.pairs = an::probe_pairs(m.probes, m.spec);
   m.shifted_start = scene.get_string("perturbation.type", "none", {}) == "layer_shift";
   m.source_half_width = static_cast<int>(scene.get_int("perturbation.half_width", 0, 0, 1000000));
@@ -151,23 +150,12 @@ json layer_section(const std::vector<const ModelProbes*>& models, const an::Band
   return out;
 }
 
-std::optional<ContinuumVoigt> read_continuum_voigt(const gw::h5::File& f) {
-  if (!f.exists("continuum/C_voigt")) return std::nullopt;
-  ContinuumVoigt m;
-  m.c = gw::h5::read_finite(f, "continuum/C_voigt", {6, 6});
-  if (f.exists("continuum/eta_voigt")) m.eta = gw::h5::read_finite(f, "continuum/eta_voigt", {6, 6});
-  m.rho = f.has_attr("continuum", "rho") ? f.get_attr_double("continuum", "rho") : 0.0;
-  if (!(m.rho > 0) || !std::isfinite(m.rho))
-    throw gw::InputError(f.path(), "continuum.rho", "the continuum's density must be finite and > 0 kg/m^3");
-  return m;
-}
-
 std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& cont) {
   const gw::h5::File f(path, gw::h5::File::Mode::kRead);
   gw::Scene scene = scene_of(f);
   if (scene.get_string("perturbation.type", "none", {}).rfind("layer_", 0) != 0 || cont.probes.n_l() == 0)
     return std::nullopt;
-  const std::optional<ContinuumVoigt> material = read_continuum_voigt(f);
+  const std::optional<gw::continuum_h5::Model> material = gw::continuum_h5::read_model(f);
   if (!material) return std::nullopt;
   const int axis = cont.probes.axis;
   const int dof = an::signal_dof(cont.spec.signal.field, cont.spec.signal.component, axis);
@@ -175,13 +163,11 @@ std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& 
   const bool regular = scene.get_string("packing.type", "regular", {}) == "regular";
   const double n_layers = static_cast<double>(regular ? scene.get_int("packing.n_layers", 60, 2, 1000000)
                                                       : scene.get_int("probes.n_slabs", 2, 2, 1000000));
-  const std::vector<double> lo = f.get_attr_doubles("box", "lo"), hi = f.get_attr_doubles("box", "hi");
   const std::vector<double>& c = material->c;
-  const std::vector<double> n_cells = f.get_attr_doubles("continuum", "n_cells");
-  const double rho = material->rho, degree = f.get_attr_double("continuum", "degree");
-  if (lo.size() != 3 || hi.size() != 3 || n_cells.size() != 3)
-    throw gw::InputError(path, "continuum", "n_cells (3) and box lo, hi (3) expected");
-  const double length = hi[static_cast<std::size_t>(axis)] - lo[static_cast<std::size_t>(axis)], h = length / n_layers;
+  const std::array<double, 3>& n_cells = material->n_cells;
+  const double rho = material->rho, degree = material->degree;
+  const auto a = static_cast<std::size_t>(axis);
+  const double length = material->box.hi[a] - material->box.lo[a], h = length / n_layers;
   // Christoffel along the axis: Γ_ik = C_{i a k a} (Voigt index of the pair (i, a): i = a ? i : 6 − i − a).
   const auto voigt = [](int i, int j) { return i == j ? i : 6 - i - j; };
   Eigen::Matrix3d gamma;

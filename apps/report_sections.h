@@ -71,18 +71,6 @@ nlohmann::json layer_section(const std::vector<const ModelProbes*>& models, cons
 /// attenuation (attenuation_section() measures that).
 nlohmann::json spectra_section(const std::vector<const ModelProbes*>& models);
 
-/// The material a continuum.h5 ran with: /continuum/C_voigt (6 × 6), /continuum/eta_voigt (6 × 6, empty when
-/// undamped) and attribute /continuum rho.
-struct ContinuumVoigt {
-  std::vector<double> c;    ///< C, Voigt, row-major [Pa]
-  std::vector<double> eta;  ///< η, Voigt, row-major [Pa s]; empty: undamped
-  double rho = 0;           ///< [kg/m^3]
-};
-
-/// Reads it validated (6 × 6 finite, rho finite and > 0: a one-line gw::InputError naming the file and
-/// the dataset); nullopt for a file without /continuum/C_voigt.
-std::optional<ContinuumVoigt> read_continuum_voigt(const gw::h5::File& continuum);
-
 /// A continuum's plane-wave material along the propagation axis (report_attenuation.cpp).
 struct KelvinVoigt {
   double modulus = 0;    ///< C_{acac} [Pa]

@@ -12,6 +12,7 @@ add_library(gw_common STATIC
   dataset_reads.cpp
   probe_schema.cpp
   fabric_schema.cpp
+  continuum_schema.cpp
 )
 add_library(gw::common ALIAS gw_common)
 add_library(grainwave::common ALIAS gw_common)

@@ -89,17 +89,18 @@ void write_box(h5::File& f, const Box& b, const std::string& p) {
   f.set_attr(p + kBox, kPeriodic, std::vector<double>{double(b.periodic[0]), double(b.periodic[1]), double(b.periodic[2])});
 }
 
-Box read_box(const h5::File& f) {
-  if (!f.exists(kBox)) throw InputError(f.path(), kBox, "group missing: not a run.h5?");
+Box read_box(const h5::File& f, const std::string& prefix) {
+  const std::string box = prefix + kBox;
+  if (!f.exists(box)) throw InputError(f.path(), box, "group missing: not a run.h5?");
   Box b;
-  b.lo = h5::read_point(f, kBox, kLo);
-  b.hi = h5::read_point(f, kBox, kHi);
+  b.lo = h5::read_point(f, box, kLo);
+  b.hi = h5::read_point(f, box, kHi);
   for (int a = 0; a < 3; ++a)
     if (!(b.hi[a] > b.lo[a]))
-      throw InputError(f.path(), std::string(kBox) + "." + kHi, "must exceed lo on every axis (axis " + std::to_string(a) + ")");
-  const std::vector<double> per = f.get_attr_doubles(kBox, kPeriodic);
+      throw InputError(f.path(), box + "." + kHi, "must exceed lo on every axis (axis " + std::to_string(a) + ")");
+  const std::vector<double> per = f.has_attr(box, kPeriodic) ? f.get_attr_doubles(box, kPeriodic) : std::vector<double>{};
   if (per.size() != 3 || !std::all_of(per.begin(), per.end(), [](double x) { return x == 0 || x == 1; }))
-    throw InputError(f.path(), std::string(kBox) + "." + kPeriodic, "expected 3 entries, each 0 or 1");
+    throw InputError(f.path(), box + "." + kPeriodic, "expected 3 entries, each 0 or 1");
   for (int a = 0; a < 3; ++a) b.periodic[a] = per[a] == 1;
   return b;
 }

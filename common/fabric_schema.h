@@ -121,9 +121,9 @@ PairLaw read_material_law(const h5::File& f);
 
 /// Writes /box under `prefix`.
 void write_box(h5::File& f, const Box& box, const std::string& prefix = "");
-/// Reads and validates /box: lo, hi 3 finite entries each with hi > lo on every axis, periodic 3
-/// entries 0 or 1.
-Box read_box(const h5::File& f);
+/// Reads and validates /box under `prefix`: lo, hi 3 finite entries each with hi > lo on every axis,
+/// periodic 3 entries 0 or 1.
+Box read_box(const h5::File& f, const std::string& prefix = "");
 /// Reads and validates /particles: position N x 3, radius and mass N (N > 0), all finite, radius and
 /// mass > 0.
 Particles read_particles(const h5::File& f);

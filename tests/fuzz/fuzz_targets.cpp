@@ -13,6 +13,7 @@
 #include "common/errors.h"
 #include "common/h5_file.h"
 #include "common/scene.h"
+#include "common/continuum_schema.h"
 #include "continuum/column_setup.h"
 #include "dem/scene_setup.h"
 
@@ -122,6 +123,9 @@ int stiffness_h5(const std::uint8_t* data, std::size_t size) {
 int continuum_h5(const std::uint8_t* data, std::size_t size) {
   expect_reported([&] {
     const h5::File f("fuzz_continuum.h5", data, size);
+    // wave_report's reads of the model (the box, the mesh, the material) before its probe series.
+    expect_reported([&] { continuum_h5::read_model(f); });
+    expect_reported([&] { fabric_h5::read_box(f); });
     const analysis::ProbeSeries p = analysis::read_probe_series(f);
     for (auto field : {analysis::ProbeField::kStress, analysis::ProbeField::kDisplacement})
       expect_reported([&] { analysis::layer_signals(p, field, p.axis); });

@@ -151,6 +151,26 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
                   overflow ? std::numeric_limits<double>::infinity() : static_cast<double>(n), claimed, stored);
     throw InputError(path, name, what);
   }
+  // Unfiltered storage (compact: in the object header; contiguous: one block) holds exactly the shape's
+  // elements at the file type's width. libhdf5 1.10 does not check a compact dataset's size against
+  // its shape and copies from a null buffer when they differ (tests/fuzz/crashes/continuum_h5/crash-9fd0…:
+  // 2 doubles stored in 0 bytes).
+  const hid_t dcpl = H5Dget_create_plist(ds);
+  const H5D_layout_t layout = dcpl < 0 ? H5D_LAYOUT_ERROR : H5Pget_layout(dcpl);
+  const int n_filters = dcpl < 0 ? -1 : H5Pget_nfilters(dcpl);
+  if (dcpl >= 0) H5Pclose(dcpl);
+  const double needed = static_cast<double>(n) * static_cast<double>(width);
+  const double held = static_cast<double>(H5Dget_storage_size(ds));
+  const bool plain = layout == H5D_COMPACT || layout == H5D_CONTIGUOUS;
+  if (layout == H5D_LAYOUT_ERROR || n_filters < 0 || (plain && n > 0 && held != needed)) {
+    H5Sclose(space);
+    H5Dclose(ds);
+    corrupt_files().insert(file);  // refused from now on, as after any failed read
+    char what[200];
+    std::snprintf(what, sizeof what, "its storage (%.4g bytes) does not hold the %.4g elements of its shape (%.4g bytes)",
+                  held, static_cast<double>(n), needed);
+    throw InputError(path, name, what);
+  }
   std::vector<T> out(n);
   herr_t st = n ? H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Sclose(space);

@@ -34,3 +34,6 @@ if(GW_WITH_CONTINUUM)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_continuum_lateral.sh $<TARGET_FILE_DIR:continuum_wave> ${PROJECT_SOURCE_DIR} 5)
   set_tests_properties(bench_continuum_lateral PROPERTIES LABELS bench)
 endif()
+# The checked HDF5 read driver against libhdf5's sec2 driver, every dataset of a file (docs/benchmarks.md).
+add_executable(bench_h5_read bench_h5_read.cpp)
+target_link_libraries(bench_h5_read PRIVATE gw_common gw_hdf5 gw_flags)

@@ -358,10 +358,26 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
     fail_read(id_, path_, "missing attribute '" + name + "' on '" + object + "'");
   }
   hid_t space = H5Aget_space(attr);
-  hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<double> out(n > 0 ? n : 0);
-  herr_t st = out.empty() ? 0 : H5Aread(attr, H5T_NATIVE_DOUBLE, out.data());
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
   H5Sclose(space);
+  // Numbers of at most 8 bytes, as many as the attribute stores: a corrupt file can claim a shape of
+  // 2⁶⁰ elements for a few stored bytes (tests/fuzz/crashes/stiffness_h5/crash-7a8a…).
+  const hid_t type = H5Aget_type(attr);
+  const H5T_class_t cls = type < 0 ? H5T_NO_CLASS : H5Tget_class(type);
+  const std::size_t width = type < 0 ? 0 : H5Tget_size(type);
+  if (type >= 0) H5Tclose(type);
+  const double stored = static_cast<double>(H5Aget_storage_size(attr));
+  if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || width == 0 || width > 8 || n < 0 ||
+      static_cast<double>(n) * static_cast<double>(width) != stored) {
+    H5Aclose(attr);
+    H5Oclose(obj);
+    char what[200];
+    std::snprintf(what, sizeof what, "expected numbers of at most 8 bytes, found %.4g element(s) of class %d and %zu bytes with %.4g bytes stored",
+                  static_cast<double>(n), static_cast<int>(cls), width, stored);
+    throw InputError(path_, object + "." + name, what);
+  }
+  std::vector<double> out(static_cast<std::size_t>(n));
+  herr_t st = out.empty() ? 0 : H5Aread(attr, H5T_NATIVE_DOUBLE, out.data());
   H5Aclose(attr);
   H5Oclose(obj);
   if (st < 0) fail_read(id_, path_, "cannot read attribute '" + name + "'");

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <new>
 #include <vector>
@@ -48,6 +49,46 @@ herr_t fapl_free(void* config) {
   return 0;
 }
 
+/// Copies `n` bytes at `addr` of the file into `out`; false when they are not all inside it.
+bool read_bytes(const ReadFile& file, haddr_t addr, std::size_t n, unsigned char* out) {
+  if (addr > file.eof || n > file.eof - addr) return false;
+  if (file.fd < 0) return std::memcpy(out, file.bytes.data() + addr, n), true;
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t got = ::pread(file.fd, out + done, n - done, static_cast<off_t>(addr + done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    done += static_cast<std::size_t>(got);
+  }
+  return true;
+}
+
+std::uint64_t little_endian(const unsigned char* p, int n) {
+  std::uint64_t v = 0;
+  for (int k = n - 1; k >= 0; --k) v = (v << 8) | p[k];
+  return v;
+}
+
+/// False when a version 0 or 1 superblock at the start of the file (HDF5 File Format Specification,
+/// "Superblock": 8-byte offsets) points at a driver information block that does not fit in the file.
+/// libhdf5 1.10 allocates the block's claimed size (a 32-bit field) before it reads it: a corrupt file
+/// claiming 1.7 GB made one H5Fopen take seconds (tests/fuzz/crashes/continuum_h5/timeout-5c3b…).
+/// Any other layout is left to the library's own checks.
+bool driver_block_fits(const ReadFile& file) {
+  static const unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  unsigned char sb[64];
+  if (!read_bytes(file, 0, sizeof sb, sb) || std::memcmp(sb, kSignature, 8) != 0) return true;
+  const int version = sb[8], offset_size = sb[13];
+  if (version > 1 || offset_size != 8) return true;
+  const unsigned char* addresses = sb + (version == 0 ? 24 : 28);  // base, free space, end of file, driver
+  const std::uint64_t base = little_endian(addresses, 8), driver = little_endian(addresses + 24, 8);
+  if (driver == ~std::uint64_t{0}) return true;  // the undefined address: no driver information block
+  const std::uint64_t at = base + driver;         // relative to the base address
+  unsigned char header[16];                       // version, 3 reserved, size (4), driver id (8)
+  if (at < base || !read_bytes(file, at, sizeof header, header)) return false;
+  return little_endian(header + 4, 4) <= file.eof - at - sizeof header;
+}
+
 H5FD_t* open_file(const char* name, unsigned flags, hid_t fapl, haddr_t maxaddr) {
   if (flags & (H5F_ACC_RDWR | H5F_ACC_TRUNC | H5F_ACC_CREAT)) {
     push_error(H5E_CANTOPENFILE, "the checked read driver opens files read-only");
@@ -80,10 +121,13 @@ H5FD_t* open_file(const char* name, unsigned flags, hid_t fapl, haddr_t maxaddr)
     file->device = st.st_dev;
     file->inode = st.st_ino;
   }
-  if (file->eof > maxaddr) {
+  const char* refused = file->eof > maxaddr ? "the file is larger than the driver's address space"
+                        : !driver_block_fits(*file) ? "the superblock's driver information block lies outside the file"
+                                                    : nullptr;
+  if (refused) {
     if (file->fd >= 0) ::close(file->fd);
     delete file;
-    push_error(H5E_OVERFLOW, "the file is larger than the driver's address space");
+    push_error(H5E_OVERFLOW, refused);
     return nullptr;
   }
   return &file->pub;
@@ -136,17 +180,7 @@ herr_t read_at(H5FD_t* f, H5FD_mem_t, hid_t, haddr_t addr, size_t size, void* bu
   auto* out = static_cast<unsigned char*>(buffer);
   const haddr_t available = addr < file->eof ? file->eof - addr : 0;
   const std::size_t from_file = available < size ? static_cast<std::size_t>(available) : size;
-  if (file->fd < 0) {
-    if (from_file > 0) std::memcpy(out, file->bytes.data() + addr, from_file);
-  } else {
-    std::size_t done = 0;
-    while (done < from_file) {
-      const ssize_t n = ::pread(file->fd, out + done, from_file - done, static_cast<off_t>(addr + done));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) return push_error(H5E_READERROR, "cannot read the file");
-      done += static_cast<std::size_t>(n);
-    }
-  }
+  if (from_file > 0 && !read_bytes(*file, addr, from_file, out)) return push_error(H5E_READERROR, "cannot read the file");
   std::memset(out + from_file, 0, size - from_file);
   return 0;
 }

@@ -10,7 +10,6 @@
 #include "analysis/damped_waves.h"
 #include "analysis/wall_burst.h"
 #include "apps/report_sections.h"
-#include "common/continuum_schema.h"
 #include "common/errors.h"
 
 namespace an = gw::analysis;
@@ -154,8 +153,8 @@ json attenuation_section(const std::vector<const ModelProbes*>& models, const st
   return out;
 }
 
-std::optional<KelvinVoigt> continuum_material(const gw::h5::File& f, int axis, int component) {
-  const std::optional<gw::continuum_h5::Model> m = gw::continuum_h5::read_model(f);
+std::optional<KelvinVoigt> continuum_material(const ModelProbes& cont, int axis, int component) {
+  const std::optional<gw::continuum_h5::Model>& m = cont.continuum;
   if (!m) return std::nullopt;
   // The modulus of a plane wave along `axis` polarized along `component`: C_{a c a c} in Voigt form.
   static const int voigt[3][3] = {{0, 5, 4}, {5, 1, 3}, {4, 3, 2}};

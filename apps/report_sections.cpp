@@ -61,8 +61,8 @@ double static_stress(const ModelProbes& m) {
 ModelProbes read_model(const std::string& path, const std::string& label, const std::string& group) {
   ModelProbes m;
   m.label = label;
-  m.probes = an::read_probe_series(path, group);
   const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  m.probes = an::read_probe_series(f, group);
   gw::Scene scene = scene_of(f);
   m.scene_name = scene.get_string("scene.name", f.get_attr_string_or("/", "scene_file", ""), {});
   // A sweep keeps one box per run.
@@ -72,6 +72,11 @@ ModelProbes read_model(const std::string& path, const std::string& label, const 
   m.pairs = an::probe_pairs(m.probes, m.spec);
   m.shifted_start = scene.get_string("perturbation.type", "none", {}) == "layer_shift";
   m.source_half_width = static_cast<int>(scene.get_int("perturbation.half_width", 0, 0, 1000000));
+  m.layer_start = scene.get_string("perturbation.type", "none", {}).rfind("layer_", 0) == 0;
+  const bool regular = scene.get_string("packing.type", "regular", {}) == "regular";
+  m.n_layers = static_cast<int>(regular ? scene.get_int("packing.n_layers", 60, 2, 1000000)
+                                        : scene.get_int("probes.n_slabs", 2, 2, 1000000));
+  if (group.empty()) m.continuum = gw::continuum_h5::read_model(f);
   return m;
 }
 
@@ -150,19 +155,13 @@ json layer_section(const std::vector<const ModelProbes*>& models, const an::Band
   return out;
 }
 
-std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& cont) {
-  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
-  gw::Scene scene = scene_of(f);
-  if (scene.get_string("perturbation.type", "none", {}).rfind("layer_", 0) != 0 || cont.probes.n_l() == 0)
-    return std::nullopt;
-  const std::optional<gw::continuum_h5::Model> material = gw::continuum_h5::read_model(f);
-  if (!material) return std::nullopt;
+std::optional<LayerBand> layer_band(const ModelProbes& cont) {
+  if (!cont.layer_start || cont.probes.n_l() == 0 || !cont.continuum) return std::nullopt;
+  const gw::continuum_h5::Model* material = &*cont.continuum;
   const int axis = cont.probes.axis;
   const int dof = an::signal_dof(cont.spec.signal.field, cont.spec.signal.component, axis);
   if (dof > 2) return std::nullopt;  // a rotation: the Cauchy continuum has none
-  const bool regular = scene.get_string("packing.type", "regular", {}) == "regular";
-  const double n_layers = static_cast<double>(regular ? scene.get_int("packing.n_layers", 60, 2, 1000000)
-                                                      : scene.get_int("probes.n_slabs", 2, 2, 1000000));
+  const double n_layers = cont.n_layers;
   const std::vector<double>& c = material->c;
   const std::array<double, 3>& n_cells = material->n_cells;
   const double rho = material->rho, degree = material->degree;

@@ -15,6 +15,7 @@
 #include "analysis/probe_series.h"
 #include "analysis/speed_table.h"
 #include "analysis/stiffness_reader.h"
+#include "common/continuum_schema.h"
 #include "common/h5_file.h"
 
 namespace report {
@@ -27,10 +28,14 @@ struct ModelProbes {
   gw::analysis::PairSpec spec;
   std::vector<gw::analysis::ProbePair> pairs;  ///< probe_pairs(probes, spec)
   bool shifted_start = false;          ///< perturbation.type = "layer_shift": layers start displaced
+  bool layer_start = false;            ///< perturbation.type = "layer_*": started by a layer perturbation
   int source_half_width = 0;           ///< perturbation.half_width W: the start moves layers source ± W
+  int n_layers = 0;                    ///< packing.n_layers (regular) or probes.n_slabs (random)
+  std::optional<gw::continuum_h5::Model> continuum;  ///< a continuum.h5's /continuum and /box
 };
 
-/// Reads `<group>/probes` of `path` and the pair spec from the file's scene text and /box.
+/// Reads `<group>/probes` of `path`, the pair spec from the file's scene text and /box, and a continuum
+/// file's model: the file is opened once.
 ModelProbes read_model(const std::string& path, const std::string& label, const std::string& group = "");
 
 /// Wall stresses Δσ_n / P0 of every wall and model over time (seed Fig. 2).
@@ -47,7 +52,7 @@ struct LayerBand {
   double c_max = 0;         ///< its fastest wave along the axis: no part of its pulse is faster [m/s]
 };
 
-/// The layer band of continuum file `path` (whose probes are `cont`), or none when its column was not
+/// The layer band of the continuum `cont` (read by read_model), or none when its column was not
 /// started by a layer perturbation. f_stop is the frequency of the timed wave at the layer grid's zone
 /// edge, c_wave / (2 h) (wavelength 2 h, h = the column's height over packing.n_layers, or over
 /// probes.n_slabs for a random packing): a layer signal represents no shorter wave, the lattice's
@@ -55,7 +60,7 @@ struct LayerBand {
 /// wavelength of the slowest wave at continuum.nodes_per_wavelength, so every mesh it builds resolves
 /// the band and differs only above it. f_stop is lowered to where the file's own mesh (n_cells,
 /// degree) has 5 nodes per wavelength of the slowest wave, should a mesh be coarser.
-std::optional<LayerBand> layer_band(const std::string& path, const ModelProbes& cont);
+std::optional<LayerBand> layer_band(const ModelProbes& cont);
 
 /// The layer pairs of `pairs` low-passed to `band` (wall pairs as they are); a pair without a speed
 /// bound gets `v_max` (probe_speeds.h).
@@ -78,9 +83,9 @@ struct KelvinVoigt {
   double rho = 0;        ///< [kg/m^3]
 };
 
-/// C, eta and rho a continuum.h5 ran with (/continuum) for a wave along `axis` polarized along
+/// C, eta and rho the continuum `cont` ran with (/continuum) for a wave along `axis` polarized along
 /// `component`; nullopt for a file without them.
-std::optional<KelvinVoigt> continuum_material(const gw::h5::File& continuum, int axis, int component);
+std::optional<KelvinVoigt> continuum_material(const ModelProbes& cont, int axis, int component);
 
 /// Attenuation alpha(f) and phase and group velocities of each model from the layers between two receivers
 /// downstream of the source (the driven wall, or the perturbed layer of a periodic column), windowed

@@ -123,7 +123,7 @@ json build_report(const Options& o) {
     // DEM and continuum compared in the band both carry (report_sections.h layer_band): both low-passed
     // alike before the estimators and the layer figures see them.
     std::optional<report::LayerBand> band;
-    if (cont) band = report::layer_band(o.continuum, *cont);
+    if (cont) band = report::layer_band(*cont);
     if (band) add_band_rows(dem, *cont, *band, &rows);
     r["walls"] = report::wall_section(models);
     r["layers"] = report::layer_section(models, band ? &band->band : nullptr);
@@ -132,7 +132,7 @@ json build_report(const Options& o) {
     std::optional<report::KelvinVoigt> kv;
     if (cont) {
       const int component = dem.spec.signal.field == an::ProbeField::kVelocity ? dem.spec.signal.component : dem.probes.axis;
-      kv = report::continuum_material(gw::h5::File(o.continuum, gw::h5::File::Mode::kRead), dem.probes.axis, component);
+      kv = report::continuum_material(*cont, dem.probes.axis, component);
     }
     // Where no lattice bounds the pulse (a random packing): the affine Christoffel P speed along the axis,
     // an upper bound of the long-wave speeds (the affine tensor bounds the relaxed one from above).

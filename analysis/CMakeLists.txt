@@ -18,6 +18,7 @@ add_library(gw_analysis STATIC
   group_velocity.cpp
   damped_waves.cpp
   attenuation.cpp
+  effective_medium.cpp
   wall_burst.cpp
   dispersion.cpp
   probe_series.cpp

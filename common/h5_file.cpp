@@ -107,6 +107,25 @@ void write_impl(hid_t file, const std::string& path, const std::string& name, co
   if (st < 0 || closed < 0) fail(path, "cannot write dataset '" + name + "'");
 }
 
+/// True for the number types grainwave files hold: IEEE binary32/binary64 floats and integers of 1, 2, 4
+/// or 8 bytes using all their bits, either byte order. libhdf5 1.10 converts any other float or integer
+/// layout bit by bit, and a corrupt one (a mantissa or exponent field beyond the type's size) overruns a
+/// stack buffer in H5T__bit_get_d (tests/fuzz/crashes/continuum_h5/crash-86b1…).
+bool standard_number_type(hid_t type) {
+  if (type < 0) return false;
+  const H5T_class_t cls = H5Tget_class(type);
+  if (cls == H5T_FLOAT) {
+    for (hid_t ieee : {H5T_IEEE_F32LE, H5T_IEEE_F32BE, H5T_IEEE_F64LE, H5T_IEEE_F64BE})
+      if (H5Tequal(type, ieee) > 0) return true;
+    return false;
+  }
+  if (cls != H5T_INTEGER) return false;
+  const std::size_t size = H5Tget_size(type);
+  const H5T_order_t order = H5Tget_order(type);
+  return (size == 1 || size == 2 || size == 4 || size == 8) && H5Tget_precision(type) == 8 * size &&
+         H5Tget_offset(type) == 0 && (order == H5T_ORDER_LE || order == H5T_ORDER_BE || size == 1);
+}
+
 template <class T>
 std::vector<T> read_impl(hid_t file, const std::string& path, const std::string& name,
                          std::vector<std::size_t>* dims) {
@@ -119,10 +138,11 @@ std::vector<T> read_impl(hid_t file, const std::string& path, const std::string&
   const hid_t ftype = H5Dget_type(ds);
   const H5T_class_t cls = ftype < 0 ? H5T_NO_CLASS : H5Tget_class(ftype);
   const std::size_t width = ftype < 0 ? 0 : H5Tget_size(ftype);
+  const bool standard = standard_number_type(ftype);
   if (ftype >= 0) H5Tclose(ftype);
-  if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || width == 0 || width > 8) {
+  if (!standard) {
     H5Dclose(ds);
-    throw InputError(path, name, "expected numbers of at most 8 bytes, found a type of class " +
+    throw InputError(path, name, "expected IEEE floats or whole-byte integers of at most 8 bytes, found a type of class " +
                                      std::to_string(static_cast<int>(cls)) + " and " + std::to_string(width) + " bytes");
   }
   hid_t space = H5Dget_space(ds);
@@ -365,14 +385,15 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
   const hid_t type = H5Aget_type(attr);
   const H5T_class_t cls = type < 0 ? H5T_NO_CLASS : H5Tget_class(type);
   const std::size_t width = type < 0 ? 0 : H5Tget_size(type);
+  const bool standard = standard_number_type(type);
   if (type >= 0) H5Tclose(type);
   const double stored = static_cast<double>(H5Aget_storage_size(attr));
-  if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || width == 0 || width > 8 || n < 0 ||
+  if (!standard || n < 0 ||
       static_cast<double>(n) * static_cast<double>(width) != stored) {
     H5Aclose(attr);
     H5Oclose(obj);
     char what[200];
-    std::snprintf(what, sizeof what, "expected numbers of at most 8 bytes, found %.4g element(s) of class %d and %zu bytes with %.4g bytes stored",
+    std::snprintf(what, sizeof what, "expected IEEE floats or whole-byte integers of at most 8 bytes, found %.4g element(s) of class %d and %zu bytes with %.4g bytes stored",
                   static_cast<double>(n), static_cast<int>(cls), width, stored);
     throw InputError(path_, object + "." + name, what);
   }

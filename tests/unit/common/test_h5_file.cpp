@@ -156,3 +156,56 @@ TEST_CASE("a dataset of numbers wider than 8 bytes is refused", "[h5]") {
   }
   std::remove(path.c_str());
 }
+
+// Only IEEE binary32/64 floats and integers that use all their bytes are read: libhdf5 converts any
+// other layout bit by bit, and a corrupt layout overran a stack buffer inside the library (a fuzzer
+// finding). Non-standard but well-formed layouts written here must be refused too, as datasets and as
+// attributes, naming the dataset or `object.attribute`.
+TEST_CASE("numbers in a non-IEEE float or a partial-precision integer layout are refused", "[h5]") {
+  const std::string path = "test_h5_odd_layout.h5";
+  {
+    gw::h5::File f(path, gw::h5::File::Mode::kCreate);
+    f.write("ok", std::vector<double>{1, 2}, "m");
+    f.close();
+  }
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t short_float = H5Tcopy(H5T_IEEE_F64LE);
+    REQUIRE(H5Tset_fields(short_float, 63, 52, 11, 8, 44) >= 0);  // a 45-bit mantissa field from bit 8
+    REQUIRE(H5Tset_offset(short_float, 0) >= 0);
+    const hid_t odd_int = H5Tcopy(H5T_STD_I16LE);
+    REQUIRE(H5Tset_precision(odd_int, 12) >= 0);
+    const hsize_t two = 2;
+    const hid_t space = H5Screate_simple(1, &two, nullptr);
+    const double values[2] = {1.0, 2.0};
+    for (const auto& [name, type] : {std::pair{"odd_float", short_float}, std::pair{"odd_int", odd_int}}) {
+      const hid_t ds = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      REQUIRE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) >= 0);
+      const hid_t attr = H5Acreate2(ds, "value", type, space, H5P_DEFAULT, H5P_DEFAULT);
+      REQUIRE(H5Awrite(attr, H5T_NATIVE_DOUBLE, values) >= 0);
+      H5Aclose(attr);
+      H5Dclose(ds);
+    }
+    H5Sclose(space);
+    H5Tclose(short_float);
+    H5Tclose(odd_int);
+    H5Fclose(file);
+  }
+  for (const std::string name : {"odd_float", "odd_int"}) {
+    const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+    CHECK(f.read_double("ok") == std::vector<double>{1, 2});
+    try {
+      f.read_double(name);
+      FAIL("no InputError for the dataset " << name);
+    } catch (const gw::InputError& e) {
+      CHECK(e.key() == name);
+    }
+    try {
+      f.get_attr_doubles(name, "value");
+      FAIL("no InputError for the attribute of " << name);
+    } catch (const gw::InputError& e) {
+      CHECK(e.key() == name + ".value");
+    }
+  }
+  std::remove(path.c_str());
+}

@@ -2,6 +2,7 @@
 add_library(gw_common STATIC
   h5_file.cpp
   h5_read_driver.cpp
+  h5_header_check.cpp
   scene.cpp
   provenance.cpp
   pulse.cpp

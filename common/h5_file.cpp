@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/errors.h"
+#include "common/h5_header_check.h"
 #include "common/h5_read_driver.h"
 
 namespace gw::h5 {
@@ -207,6 +208,22 @@ hid_t open_object(hid_t file, const std::string& path, const std::string& object
   return obj;
 }
 
+/// open_object() for reading `object`'s attributes: its attribute messages checked first
+/// (h5_header_check.h), since libhdf5 decodes them all on any attribute lookup.
+hid_t open_attributes(hid_t file, const std::string& path, const std::string& object) {
+  const hid_t obj = open_object(file, path, object);
+  H5O_info_t info;
+  try {
+    if (H5Oget_info2(obj, &info, H5O_INFO_BASIC) < 0) fail_read(file, path, "cannot read the header of '" + object + "'");
+    check_attribute_messages(file, path, object, info.addr);
+  } catch (...) {
+    H5Oclose(obj);
+    corrupt_files().insert(file);
+    throw;
+  }
+  return obj;
+}
+
 }  // namespace
 
 File::File(const std::string& path, Mode mode) : path_(path) {
@@ -334,7 +351,7 @@ std::vector<std::int64_t> File::read_int(const std::string& name, std::vector<st
 }
 
 std::string File::get_attr_string(const std::string& object, const std::string& name) const {
-  hid_t obj = open_object(id_, path_, object);
+  hid_t obj = open_attributes(id_, path_, object);
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
     H5Oclose(obj);
@@ -371,7 +388,7 @@ std::string File::get_attr_string(const std::string& object, const std::string& 
 }
 
 std::vector<double> File::get_attr_doubles(const std::string& object, const std::string& name) const {
-  hid_t obj = open_object(id_, path_, object);
+  hid_t obj = open_attributes(id_, path_, object);
   hid_t attr = H5Aopen(obj, name.c_str(), H5P_DEFAULT);
   if (attr < 0) {
     H5Oclose(obj);
@@ -407,7 +424,7 @@ std::vector<double> File::get_attr_doubles(const std::string& object, const std:
 
 bool File::has_attr(const std::string& object, const std::string& name) const {
   if (object != "/" && !exists(object)) return false;
-  hid_t obj = open_object(id_, path_, object);
+  hid_t obj = open_attributes(id_, path_, object);
   const htri_t yes = H5Aexists(obj, name.c_str());
   H5Oclose(obj);
   if (yes < 0) fail_read(id_, path_, "cannot read the attributes of '" + object + "'");

@@ -164,9 +164,10 @@ herr_t set_eoa(H5FD_t* f, H5FD_mem_t, haddr_t addr) {
 }
 haddr_t get_eof(const H5FD_t* f, H5FD_mem_t) { return cast(f)->eof; }
 
+/// The handle is the driver's own file (read_raw() reads through it).
 herr_t get_handle(H5FD_t* f, hid_t, void** handle) {
   if (!handle) return push_error(H5E_BADVALUE, "no handle pointer");
-  *handle = &cast(f)->fd;
+  *handle = cast(f);
   return 0;
 }
 
@@ -224,6 +225,18 @@ hid_t driver_id() {
 }
 
 }  // namespace
+
+bool read_raw(long long file, std::uint64_t addr, std::size_t n, void* out) {
+  const hid_t fapl = H5Fget_access_plist(static_cast<hid_t>(file));
+  const bool ours = fapl >= 0 && H5Pget_driver(fapl) == driver_id();
+  void* handle = nullptr;
+  const bool got = ours && H5Fget_vfd_handle(static_cast<hid_t>(file), fapl, &handle) >= 0 && handle;
+  if (fapl >= 0) H5Pclose(fapl);
+  if (!got) return false;
+  const ReadFile& f = *static_cast<const ReadFile*>(handle);
+  const haddr_t at = addr + f.pub.base_addr;
+  return at >= addr && read_bytes(f, at, n, static_cast<unsigned char*>(out));
+}
 
 long long checked_read_fapl(const void* image, std::size_t size) {
   const hid_t driver = driver_id();

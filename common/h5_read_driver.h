@@ -10,6 +10,7 @@
 /// This driver declares no accumulation or sieving, so every read reaches it, and it refuses a read
 /// that starts or ends outside the file: the library then reports an error instead of crashing.
 #include <cstddef>
+#include <cstdint>
 
 namespace gw::h5 {
 
@@ -17,5 +18,10 @@ namespace gw::h5 {
 /// file is the `size` bytes there (copied when the file is opened); otherwise the path given to H5Fopen
 /// is opened read-only. The caller closes the list with H5Pclose.
 long long checked_read_fapl(const void* image = nullptr, std::size_t size = 0);
+
+/// Copies `n` bytes at the HDF5 address `addr` (relative to the file's base address) of the open file
+/// `file` (an hid_t) into `out`; false when they are not all inside the file, or when `file` was not
+/// opened through the checked driver.
+bool read_raw(long long file, std::uint64_t addr, std::size_t n, void* out);
 
 }  // namespace gw::h5

@@ -21,7 +21,7 @@ foreach(t ${GW_FUZZ_TARGETS})
   # Under the sanitizers (GW_SANITIZE), the replay uses the fuzz runs' options (docs/fuzzing.md): libhdf5's own
   # faults on corrupt files are not the project's.
   set_tests_properties(fuzz_replay:${t} PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT
-    "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=2048:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan.supp;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=2048;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
 
 if(GW_BUILD_FUZZERS)

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -207,5 +209,66 @@ TEST_CASE("numbers in a non-IEEE float or a partial-precision integer layout are
       CHECK(e.key() == name + ".value");
     }
   }
+  std::remove(path.c_str());
+}
+
+// libhdf5 1.10 decodes every attribute message of an object on any attribute lookup and copies the
+// attribute's data (dataspace count × type size) without checking it against the message: a corrupt
+// version-1 object header (no checksum) made it read far past its buffer (a fuzzer finding). Here an
+// attribute's dataspace dimension is raised from 3 to 2^40 in the raw bytes (a copy would read 8 TB)
+// and its name's terminator overwritten: each must be refused as a corrupt header naming the object,
+// before libhdf5 decodes it.
+TEST_CASE("an attribute message that does not hold its data or its name is refused before HDF5 decodes it", "[h5]") {
+  const std::string path = "test_h5_attr_message.h5";
+  const std::string marker = "attr_marker_name";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);  // 1.6 format: v1 headers
+    const hid_t group = H5Gcreate2(file, "g", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t three = 3;
+    const hid_t space = H5Screate_simple(1, &three, nullptr);
+    const hid_t attr = H5Acreate2(group, marker.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    const double v[3] = {1, 2, 3};
+    REQUIRE(H5Awrite(attr, H5T_NATIVE_DOUBLE, v) >= 0);
+    H5Aclose(attr), H5Sclose(space), H5Gclose(group), H5Fclose(file);
+  }
+  std::vector<char> good;
+  {
+    std::ifstream in(path, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto name_at = static_cast<std::size_t>(std::search(good.begin(), good.end(), marker.begin(), marker.end()) - good.begin());
+  REQUIRE(name_at < good.size());
+  // Version-1 attribute message: 8 bytes of header before the name; name, datatype and dataspace each
+  // padded to 8 bytes; the dataspace's first dimension 8 bytes into it.
+  const std::size_t body = name_at - 8;
+  const auto u16 = [&](std::size_t at) { return std::size_t(std::uint8_t(good[at])) | std::size_t(std::uint8_t(good[at + 1])) << 8; };
+  const auto pad = [](std::size_t x) { return (x + 7) / 8 * 8; };
+  REQUIRE(good[body] == 1);
+  const std::size_t dim_at = name_at + pad(u16(body + 2)) + pad(u16(body + 4)) + 8;
+  REQUIRE(good[dim_at] == 3);
+  const auto check_refused = [&](std::vector<char> bytes) {
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+    try {
+      f.has_attr("g", marker);
+      FAIL("no InputError");
+    } catch (const gw::InputError& e) {
+      CHECK(e.key() == "g");
+      CHECK(std::string(e.what()).find("corrupt object header") != std::string::npos);
+    }
+  };
+  {
+    const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+    CHECK(f.get_attr_doubles("g", marker) == std::vector<double>{1, 2, 3});
+  }
+  std::vector<char> big = good;
+  big[dim_at] = 0, big[dim_at + 5] = 1;  // 2^40 elements
+  check_refused(big);
+  std::vector<char> unterminated = good;
+  for (std::size_t k = marker.size(); k < pad(u16(body + 2)); ++k) unterminated[name_at + k] = 'x';
+  check_refused(unterminated);
   std::remove(path.c_str());
 }

@@ -1,0 +1,122 @@
+#include "common/h5_header_check.h"
+
+#include <hdf5.h>
+
+#include <cstring>
+#include <utility>
+#include <vector>
+
+#include "common/errors.h"
+#include "common/h5_read_driver.h"
+
+namespace gw::h5 {
+namespace {
+
+// Message types and layouts of the HDF5 File Format Specification (version 1 object headers, the
+// attribute, datatype and dataspace messages).
+constexpr unsigned kAttribute = 0x000C, kContinuation = 0x0010;
+constexpr std::size_t kMaxChunks = 64;         // continuation chunks followed per header (loops end)
+constexpr std::size_t kMaxChunkBytes = 1 << 24;  // larger chunks are not read here (libhdf5 checks them)
+
+std::uint64_t le(const unsigned char* p, std::size_t n) {
+  std::uint64_t v = 0;
+  for (std::size_t k = n; k-- > 0;) v = (v << 8) | p[k];
+  return v;
+}
+
+struct Sizes {
+  std::size_t offsets = 8, lengths = 8;  // sizeof_addr, sizeof_size of the file
+};
+
+/// Elements of a dataspace message `ds` of `n` bytes; false when it is malformed or its count overflows.
+bool dataspace_elements(const unsigned char* ds, std::size_t n, const Sizes& z, std::uint64_t* count) {
+  if (n < 4) return false;
+  const unsigned version = ds[0], rank = ds[1];
+  std::size_t start = 0;
+  if (version == 1) start = 8;
+  else if (version == 2) start = 4;
+  else return false;
+  if (version == 2 && ds[3] == 0) return *count = 1, true;  // scalar
+  if (version == 2 && ds[3] == 2) return *count = 0, true;  // null
+  if (rank > 32 || start + rank * z.lengths > n) return false;
+  std::uint64_t c = 1;
+  for (unsigned d = 0; d < rank; ++d) {
+    const std::uint64_t dim = le(ds + start + d * z.lengths, z.lengths);
+    if (dim != 0 && c > ~std::uint64_t{0} / dim) return false;
+    c *= dim;
+  }
+  return *count = c, true;  // rank 0 in version 1: a scalar, 1 element
+}
+
+/// Whether the attribute message `m` of `n` bytes holds its parts (HDF5 spec, "Attribute Message",
+/// versions 1–3): name (NUL-terminated), datatype, dataspace, then the data of count × element size.
+bool attribute_fits(const unsigned char* m, std::size_t n, const Sizes& z) {
+  if (n < 8) return false;
+  const unsigned version = m[0], flags = version == 1 ? 0u : m[1];
+  if (version < 1 || version > 3) return false;
+  const std::size_t name = le(m + 2, 2), dt = le(m + 4, 2), ds = le(m + 6, 2);
+  const auto pad = [version](std::size_t x) { return version == 1 ? (x + 7) / 8 * 8 : x; };
+  std::size_t p = version == 3 ? 9 : 8;
+  if (name == 0 || p + name > n || !std::memchr(m + p, 0, name)) return false;
+  p += pad(name);
+  if (p + dt > n) return false;
+  const unsigned char* type = m + p;
+  p += pad(dt);
+  if (p + ds > n) return false;
+  const unsigned char* space = m + p;
+  p += pad(ds);
+  if (p > n) return false;
+  if (flags & 0x3) return true;  // a shared datatype or dataspace: its size is elsewhere, libhdf5 reads it
+  if (dt < 8) return false;
+  // Datatype message: class in the low 4 bits of byte 0, element size in bytes 4..7; a variable-length
+  // element is stored as its length and a global heap ID (4 + sizeof_addr + 4 bytes).
+  std::uint64_t element = le(type + 4, 4);
+  if ((type[0] & 0x0f) == 9) element = 4 + z.offsets + 4;
+  std::uint64_t count = 0;
+  if (!dataspace_elements(space, ds, z, &count)) return false;
+  if (count != 0 && element > ~std::uint64_t{0} / count) return false;
+  return count * element <= n - p;
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& object, const std::string& what) {
+  throw InputError(path, object, "corrupt object header: " + what);
+}
+
+}  // namespace
+
+void check_attribute_messages(long long file, const std::string& path, const std::string& object,
+                              std::uint64_t header_addr) {
+  unsigned char prefix[16];
+  if (!read_raw(file, header_addr, sizeof prefix, prefix) || prefix[0] != 1) return;  // not version 1 (or unreadable: libhdf5 reports it)
+  Sizes z;
+  const hid_t fcpl = H5Fget_create_plist(static_cast<hid_t>(file));
+  std::size_t so = 8, sl = 8;
+  if (fcpl < 0 || H5Pget_sizes(fcpl, &so, &sl) < 0) so = sl = 8;
+  if (fcpl >= 0) H5Pclose(fcpl);
+  if (so < 1 || so > 8 || sl < 1 || sl > 8) return;  // libhdf5 refuses such a superblock itself
+  z.offsets = so, z.lengths = sl;
+  // The prefix (version, reserved, message count, reference count, header size) is padded to 16 bytes;
+  // chunk 0 follows it.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> chunks{{header_addr + 16, le(prefix + 8, 4)}};
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    if (chunks.size() > kMaxChunks) refuse(path, object, "more than 64 continuation chunks");
+    const auto [at, size] = chunks[c];
+    if (size > kMaxChunkBytes) return;
+    std::vector<unsigned char> chunk(size);
+    if (!read_raw(file, at, chunk.size(), chunk.data())) refuse(path, object, "a chunk lies outside the file");
+    // Messages: type (2), size (2), flags (1), reserved (3), then the data, each 8-byte aligned.
+    for (std::size_t p = 0; p + 8 <= chunk.size();) {
+      const unsigned type = static_cast<unsigned>(le(&chunk[p], 2));
+      const std::size_t n = le(&chunk[p + 2], 2), flags = chunk[p + 4];
+      const unsigned char* body = &chunk[p + 8];
+      if (n > chunk.size() - p - 8) refuse(path, object, "a message overruns its chunk");
+      if (type == kAttribute && !(flags & 0x2) && !attribute_fits(body, n, z))
+        refuse(path, object, "an attribute message does not hold its name, type, dataspace and data");
+      if (type == kContinuation && n >= z.offsets + z.lengths)
+        chunks.emplace_back(le(body, z.offsets), le(body + z.offsets, z.lengths));
+      p += 8 + n;
+    }
+  }
+}
+
+}  // namespace gw::h5

@@ -9,6 +9,7 @@ add_library(gw_dem STATIC
   pair_runs.cpp
   pair_springs.cpp
   particle_order.cpp
+  domain_decomposition.cpp
   regular_packing.cpp
   diagnostics.cpp
   stability.cpp

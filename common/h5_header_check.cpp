@@ -18,12 +18,6 @@ constexpr unsigned kAttribute = 0x000C, kContinuation = 0x0010;
 constexpr std::size_t kMaxChunks = 64;         // continuation chunks followed per header (loops end)
 constexpr std::size_t kMaxChunkBytes = 1 << 24;  // larger chunks are not read here (libhdf5 checks them)
 
-std::uint64_t le(const unsigned char* p, std::size_t n) {
-  std::uint64_t v = 0;
-  for (std::size_t k = n; k-- > 0;) v = (v << 8) | p[k];
-  return v;
-}
-
 struct Sizes {
   std::size_t offsets = 8, lengths = 8;  // sizeof_addr, sizeof_size of the file
 };
@@ -41,7 +35,7 @@ bool dataspace_elements(const unsigned char* ds, std::size_t n, const Sizes& z, 
   if (rank > 32 || start + rank * z.lengths > n) return false;
   std::uint64_t c = 1;
   for (unsigned d = 0; d < rank; ++d) {
-    const std::uint64_t dim = le(ds + start + d * z.lengths, z.lengths);
+    const std::uint64_t dim = little_endian(ds + start + d * z.lengths, z.lengths);
     if (dim != 0 && c > ~std::uint64_t{0} / dim) return false;
     c *= dim;
   }
@@ -54,7 +48,7 @@ bool attribute_fits(const unsigned char* m, std::size_t n, const Sizes& z) {
   if (n < 8) return false;
   const unsigned version = m[0], flags = version == 1 ? 0u : m[1];
   if (version < 1 || version > 3) return false;
-  const std::size_t name = le(m + 2, 2), dt = le(m + 4, 2), ds = le(m + 6, 2);
+  const std::size_t name = little_endian(m + 2, 2), dt = little_endian(m + 4, 2), ds = little_endian(m + 6, 2);
   const auto pad = [version](std::size_t x) { return version == 1 ? (x + 7) / 8 * 8 : x; };
   std::size_t p = version == 3 ? 9 : 8;
   if (name == 0 || p + name > n || !std::memchr(m + p, 0, name)) return false;
@@ -70,7 +64,7 @@ bool attribute_fits(const unsigned char* m, std::size_t n, const Sizes& z) {
   if (dt < 8) return false;
   // Datatype message: class in the low 4 bits of byte 0, element size in bytes 4..7; a variable-length
   // element is stored as its length and a global heap ID (4 + sizeof_addr + 4 bytes).
-  std::uint64_t element = le(type + 4, 4);
+  std::uint64_t element = little_endian(type + 4, 4);
   if ((type[0] & 0x0f) == 9) element = 4 + z.offsets + 4;
   std::uint64_t count = 0;
   if (!dataspace_elements(space, ds, z, &count)) return false;
@@ -97,7 +91,7 @@ void check_attribute_messages(long long file, const std::string& path, const std
   z.offsets = so, z.lengths = sl;
   // The prefix (version, reserved, message count, reference count, header size) is padded to 16 bytes;
   // chunk 0 follows it.
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> chunks{{header_addr + 16, le(prefix + 8, 4)}};
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> chunks{{header_addr + 16, little_endian(prefix + 8, 4)}};
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     if (chunks.size() > kMaxChunks) refuse(path, object, "more than 64 continuation chunks");
     const auto [at, size] = chunks[c];
@@ -106,14 +100,14 @@ void check_attribute_messages(long long file, const std::string& path, const std
     if (!read_raw(file, at, chunk.size(), chunk.data())) refuse(path, object, "a chunk lies outside the file");
     // Messages: type (2), size (2), flags (1), reserved (3), then the data, each 8-byte aligned.
     for (std::size_t p = 0; p + 8 <= chunk.size();) {
-      const unsigned type = static_cast<unsigned>(le(&chunk[p], 2));
-      const std::size_t n = le(&chunk[p + 2], 2), flags = chunk[p + 4];
-      const unsigned char* body = &chunk[p + 8];
+      const unsigned type = static_cast<unsigned>(little_endian(&chunk[p], 2));
+      const std::size_t n = little_endian(&chunk[p + 2], 2), flags = chunk[p + 4];
+      const unsigned char* body = chunk.data() + p + 8;
       if (n > chunk.size() - p - 8) refuse(path, object, "a message overruns its chunk");
       if (type == kAttribute && !(flags & 0x2) && !attribute_fits(body, n, z))
         refuse(path, object, "an attribute message does not hold its name, type, dataspace and data");
       if (type == kContinuation && n >= z.offsets + z.lengths)
-        chunks.emplace_back(le(body, z.offsets), le(body + z.offsets, z.lengths));
+        chunks.emplace_back(little_endian(body, z.offsets), little_endian(body + z.offsets, z.lengths));
       p += 8 + n;
     }
   }

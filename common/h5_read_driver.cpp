@@ -63,12 +63,6 @@ bool read_bytes(const ReadFile& file, haddr_t addr, std::size_t n, unsigned char
   return true;
 }
 
-std::uint64_t little_endian(const unsigned char* p, int n) {
-  std::uint64_t v = 0;
-  for (int k = n - 1; k >= 0; --k) v = (v << 8) | p[k];
-  return v;
-}
-
 /// False when a version 0 or 1 superblock at the start of the file (HDF5 File Format Specification,
 /// "Superblock": 8-byte offsets) points at a driver information block that does not fit in the file.
 /// libhdf5 1.10 allocates the block's claimed size (a 32-bit field) before it reads it: a corrupt file
@@ -225,6 +219,12 @@ hid_t driver_id() {
 }
 
 }  // namespace
+
+std::uint64_t little_endian(const unsigned char* p, std::size_t n) {
+  std::uint64_t v = 0;
+  for (std::size_t k = n; k-- > 0;) v = (v << 8) | p[k];
+  return v;
+}
 
 bool read_raw(long long file, std::uint64_t addr, std::size_t n, void* out) {
   const hid_t fapl = H5Fget_access_plist(static_cast<hid_t>(file));

@@ -19,6 +19,9 @@ namespace gw::h5 {
 /// is opened read-only. The caller closes the list with H5Pclose.
 long long checked_read_fapl(const void* image = nullptr, std::size_t size = 0);
 
+/// The unsigned integer of `n` ≤ 8 bytes at `p`, little-endian as HDF5 encodes its file structures.
+std::uint64_t little_endian(const unsigned char* p, std::size_t n);
+
 /// Copies `n` bytes at the HDF5 address `addr` (relative to the file's base address) of the open file
 /// `file` (an hid_t) into `out`; false when they are not all inside the file, or when `file` was not
 /// opened through the checked driver.

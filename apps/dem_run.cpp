@@ -1,5 +1,6 @@
 // dem_run: runs one DEM scene (or a sweep of one key over a list of values) and writes run.h5
-// (docs/hdf5_schema.md; a sweep writes one group per value under /sweep).
+// (docs/hdf5_schema.md; a sweep writes one group per value under /sweep), and with output.snapshot_every
+// the particle snapshots' XDMF file beside it (run.xdmf; run_sweep_000.xdmf per sweep value).
 //   dem_run SCENE.toml -o run.h5 [--set key=value ...] [--sweep key=v1,v2,...] [--summary FILE.json]
 //           [--checkpoint ck.h5 [--checkpoint-every N]]
 //   dem_run --restart ck.h5 -o run.h5 [--checkpoint ck.h5 [--checkpoint-every N]] [--summary FILE.json]
@@ -13,8 +14,10 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 #include "apps/command_line.h"
 #include "common/app_errors.h"
@@ -28,6 +31,7 @@
 #include "dem/engine.h"
 #include "dem/run_driver.h"
 #include "dem/run_writer.h"
+#include "dem/snapshots.h"
 #include "dem/stability.h"
 #include "dem_run_summary.h"
 
@@ -53,10 +57,13 @@ void check_stability(const Options& o, const gw::dem::RunSettings& rs, const gw:
   throw gw::InputError(o.scene, "time.dt", msg);
 }
 
+/// XDMF files written beside the run file, committed with it.
+using XdmfOutputs = std::vector<std::unique_ptr<gw::TempOutput>>;
+
 /// Runs the scene with `sets` (or continues o.restart) and writes it under `group` of `file`; returns the
-/// summary. `ck` receives the scene (for provenance and checkpoints).
+/// summary. `ck` receives the scene (for provenance and checkpoints), `xdmf` the snapshots' XDMF file.
 nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, gw::h5::File& file,
-                       const std::string& group, gw::dem::CheckpointScene* ck) {
+                       const std::string& group, gw::dem::CheckpointScene* ck, XdmfOutputs* xdmf) {
   if (!o.restart.empty()) *ck = gw::dem::read_checkpoint_scene(o.restart);
   else *ck = gw::dem::CheckpointScene{o.scene, "", sets};
   gw::Scene scene = o.restart.empty() ? gw::Scene::from_file(o.scene, sets)
@@ -104,6 +111,14 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
                                                    : gw::dem::resume_simulation(sys, rs, rec, so_far, hooks);
   if (res.stop_signal && hooks.checkpoint) hooks.checkpoint(res);  // at the step boundary where it stopped
   gw::dem::write_run(file, sys, rs, rec, res, t_c, r, group);
+  if (rs.snapshot_every > 0) {
+    std::string tag = group;
+    std::replace(tag.begin(), tag.end(), '/', '_');
+    const std::string h5_name = o.output.substr(o.output.find_last_of('/') + 1);  // relative to the XDMF file
+    xdmf->push_back(std::make_unique<gw::TempOutput>(gw::dem::snapshot_xdmf_path(o.output, tag)));
+    gw::write_text(*xdmf->back(), gw::dem::snapshot_xdmf(h5_name, group.empty() ? "" : group + "/",
+                                                         sys.particles.size(), rec.snapshots.time), "XDMF file");
+  }
   nlohmann::json j = gw::apps::dem_run_summary(sys, rs, rec, res, st, t_c, r);
   if (!o.restart.empty()) j["restarted_after_step"] = so_far.steps_done;
   if (!o.quiet) gw::apps::print_dem_run_summary(j);
@@ -147,12 +162,13 @@ int run(const Options& o) {
   gw::TempOutput out(o.output);
   nlohmann::json summary;
   int code = gw::kExitOk;
+  XdmfOutputs xdmf;
   {
     gw::h5::File f(out.path(), gw::h5::File::Mode::kCreate);
     gw::dem::CheckpointScene ck;
     std::string sets;
     if (o.sweep.empty()) {
-      summary = run_one(o, o.sets, f, "", &ck);
+      summary = run_one(o, o.sets, f, "", &ck, &xdmf);
       code = exit_code(summary);
     } else {
       const auto [key, values] = parse_sweep(o.sweep);
@@ -165,7 +181,7 @@ int run(const Options& o) {
         char group[32];
         std::snprintf(group, sizeof group, "sweep/%03zu", k);
         if (!o.quiet) std::printf("--- sweep %s = %s\n", key.c_str(), values[k].c_str());
-        nlohmann::json j = run_one(o, run_sets, f, group, &ck);
+        nlohmann::json j = run_one(o, run_sets, f, group, &ck, &xdmf);
         f.set_attr(group, "sweep_value", values[k]);
         j["sweep_value"] = values[k];
         code = exit_code(j);
@@ -181,6 +197,7 @@ int run(const Options& o) {
     f.close();
   }
   out.commit();
+  for (const auto& x : xdmf) x->commit();
   summary["output"] = o.output;
   if (!o.summary.empty()) gw::write_summary_file(o.summary, summary.dump(2));
   if (!o.quiet) std::printf("wrote %s\n", o.output.c_str());

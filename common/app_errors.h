@@ -35,14 +35,20 @@ int run_reporting_errors(const char* tool, Body&& body, const std::function<void
   }
 }
 
+/// Writes `text` and a newline into the temporary file of `tmp` (to be committed by the caller); a failed
+/// open or write is a gw::IoError naming `what` and the output.
+inline void write_text(const TempOutput& tmp, const std::string& text, const std::string& what) {
+  std::ofstream out(tmp.path());
+  out << text << "\n";
+  out.close();
+  if (!out) throw IoError("cannot write " + what + " " + tmp.final_path());
+}
+
 /// Writes a tool's JSON summary (`text`) to `path` atomically (common/temp_output.h); a failed open or
 /// write is a gw::IoError naming the file.
 inline void write_summary_file(const std::string& path, const std::string& text) {
   TempOutput tmp(path);
-  std::ofstream out(tmp.path());
-  out << text << "\n";
-  out.close();
-  if (!out) throw IoError("cannot write summary " + path);
+  write_text(tmp, text, "summary");
   tmp.commit();
 }
 

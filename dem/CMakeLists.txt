@@ -16,6 +16,7 @@ add_library(gw_dem STATIC
   run_driver.cpp
   checkpoint.cpp
   run_writer.cpp
+  snapshots.cpp
   energy_balance.cpp
   perturbation.cpp
   # random packings (issue 7)

@@ -53,6 +53,21 @@ constexpr SeriesField kSeries[] = {
     {"probes/layer_velocity", &RunRecord::layer_velocity, "m/s", Cadence::kProbe, Width::kSlabs3},
     {"probes/layer_angular_velocity", &RunRecord::layer_angular_velocity, "rad/s", Cadence::kProbe, Width::kSlabs3}};
 
+/// The snapshot series (dem/snapshots.h), one dataset each under record/snapshots/; `width` values per
+/// particle and snapshot (0: one value per snapshot).
+struct SnapshotField {
+  const char* name;
+  std::vector<double> SnapshotRecord::*member;
+  const char* units;
+  std::size_t width;
+};
+constexpr SnapshotField kSnapshotSeries[] = {{"time", &SnapshotRecord::time, "s", 0},
+                                             {"position", &SnapshotRecord::position, "m", 3},
+                                             {"velocity", &SnapshotRecord::velocity, "m/s", 3},
+                                             {"angular_velocity", &SnapshotRecord::angular_velocity, "rad/s", 3},
+                                             {"displacement", &SnapshotRecord::displacement, "m", 3},
+                                             {"stress", &SnapshotRecord::stress, "Pa", 9}};
+
 /// The run's counters, attributes of /run.
 struct CountField {
   const char* name;
@@ -151,6 +166,8 @@ void write_state(h5::File& f, const System& s) {
 void write_record(h5::File& f, const RunRecord& r, const RunResult& res, const StabilityReport& st) {
   for (const SeriesField& sf : kSeries) f.write(kRecord + sf.name, r.*sf.member, sf.units);
   write_vectors(f, kRecord + "position0", r.position0, "m");
+  for (const SnapshotField& sf : kSnapshotSeries)
+    f.write(kRecord + "snapshots/" + sf.name, r.snapshots.*sf.member, sf.units);
   f.set_attr(kRun, "steps_done", static_cast<double>(res.steps_done));
   for (const CountField& c : kCounts) f.set_attr(kRun, c.name, static_cast<double>(res.*c.member));
   f.set_attr(kRun, "energy_static", res.energy_static);
@@ -301,6 +318,12 @@ void read_record(const Reader& in, const System& s, const RunSettings& rs, RunRe
   for (const SeriesField& sf : kSeries)
     r.*sf.member = in.doubles(kRecord + sf.name, series_size(sf, rs, s.walls.size(), res.steps_done));
   r.position0 = in.vectors(kRecord + "position0", s.particles.size());
+  // Read only when the scene takes snapshots: a checkpoint written before they existed has none.
+  const std::size_t n_snap = n_snapshots(res.steps_done, rs.snapshot_every);
+  for (const SnapshotField& sf : kSnapshotSeries)
+    if (rs.snapshot_every > 0)
+      r.snapshots.*sf.member = in.doubles(kRecord + "snapshots/" + sf.name,
+                                          n_snap * (sf.width ? sf.width * s.particles.size() : 1));
   for (const StabilityField& sf : kStabilityFields) st.*sf.member = in.attr(kStability, sf.name);
 }
 

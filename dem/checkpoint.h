@@ -9,7 +9,7 @@
 ///   (in list order: PairSprings::list() writes the vectorised kernel's run-order copy back first, and
 ///   the kernel makes its copy again from the list on the first step after reading) and of the walls, the neighbour list's reference positions and its pairs, the wall
 ///   candidates, each wall's motion state, time, step, wall work and counters, every series recorded so
-///   far with the positions at t = 0, the run's counters and energies, the stability figures at start;
+///   far (the particle snapshots included) with the positions at t = 0, the run's counters and energies, the stability figures at start;
 /// - made again: everything the scene fixes (radii, masses, contact law, box, wall kinds and
 ///   trajectories, slabs, cadences), by setting the stored scene up as the run did (a random packing is
 ///   prepared again, bit for bit; its radii and masses are compared with the stored ones), and the

@@ -82,6 +82,15 @@ void reserve_series(const System& s, const RunSettings& rs, RunRecord& r) {
   for (auto* v : {&r.layer_displacement, &r.layer_velocity, &r.layer_angular_velocity}) v->reserve(n_t * n_l * 3);
 }
 
+/// The same for the snapshots (all of them are kept until the run file is written).
+void reserve_snapshots(const System& s, const RunSettings& rs, RunRecord& r) {
+  const std::size_t n_s = n_snapshots(rs.n_steps, rs.snapshot_every), n = s.particles.size();
+  SnapshotRecord& q = r.snapshots;
+  q.time.reserve(n_s);
+  for (auto* v : {&q.position, &q.velocity, &q.angular_velocity, &q.displacement}) v->reserve(n_s * n * 3);
+  q.stress.reserve(n_s * n * 9);
+}
+
 /// Steps k = res.steps_done + 1 .. n_steps with their samples, checks and hooks; `res` carries the
 /// outcome so far in and the outcome out.
 void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& res, const RunHooks& hooks) {
@@ -103,8 +112,9 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
     const bool check = k % rs.check_every == 0 || k == rs.n_steps;
     const bool energy = rs.energy_every > 0 && k % rs.energy_every == 0;
     const bool probe = rs.probe_every > 0 && k % rs.probe_every == 0;
-    if (check || energy || probe) {
-      sample.level = probe && slab_probes ? kSampleStress : kSampleEnergy;
+    const bool snapshot = rs.snapshot_every > 0 && k % rs.snapshot_every == 0;
+    if (check || energy || probe || snapshot) {
+      sample.level = (probe && slab_probes) || snapshot ? kSampleStress : kSampleEnergy;
       engine.step(sample);
     } else if (rs.energy_every > 0) {
       engine.step(dissipation_only);
@@ -123,6 +133,7 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
     if (check && blown_up(s, rs, k, e_k.total(), e_scale, res)) break;
     if (energy) sample_energy(s, e_k, r);
     if (probe) sample_probes(s, rs, r, &sample, &slab_hint);
+    if (snapshot) record_snapshot(s, r.position0, sample, r.snapshots);
     if (hooks.progress && (k % progress_every == 0 || k == rs.n_steps)) hooks.progress(k, rs.n_steps);
     if (hooks.stop_requested && k < rs.n_steps)
       if (const int sig = hooks.stop_requested()) {
@@ -148,6 +159,7 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const R
   const std::size_t builds_at_start = s.list.n_builds();
   r.position0 = s.particles.position;
   reserve_series(s, rs, r);
+  reserve_snapshots(s, rs, r);
   res.energy_static = compute_energies(s).total();  // before the perturbation
   if (rs.perturbation.kind != LayerPerturbation::Kind::kNone) {
     const double ratio = opening_ratio(s, rs.slabs, rs.perturbation);
@@ -163,6 +175,7 @@ RunResult run_simulation(System& s, const RunSettings& rs, RunRecord& r, const R
   res.energy_initial = compute_energies(s).total();
   if (rs.energy_every > 0) sample_energy(s, compute_energies(s), r);
   if (rs.probe_every > 0) sample_probes(s, rs, r, nullptr);
+  if (rs.snapshot_every > 0) record_snapshot(s, r.position0, contact_sums(s), r.snapshots);
   time_loop(engine, rs, r, res, hooks);
   return res;
 }
@@ -180,6 +193,7 @@ RunResult resume_simulation(System& s, const RunSettings& rs, RunRecord& r, cons
   res.message.clear();
   Engine engine(s, rs.dt, Engine::Resume{});
   reserve_series(s, rs, r);
+  reserve_snapshots(s, rs, r);
   time_loop(engine, rs, r, res, hooks);
   return res;
 }

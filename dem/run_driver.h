@@ -9,6 +9,7 @@
 
 #include "dem/diagnostics.h"
 #include "dem/scene_setup.h"
+#include "dem/snapshots.h"
 #include "dem/stability.h"
 #include "dem/system.h"
 
@@ -23,6 +24,7 @@ struct RunRecord {
   std::vector<double> layer_stress;                ///< n_t × n_slabs × 6
   std::vector<double> layer_displacement, layer_velocity, layer_angular_velocity;  ///< n_t × n_slabs × 3
   std::vector<Vec3> position0;                     ///< positions at t = 0
+  SnapshotRecord snapshots;                        ///< per-particle snapshots (output.snapshot_every)
 };
 
 /// Outcome of a run, and what the time loop carries from step to step besides the System and the record

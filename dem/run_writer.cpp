@@ -130,6 +130,7 @@ void write_run(h5::File& f, const System& s, const RunSettings& rs, const RunRec
   f.set_attr(root, "completed", res.completed() ? "true" : "false");
   if (!res.completed()) f.set_attr(root, "stop_reason", res.message);
   if (rs.probe_every > 0) write_probes(f, s, rs, r, p);
+  if (rs.snapshot_every > 0) write_snapshots(f, s, r.snapshots, p);
 }
 
 }  // namespace gw::dem

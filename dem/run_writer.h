@@ -8,8 +8,8 @@
 
 namespace gw::dem {
 
-/// Writes box, material, particles, fabric, energy and probes under `group` ("" = the root; a sweep writes
-/// one group per run, e.g. "sweep/000"). `t_c`, `restitution` as reported.
+/// Writes box, material, particles, fabric, energy, probes and snapshots under `group` ("" = the root; a
+/// sweep writes one group per run, e.g. "sweep/000"). `t_c`, `restitution` as reported.
 void write_run(h5::File& file, const System& s, const RunSettings& rs, const RunRecord& r, const RunResult& res,
                double t_c, double restitution, const std::string& group = "");
 

@@ -10,6 +10,7 @@
 #include "dem/contact_params.h"
 #include "dem/particle_order.h"
 #include "dem/regular_packing.h"
+#include "dem/snapshots.h"
 #include "dem/random_scene.h"
 
 namespace gw::dem {
@@ -326,11 +327,18 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
   // Probes every 5 steps by default when a perturbation starts a wave; 0 switches them off in every scene.
   const bool perturbed = rs.perturbation.kind != LayerPerturbation::Kind::kNone;
   rs.probe_every = sc.get_int("output.probe_every", perturbed ? 5 : 0, 0, 1LL << 40);
+  rs.snapshot_every = sc.get_int("output.snapshot_every", 0, 0, 1LL << 40);
   sc.check_unknown_keys();
   const double n = double(s.particles.size()), records = record_bytes(s, rs);
   check_memory(sc.file(), "output.probe_every", n * kBytesPerParticle + records, limits.memory_bytes,
                fmt_number(n) + " spheres x " + fmt_number(kBytesPerParticle) + " B, and " + fmt_number(records) +
                    " B of probe and energy records over " + std::to_string(rs.n_steps) + " steps");
+  // The snapshots stay in memory until the run file is written (and the checkpoint holds a copy).
+  const double snaps = snapshot_bytes(s.particles.size(), rs.n_steps, rs.snapshot_every);
+  check_memory(sc.file(), "output.snapshot_every", n * kBytesPerParticle + records + snaps, limits.memory_bytes,
+               std::to_string(n_snapshots(rs.n_steps, rs.snapshot_every)) + " snapshots of " + fmt_number(n) +
+                   " spheres x " + fmt_number(8.0 * kSnapshotDoublesPerParticle + 8.0) + " B over " +
+                   std::to_string(rs.n_steps) + " steps, with the run itself");
 }
 
 }  // namespace gw::dem

@@ -22,6 +22,7 @@ struct RunSettings {
   bool allow_unstable_dt = false;
   std::int64_t energy_every = 100;  ///< steps between energy samples (0: off)
   std::int64_t probe_every = 0;     ///< steps between probe samples (0: off)
+  std::int64_t snapshot_every = 0;  ///< steps between per-particle snapshots (0: off; dem/snapshots.h)
   std::int64_t check_every = 100;   ///< steps between blow-up checks
   double blowup_factor = 1.0;       ///< stop when the energy created exceeds factor × the wave energy
   Slabs slabs;                      ///< probe slabs (the layers of a regular packing)

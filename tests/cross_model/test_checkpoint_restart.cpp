@@ -6,7 +6,8 @@
 // that the list is rebuilt around the checkpoint (wall springs, wall motion, list and wall candidates
 // carried over rebuilds), and a random packing (prepared once, through packing.reuse, and read back for
 // each run). The checkpoints are taken at steps that are multiples of neither the probe nor the energy
-// cadence. A corrupted or mismatched checkpoint is a one-line error naming the file and the dataset.
+// cadence; the periodic column and the stopped run take particle snapshots, whose XDMF files must agree too.
+// A corrupted or mismatched checkpoint is a one-line error naming the file and the dataset.
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -98,10 +99,22 @@ void require_same_run(const std::string& a, const std::string& b) {
   CHECK(da.size() == db.size());
   CHECK(root_attr(a, "steps_done") == root_attr(b, "steps_done"));
   CHECK(root_attr(b, "completed") == "true");
+  // The snapshots' XDMF files (output.snapshot_every) are the same text but for the run file they name.
+  const auto xdmf = [](const std::string& h5) { return h5.substr(0, h5.size() - 3) + ".xdmf"; };
+  std::string xa = gw::test::slurp(xdmf(a));
+  CHECK(xa.empty() == gw::test::slurp(xdmf(b)).empty());
+  for (std::size_t at; (at = xa.find(a + ":/")) != std::string::npos;) xa.replace(at, a.size(), b);
+  CHECK(xa == gw::test::slurp(xdmf(b)));
   nlohmann::json ja = read_json(a + ".json"), jb = read_json(b + ".json");
   for (auto* j : {&ja, &jb})
     for (const char* timing : {"wall_seconds", "ns_per_particle_step", "output", "restarted_after_step"}) j->erase(timing);
   CHECK(ja.dump() == jb.dump());
+}
+
+/// The number of elements of a dataset (-1 when absent).
+long long n_elements(const std::string& path, const std::string& name) {
+  const Datasets d = datasets(path);
+  return d.count(name) ? static_cast<long long>(d.at(name).size() / sizeof(double)) : -1;
 }
 
 /// Runs `scene` with `sets` to the end, and again with a checkpoint every `every` steps; then continues
@@ -123,11 +136,13 @@ nlohmann::json interrupt_and_compare(const std::string& tag, const std::string& 
 }  // namespace
 
 TEST_CASE("restart: a frictional periodic column continues bit for bit", "[cross_model][restart]") {
-  // 150 steps, probes every 4 and energies every 10 steps, checkpoints at 39, 78, 117: continued from 117.
+  // 150 steps, probes every 4, energies every 10 and particle snapshots every 7 steps, checkpoints at 39,
+  // 78, 117: continued from 117 (the snapshots of steps 0 .. 112 come from the checkpoint).
   const std::string sets = "--set packing.n_x=5 --set packing.n_y=5 --set packing.n_layers=30 --set time.duration=6e-5 "
-                           "--set probes.positions=[0.01485,0.03]";
+                           "--set probes.positions=[0.01485,0.03] --set output.snapshot_every=7";
   const nlohmann::json j = interrupt_and_compare("rs_fig4", kScenes + "seed_fig4_periodic.toml", sets, 39);
   CHECK(j["n_steps"] == 150);
+  CHECK(n_elements("rs_fig4_restart.h5", "snapshots/time") == 150 / 7 + 1);
 }
 
 TEST_CASE("restart: a frictional column between walls continues bit for bit across list rebuilds",
@@ -175,12 +190,6 @@ pid_t spawn_dem_run(const std::vector<std::string>& args, const std::string& log
   return pid;
 }
 
-/// The number of elements of a dataset (-1 when absent).
-long long n_elements(const std::string& path, const std::string& name) {
-  const Datasets d = datasets(path);
-  return d.count(name) ? static_cast<long long>(d.at(name).size() / sizeof(double)) : -1;
-}
-
 }  // namespace
 
 TEST_CASE("SIGTERM stops dem_run at a step boundary with a valid file and a checkpoint that continues bit for bit",
@@ -189,7 +198,8 @@ TEST_CASE("SIGTERM stops dem_run at a step boundary with a valid file and a chec
   // bar has shown the first 0.5 %, so the run is stopped well before its end.
   const std::string scene = kScenes + "seed_fig4_periodic.toml", log = "rs_signal.log";
   const std::vector<std::string> sets{"--set", "packing.n_x=5", "--set", "packing.n_y=5", "--set", "packing.n_layers=30",
-                                      "--set", "time.duration=2e-3", "--set", "probes.positions=[0.01485,0.03]"};
+                                      "--set", "time.duration=2e-3", "--set", "probes.positions=[0.01485,0.03]",
+                                      "--set", "output.snapshot_every=500"};
   std::string set_line;
   for (const auto& s : sets) set_line += " " + s;
   REQUIRE(gw::test::run_tool(kDemRun + " " + scene + " -q" + set_line + " -o rs_sig_full.h5 --summary rs_sig_full.h5.json") == 0);
@@ -212,6 +222,12 @@ TEST_CASE("SIGTERM stops dem_run at a step boundary with a valid file and a chec
   CHECK(steps < 5000);
   CHECK(n_elements("rs_sig.h5", "probes/time") == steps / 4 + 1);
   CHECK(n_elements("rs_sig.h5", "energy/time") == steps / 10 + 1);
+  // The snapshots' XDMF file lists the snapshots taken up to there, and no more.
+  CHECK(n_elements("rs_sig.h5", "snapshots/time") == steps / 500 + 1);
+  const std::string xdmf = gw::test::slurp("rs_sig.xdmf");
+  std::size_t n_grids = 0;
+  for (std::size_t at = 0; (at = xdmf.find("<Grid Name=\"snapshot_", at)) != std::string::npos; ++at) ++n_grids;
+  CHECK(n_grids == std::size_t(steps / 500 + 1));
   const nlohmann::json j = read_json("rs_sig.json");
   CHECK(j["completed"] == false);
   CHECK(j["n_steps"] == steps);

@@ -32,3 +32,20 @@ gw_add_test(cross_model_restart LABEL cross_model
   LIBS gw_hdf5 nlohmann_json::nlohmann_json)
 add_dependencies(cross_model_restart dem_run)
 target_compile_definitions(cross_model_restart PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>")
+# The particle snapshots' XDMF file read by the XDMF library that ParaView's readers use (Debian's libxdmf-dev,
+# its OpenMPI build: the project's HDF5 flavour, design.md §7; scripts/setup.sh installs it).
+find_path(GW_XDMF_INCLUDE_DIR XdmfReader.hpp)
+find_library(GW_XDMF_LIBRARY Xdmf PATHS /usr/lib/x86_64-linux-gnu/xdmf/openmpi NO_DEFAULT_PATH)
+find_library(GW_XDMF_CORE_LIBRARY XdmfCore PATHS /usr/lib/x86_64-linux-gnu/xdmf/openmpi NO_DEFAULT_PATH)
+find_package(LibXml2)
+if(GW_XDMF_INCLUDE_DIR AND GW_XDMF_LIBRARY AND GW_XDMF_CORE_LIBRARY AND LibXml2_FOUND)
+  gw_add_test(cross_model_xdmf LABEL cross_model
+    SOURCES test_xdmf_snapshots.cpp
+    LIBS gw_common gw_hdf5 ${GW_XDMF_LIBRARY} ${GW_XDMF_CORE_LIBRARY} LibXml2::LibXml2)
+  target_include_directories(cross_model_xdmf SYSTEM PRIVATE ${GW_XDMF_INCLUDE_DIR})
+  add_dependencies(cross_model_xdmf dem_run)
+  target_compile_definitions(cross_model_xdmf PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>")
+else()
+  message(WARNING "libxdmf-dev (XdmfReader.hpp, the OpenMPI libXdmf) or libxml2 not found: the XDMF snapshot test "
+                  "cross_model_xdmf is not built (scripts/setup.sh installs them)")
+endif()

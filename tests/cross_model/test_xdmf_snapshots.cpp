@@ -1,0 +1,101 @@
+// The particle snapshots as ParaView reads them: dem_run's run.xdmf opened by the XDMF library (Xdmf3,
+// the library behind ParaView's XDMF readers; Debian's libxdmf-dev, its OpenMPI build, on the project's
+// HDF5), every grid's time, point coordinates, Polyvertex cells and attributes read through it, and
+// compared with the datasets dem_run wrote into run.h5, read with the project's own reader. The values
+// must be equal bit for bit (==): both readers return the stored doubles, no arithmetic in between.
+// The XDMF and HDF5 files are moved to another directory first: the XDMF names run.h5 relative to itself.
+// A sweep writes one XDMF per value, naming its group.
+#include <catch2/catch.hpp>
+
+#include <XdmfAttribute.hpp>
+#include <XdmfDomain.hpp>
+#include <XdmfGeometry.hpp>
+#include <XdmfGridCollection.hpp>
+#include <XdmfReader.hpp>
+#include <XdmfTime.hpp>
+#include <XdmfTopology.hpp>
+#include <XdmfTopologyType.hpp>
+#include <XdmfUnstructuredGrid.hpp>
+
+#include <cstdio>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include "common/h5_file.h"
+#include "tool_run.h"
+
+namespace {
+
+const std::string kDemRun = GW_DEM_RUN_EXE, kScenes = std::string(GW_SOURCE_DIR) + "/data/scenes/";
+
+/// The values of an XDMF array, read from its heavy data.
+template <class Item>
+std::vector<double> values(const shared_ptr<Item>& item) {
+  item->read();
+  std::vector<double> v(item->getSize());
+  for (unsigned k = 0; k < v.size(); ++k) v[k] = item->template getValue<double>(k);
+  return v;
+}
+
+/// Every grid of the temporal collection in `xdmf` against the datasets under `group` of `h5`.
+void compare(const std::string& xdmf, const gw::h5::File& h5, const std::string& group) {
+  const auto domain = shared_dynamic_cast<XdmfDomain>(XdmfReader::New()->read(xdmf));
+  REQUIRE(domain);
+  REQUIRE(domain->getNumberGridCollections() == 1);
+  const auto series = domain->getGridCollection(0);
+  CHECK(series->getType() == XdmfGridCollectionType::Temporal());
+  const std::vector<double> time = h5.read_double(group + "snapshots/time"), radius = h5.read_double(group + "snapshots/radius");
+  const std::size_t n = radius.size();
+  REQUIRE(series->getNumberUnstructuredGrids() == time.size());
+  for (unsigned k = 0; k < time.size(); ++k) {
+    const auto grid = series->getUnstructuredGrid(k);
+    char name[32];
+    std::snprintf(name, sizeof name, "snapshots/%06u/", k);
+    const std::string p = group + name;
+    INFO(xdmf << ": grid " << k);
+    CHECK(grid->getTime()->getValue() == time[k]);
+    CHECK(grid->getTopology()->getType() == XdmfTopologyType::Polyvertex());
+    CHECK(grid->getTopology()->getNumberElements() == n);
+    CHECK(grid->getGeometry()->getNumberPoints() == n);
+    CHECK(values(grid->getGeometry()) == h5.read_double(p + "position"));
+    REQUIRE(grid->getNumberAttributes() == 6);
+    for (const char* field : {"velocity", "angular_velocity", "displacement", "stress", "rank"}) {
+      INFO(field);
+      REQUIRE(grid->getAttribute(field));
+      CHECK(values(grid->getAttribute(field)) == h5.read_double(p + field));
+    }
+    CHECK(values(grid->getAttribute("radius")) == radius);
+    CHECK(grid->getAttribute("stress")->getType() == XdmfAttributeType::Tensor());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("XDMF snapshots read by the XDMF library equal run.h5's datasets", "[cross_model][snapshots]") {
+  // 200 steps (8e-5 s of 4e-7 s) of a 320-sphere frictional periodic column (rotations, springs: every
+  // field non-zero), snapshots every 30 steps (7, t = 0 included).
+  const std::string sets = " --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=20 --set time.duration=8e-5 "
+                           "--set probes.positions=[0.005,0.01] --set output.snapshot_every=30";
+  std::remove("xdmf_moved/xs.h5"), std::remove("xdmf_moved/xs.xdmf");
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig4_periodic.toml -q" + sets + " -o xs.h5", "xdmf_snap.log") == 0);
+  ::mkdir("xdmf_moved", 0755);
+  REQUIRE(std::rename("xs.h5", "xdmf_moved/xs.h5") == 0);
+  REQUIRE(std::rename("xs.xdmf", "xdmf_moved/xs.xdmf") == 0);
+  const gw::h5::File h5("xdmf_moved/xs.h5", gw::h5::File::Mode::kRead);
+  CHECK(h5.read_double("snapshots/time").size() == 7);
+  // The stress is not trivially zero: the column is compressed.
+  const std::vector<double> stress = h5.read_double("snapshots/000003/stress");
+  CHECK(stress[8] > 0);
+  compare("xdmf_moved/xs.xdmf", h5, "");
+}
+
+TEST_CASE("a sweep writes one XDMF file per value, over its group", "[cross_model][snapshots]") {
+  const std::string sets = " --set packing.n_x=3 --set packing.n_y=3 --set packing.n_layers=12 --set time.duration=2e-5 "
+                           "--set probes.positions=[0.005,0.01] --set output.snapshot_every=20";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig4_periodic.toml -q" + sets +
+                                 " --sweep material.mu=0,0.5 -o xsw.h5", "xdmf_sweep.log") == 0);
+  const gw::h5::File h5("xsw.h5", gw::h5::File::Mode::kRead);
+  compare("xsw_sweep_000.xdmf", h5, "sweep/000/");
+  compare("xsw_sweep_001.xdmf", h5, "sweep/001/");
+}

@@ -9,6 +9,8 @@
 // mpirun too (as root: OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1); rank 0 writes.
 // Exit codes: 0 ok, 2 bad input, 3 I/O error, 4 numerical blow-up (a non-finite probe sample or state: the
 // output is written with the samples before it and completed = "false", as dem_run's run.h5).
+// continuum.snapshot_every = N writes the displacement, velocity and stress fields every N steps for
+// ParaView: <out>_fields/fields_<index>.pvtu (+ a .vtu per rank) and the series <out>.pvd.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -17,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "apps/command_line.h"
 #include "common/app_errors.h"
@@ -149,13 +152,18 @@ int run(const Options& o) {
   if (root) warn_about_dt(solver);
   const bool progress = root && !o.quiet && (o.progress || isatty(STDERR_FILENO));
   gc::ProbeRecorder rec(run.problem.probe_z, solver.wall_names(), run.source);
-  const gc::LoopOutcome outcome = gc::run_time_loop(solver, run, rec, progress ? print_progress : nullptr);
+  // continuum.snapshot_every: the ParaView fields beside the output (continuum/field_series.h).
+  std::optional<gc::FieldSeries> fields;
+  if (run.snapshot_every > 0) fields.emplace(o.output);
+  const gc::LoopOutcome outcome =
+      gc::run_time_loop(solver, run, rec, progress ? print_progress : nullptr, fields ? &*fields : nullptr);
   if (progress && !outcome.completed()) std::fprintf(stderr, "\n");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int code = outcome.completed() ? gw::kExitOk : gw::kExitNumerical;
   if (!root) return code;
   write_output(o, scene, run, solver, rec, outcome);
-  const nlohmann::json j = summary(o, run, solver, rec, outcome, seconds);
+  nlohmann::json j = summary(o, run, solver, rec, outcome, seconds);
+  if (fields) j["fields"] = {{"series", fields->pvd_path()}, {"n_frames", fields->size()}};
   if (!o.summary.empty()) gw::write_summary_file(o.summary, j.dump(2));
   if (!o.quiet) std::printf("%s\n", j.dump(2).c_str());
   if (!outcome.completed())

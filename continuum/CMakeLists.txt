@@ -6,6 +6,8 @@ add_library(gw_continuum STATIC
   column_space.cpp
   elastic_wave_solver.cpp
   solver_fields.cpp
+  field_output.cpp
+  field_series.cpp
   probe_writer.cpp
   column_setup.cpp
   time_loop.cpp

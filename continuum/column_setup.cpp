@@ -6,7 +6,8 @@
 ///     of the resolved column, default 1), cfl_safety (default 0.5), dt [s] (default from the CFL estimate),
 ///     allow_unstable_dt (default false: a dt above the stability limit is refused),
 ///     far_end ("fixed"|"free", default fixed), drive (pulse table, default "perturbation.pulse",
-///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s]
+///     else "walls.bottom.motion"), drive_direction ("x"|"y"|"z", default z), probe_interval [s],
+///     snapshot_every (steps between the ParaView field files, field_series.h; default 0: none)
 ///   [continuum.isotropic] lambda, mu [Pa], rho [kg/m^3]   (when no stiffness file is given)
 ///   [continuum.viscosity] voigt (36 numbers, row-major) or lambda, mu [Pa s]: Kelvin–Voigt damping
 ///     (used per ViscositySource, column_setup.h; --viscosity from-stiffness takes the stiffness file's
@@ -380,6 +381,7 @@ ColumnRun column_from_scene(Scene& scene, const h5::File* stiffness, const std::
   }
   run.duration = scene.require_double("time.duration", Range::positive(), "s");
   run.probe_interval = scene.get_double("continuum.probe_interval", 0.0, Range::non_negative(), "s");
+  run.snapshot_every = static_cast<std::size_t>(scene.get_int("continuum.snapshot_every", 0, 0, 1LL << 40));
   return run;
 }
 

@@ -53,6 +53,7 @@ struct ColumnRun {
   ColumnProblem problem;
   double duration = 0.0;              ///< simulated time [s] (`time.duration`)
   double probe_interval = 0.0;        ///< probe sampling interval [s]; 0 = every step
+  std::size_t snapshot_every = 0;     ///< steps between field files (continuum.snapshot_every; 0: none)
   double max_frequency = 0.0;         ///< the pulse's 1 % spectral extent [Hz]
   double nodes_per_wavelength = 0.0;  ///< p lambda_min / h for the slowest wave at max_frequency
   std::array<double, 3> speeds{};     ///< phase speeds along z, ascending (S, S, P) [m/s]

@@ -93,6 +93,9 @@ public:
   std::vector<double> plane_integrals(const Vector& ghost_u, const Vector& ghost_v) const override;
   std::array<double, 2> l2_squares(const Vector& ghost_u, const VectorField& exact) const override;
   std::array<double, 3> integral(const Vector& ghost_u) const override;
+  void write_fields(const FieldFrame& frame, const std::string& path_stem) const override {
+    write_field_frame(dof_handler_, frame, path_stem, comm_);
+  }
 
 private:
   /// Boundary ids of a colorized hyper-rectangle: 2a on the low and 2a + 1 on the high face of axis a.
@@ -320,7 +323,7 @@ std::vector<double> ColumnSpaceImpl<dim>::plane_integrals(const Vector& ghost_u,
         for (unsigned c = 0; c < 3; ++c)
           for (unsigned d = 0; d < dim; ++d) g[c][d + 3 - dim] = gq[q][c][d];
         const double wq = piece.weights[q];
-        const double e[6] = {g[0][0], g[1][1], g[2][2], g[1][2] + g[2][1], g[0][2] + g[2][0], g[0][1] + g[1][0]};
+        const std::array<double, 6> e = voigt_strain(g);
         acc[0] += wq;
         for (int j = 0; j < 6; ++j) acc[1 + j] += wq * e[j];
         for (unsigned c = 0; c < 3; ++c) {

@@ -14,10 +14,12 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "continuum/elastic_operator.h"
 #include "continuum/elastic_wave_solver.h"
+#include "continuum/field_output.h"
 
 namespace gw::continuum::internal {
 
@@ -59,6 +61,8 @@ public:
   virtual std::array<double, 2> l2_squares(const Vector& ghost_u, const VectorField& exact) const = 0;
   /// This rank's int u dV per component (exact for the degree-p field).
   virtual std::array<double, 3> integral(const Vector& ghost_u) const = 0;
+  /// Writes `frame` as VTU files on this space's mesh (field_output.h, write_field_frame).
+  virtual void write_fields(const FieldFrame& frame, const std::string& path_stem) const = 0;
 };
 
 /// The space of `problem` (mesh, DoFs, periodicity constraints, probe planes).

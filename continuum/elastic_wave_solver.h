@@ -141,6 +141,13 @@ public:
   /// (velocity and wall reaction need u^{n+1}, so they are known only during the step).
   void step(ProbeSample* sample = nullptr);
 
+  /// Writes u^n, the centred velocity and the stress -C : eps (compression positive) at t_n, the start
+  /// time of the last step() (as the probe sample), with deal.II's DataOut: `<path_stem>.<rank>.vtu` of
+  /// each rank's cells and `<path_stem>.pvtu` naming them, Lagrange cells of degree p for p > 1 on the 3-D
+  /// mesh, p linear segments per element on the 1-D one (continuum/field_output.cpp). Call after a step();
+  /// gw::IoError when a file cannot be written.
+  void write_fields(const std::string& path_stem) const;
+
   /// Discrete energy E^{n-1/2} of the scheme (exactly conserved without drive): kinetic
   /// (1/2) |(u^n - u^{n-1})/dt|_M^2 plus (1/2) u^n . K_eff u^{n-1} [J].
   double energy() const;

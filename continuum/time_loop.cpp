@@ -49,7 +49,7 @@ void check_run_length(const Scene& scene, const ColumnRun& run, const ElasticWav
 }
 
 LoopOutcome run_time_loop(ElasticWaveSolver& solver, const ColumnRun& run, ProbeRecorder& rec,
-                          const std::function<void(std::size_t, std::size_t, double)>& progress) {
+                          const std::function<void(std::size_t, std::size_t, double)>& progress, FieldSeries* fields) {
   LoopOutcome out;
   out.n_steps = static_cast<std::size_t>(std::ceil(run.duration / solver.dt() - 1e-9));
   double next_probe = 0.0;
@@ -69,6 +69,7 @@ LoopOutcome run_time_loop(ElasticWaveSolver& solver, const ColumnRun& run, Probe
       rec.add(sample);
       next_probe += run.probe_interval;
     }
+    if (fields && run.snapshot_every > 0 && (k - 1) % run.snapshot_every == 0) fields->add(solver);
     if ((k % kStateCheckEvery == 0 || k == out.n_steps) && !finite(solver.mass_moment())) {
       std::snprintf(why, sizeof why, "non-finite state at t = %.6e s (after step %zu of %zu)", solver.time(), k, out.n_steps);
       out.stop_reason = why;

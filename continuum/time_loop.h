@@ -10,6 +10,7 @@
 
 #include "common/step_count.h"
 #include "continuum/column_setup.h"
+#include "continuum/field_series.h"
 #include "continuum/probe_writer.h"
 
 namespace gw::continuum {
@@ -47,8 +48,10 @@ constexpr std::size_t kStateCheckEvery = 100;
 /// to `rec` every run.probe_interval (every step when 0), until the last step or the first non-finite
 /// probe sample or state; the samples before it are kept in `rec`. Every rank takes the same decisions
 /// (each holds the whole sample, the moment is a global sum). `progress(k, n, t)` is called every 200
-/// steps and after the last (when set).
+/// steps and after the last (when set). With `fields` and run.snapshot_every = N > 0, the fields at t_n
+/// for n = 0, N, 2N, ... < n_steps are added to `fields` (after step n + 1, which knows their velocity).
 LoopOutcome run_time_loop(ElasticWaveSolver& solver, const ColumnRun& run, ProbeRecorder& rec,
-                          const std::function<void(std::size_t, std::size_t, double)>& progress = {});
+                          const std::function<void(std::size_t, std::size_t, double)>& progress = {},
+                          FieldSeries* fields = nullptr);
 
 }  // namespace gw::continuum

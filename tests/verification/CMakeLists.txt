@@ -4,6 +4,7 @@ if(GW_WITH_CONTINUUM)
     SOURCES continuum/test_column_waves.cpp continuum/test_convergence.cpp continuum/test_continuum_wave_app.cpp
             continuum/test_layer_perturbation.cpp continuum/test_damping_chain.cpp continuum/test_bad_input.cpp
             continuum/test_viscosity_source.cpp continuum/test_lateral_uniform.cpp
+            continuum/test_field_files.cpp
     LIBS gw_continuum gw_analysis nlohmann_json::nlohmann_json)
   # The app test runs the executable (serially and under mpirun -np 2).
   add_dependencies(verification_continuum continuum_wave)

@@ -1,0 +1,34 @@
+#pragma once
+/// \file field_series.h
+/// The field files of a column run for ParaView (scene key continuum.snapshot_every): beside the output
+/// `<stem>.h5`, a directory `<stem>_fields/` with `fields_<index>.pvtu` and its `.vtu` pieces per rank
+/// (ElasticWaveSolver::write_fields), and the time series `<stem>.pvd` naming them by relative path, so
+/// that the output, the directory and the series can be moved together. No deal.II types.
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "continuum/elastic_wave_solver.h"
+
+namespace gw::continuum {
+
+/// The series of field frames of one run.
+class FieldSeries {
+public:
+  /// For the output file `output_path` ("continuum.h5": continuum_fields/, continuum.pvd). Creates the
+  /// directory; gw::IoError when it cannot.
+  explicit FieldSeries(const std::string& output_path);
+  /// Writes the frame of `solver` at the start time of its last step and rewrites the .pvd (rank 0,
+  /// atomically) with every frame so far. Collective over MPI_COMM_WORLD.
+  void add(const ElasticWaveSolver& solver);
+  const std::string& pvd_path() const { return pvd_; }
+  const std::string& directory() const { return dir_; }
+  std::size_t size() const { return frames_.size(); }
+
+private:
+  std::string dir_, pvd_, dir_name_;                   // dir_name_: dir_ relative to the .pvd
+  std::vector<std::pair<double, std::string>> frames_;  // time [s], .pvtu relative to the .pvd
+};
+
+}  // namespace gw::continuum

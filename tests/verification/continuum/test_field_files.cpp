@@ -1,0 +1,73 @@
+/// continuum.snapshot_every: continuum_wave's ParaView field files (<out>.pvd, <out>_fields/*.pvtu and
+/// their .vtu pieces) read back with VTK (Debian's python3-vtk9, read_field_files.py beside this file),
+/// and the fields at the probe planes equal the run's own probe series in continuum.h5 (the column is
+/// laterally uniform, so the field at a plane is its plane average; the script's docstring justifies its
+/// 1e-5 tolerance: deal.II writes float32). Two outputs: the 1-D plane-wave column (p = 4, written as
+/// linear segments through p + 1 points per element, the probe planes on those points) and the resolved
+/// 3-D column (p = 2, Lagrange hexahedra of degree 2, planes inside elements), the latter under
+/// `mpirun -np 2` when it is there (a .vtu per rank named by the .pvtu).
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+namespace {
+
+const std::string kExe = GW_CONTINUUM_WAVE_EXE;
+const std::string kScene = std::string(GW_SOURCE_DIR) + "/tests/verification/continuum/column_isotropic.toml";
+const std::string kReader = "/usr/bin/python3 " + std::string(GW_SOURCE_DIR) + "/tests/verification/continuum/read_field_files.py";
+
+int run(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+}  // namespace
+
+TEST_CASE("field files of the 1-D column read by VTK equal the probe series", "[continuum][app][fields]") {
+  // 40 elements of h = 0.025 m (p = 4: patch points every h/4); the planes at 9.5 h, 20.25 h, 30.75 h lie on
+  // patch points inside elements (where the stress is continuous). A frame every 40 steps (the reader
+  // checks their number against the probe samples').
+  // The isotropic test column with the mesh given by its element count.
+  std::string scene = slurp(kScene);
+  const std::size_t at = scene.find("nodes_per_wavelength = 10");
+  REQUIRE(at != std::string::npos);
+  scene.replace(at, 25, "elements_per_length = 40");
+  std::ofstream("ff1.toml") << scene;
+  const std::string sets = " -q --set time.duration=0.3 --set continuum.snapshot_every=40 "
+                           "--set probes.positions=[0.2375,0.50625,0.76875]";
+  REQUIRE(run(kExe + " ff1.toml" + sets + " -o ff1.h5 > ff1.log 2>&1") == 0);
+  CHECK(exists("ff1_fields/fields_000000.0.vtu"));
+  REQUIRE(run(kReader + " ff1.pvd ff1.h5 40 x > ff1_read.log 2>&1") == 0);
+  INFO(slurp("ff1_read.log"));
+  CHECK(slurp("ff1_read.log").find("frames ") != std::string::npos);
+}
+
+TEST_CASE("field files of the 3-D column (Lagrange cells, one piece per rank) read by VTK equal the probes",
+          "[continuum][app][fields][mpi]") {
+  const std::string sets = " -q --set continuum.lateral=resolved --set continuum.degree=2 --set time.duration=0.3 "
+                           "--set continuum.snapshot_every=40 --set probes.positions=[0.2345,0.5123,0.7789]";
+  // As in test_continuum_wave_app.cpp: a clean environment for the child mpirun, allowed as root (CI).
+  const char* path = std::getenv("PATH");
+  const bool mpi = run("command -v mpirun > /dev/null") == 0;
+  const std::string launcher = mpi ? "env -i PATH='" + std::string(path ? path : "/usr/bin:/bin") +
+                                         "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "
+                                   : "";
+  if (!mpi) WARN("mpirun not found: the 3-D field files are written by one rank");
+  REQUIRE(run(launcher + kExe + " " + kScene + sets + " -o ff3.h5 > ff3.log 2>&1") == 0);
+  const std::string record = slurp("ff3_fields/fields_000000.pvtu");
+  CHECK(record.find("fields_000000.0.vtu") != std::string::npos);
+  CHECK((record.find("fields_000000.1.vtu") != std::string::npos) == mpi);
+  REQUIRE(run(kReader + " ff3.pvd ff3.h5 40 z 0.0311 0.0622 > ff3_read.log 2>&1") == 0);
+  INFO(slurp("ff3_read.log"));
+  CHECK(slurp("ff3_read.log").find("type 72") != std::string::npos);  // VTK_LAGRANGE_HEXAHEDRON
+}

@@ -1,6 +1,6 @@
 // Unit tests of the checks setup_from_scene makes before any work (dem/scene_setup.h SetupLimits):
-// - sizes: a regular packing of n_x = n_y = 1e5, a random one of 1e8 spheres, and probe records over
-//   2^40 steps are refused with the memory estimate and the limit, naming the key, before anything is
+// - sizes: a regular packing of n_x = n_y = 1e5, a random one of 1e8 spheres, probe records over
+//   2^40 steps and particle snapshots of every one of 10^9 steps are refused with the memory estimate and the limit, naming the key, before anything is
 //   allocated (an allocation of that size would throw std::bad_alloc or exhaust the machine);
 // - blame: a radius whose sphere volume underflows (1e-120 m) or overflows (1e120 m) is the radius key's
 //   fault, not material.density's or gamma_n's;
@@ -75,6 +75,27 @@ TEST_CASE("sizes beyond the memory limit are refused before allocating, naming t
   const InputError l = error_of(regular(""), small);
   CHECK(l.key() == "packing.n_x");
   CHECK_THAT(l.what(), Catch::Contains("the caller's limit"));
+}
+
+TEST_CASE("particle snapshots beyond memory, or a negative cadence, are refused naming output.snapshot_every",
+          "[unit][dem][scene]") {
+  // 36 spheres over 10^9 steps with a snapshot every step: ~6e12 B of snapshots, the records without
+  // probes a few kB: only the snapshots exceed the machine's memory.
+  const InputError e = error_of(regular("", "1.0e-3", "[time]\nn_steps = 1000000000\n[output]\nenergy_every = 0\n"
+                                                        "snapshot_every = 1\n"));
+  CHECK(e.key() == "output.snapshot_every");
+  CHECK(e.file() == kFile);
+  CHECK_THAT(e.what(), Catch::Contains("GB of memory") && Catch::Contains("snapshots of 36 spheres"));
+  // The same scene with a snapshot every 10^6 steps (1001 snapshots, 6 MB) is accepted.
+  Scene sc = Scene::from_string(regular("", "1.0e-3", "[time]\nn_steps = 1000000000\n[output]\nenergy_every = 0\n"
+                                                      "snapshot_every = 1000000\n"), kFile);
+  System s;
+  RunSettings rs;
+  setup_from_scene(sc, s, rs);
+  CHECK(rs.snapshot_every == 1000000);
+  const InputError neg = error_of(regular("", "1.0e-3", "[time]\nduration = 1.0e-5\n[output]\nsnapshot_every = -1\n"));
+  CHECK(neg.key() == "output.snapshot_every");
+  CHECK_THAT(neg.what(), Catch::Contains("outside the allowed range [0, "));
 }
 
 TEST_CASE("a radius without a finite sphere volume blames the radius key", "[unit][dem][scene]") {

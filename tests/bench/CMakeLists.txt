@@ -6,10 +6,14 @@ add_test(NAME bench_dem COMMAND bench_dem 10000 5)
 set_tests_properties(bench_dem PROPERTIES LABELS bench)
 # What the probes cost the run loop: the Fig. 4 scene with probes off, every 5 steps and every step.
 add_executable(bench_probes bench_probes.cpp)
-target_link_libraries(bench_probes PRIVATE gw_dem gw_flags)
+target_link_libraries(bench_probes PRIVATE gw_dem gw_common gw_flags)
 target_compile_definitions(bench_probes PRIVATE GW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME bench_probes COMMAND bench_probes 10000 5)
 set_tests_properties(bench_probes PROPERTIES LABELS bench)
+# What the particle snapshots cost (output.snapshot_every): off, every 1000 and every 100 steps.
+add_test(NAME bench_snapshots COMMAND bench_probes 10000 5 ${PROJECT_SOURCE_DIR}/data/scenes/seed_fig4_periodic.toml
+         output.snapshot_every 0,1000,100)
+set_tests_properties(bench_snapshots PROPERTIES LABELS bench)
 # Random packing preparation (issue 7): damped dynamics vs FIRE, 6000 spheres to P0 = 62 kPa.
 add_executable(bench_preparation bench_preparation.cpp)
 target_link_libraries(bench_preparation PRIVATE gw_dem gw_flags)

@@ -1,6 +1,6 @@
 /// \file bench_continuum.cpp
 /// Continuum solver benchmark (docs/benchmarks.md, "Continuum"); serial, one core.
-///   bench_continuum [repeats]
+///   bench_continuum [repeats] [fields]    (fields: only table 3)
 /// 1. Throughput: DoF updates per second (n_dofs x steps / CPU time of the stepping) for p = 1, 2, 4 and
 ///    both time schemes on a column of ~1e5 DoFs.
 /// 2. Work–precision: the seed's Fig. 2 geometry (10 x 10 x 60 layers of the regular packing, a = 1 mm,
@@ -11,6 +11,7 @@
 ///    probes at z = 10 h and 50 h. Errors: arrival time (centroid of u_z at 50 h against t0 + 50 h/c_P)
 ///    relative to the travel time, and phase-velocity error at the pulse's centre frequency
 ///    (the phase slope between the two probes at f = 1/(2 pi tau)). Times: median CPU time over repeats.
+/// 3. Field frames: the cost of one write_fields() (continuum.snapshot_every) against a step.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "continuum/elastic_wave_solver.h"
@@ -75,6 +77,43 @@ void throughput(int repeats) {
                   static_cast<unsigned long long>(solver.n_dofs()), steps,
                   static_cast<double>(solver.n_dofs()) * steps / median(rates), median(rates));
     }
+}
+
+/// What a field frame (continuum.snapshot_every) costs: write_fields() of the ~1e5-DoF 3-D column of the
+/// throughput table (p = 2, 4; Lagrange cells, float32 VTU) against one step, CPU and wall time, medians.
+void field_output(int repeats) {
+  std::printf("## Field frames (ElasticWaveSolver::write_fields, one rank) against a step\n");
+  std::printf("| p | n_dofs | step CPU ms | frame CPU ms | frame wall ms | frame / step (CPU) | frame MB |\n"
+              "|---|---|---|---|---|---|---|\n");
+  for (unsigned p : {2u, 4u}) {
+    ColumnProblem pr;
+    pr.n_cells = {{4, 4, 100000 / (3 * 16 * p * p * p)}};
+    pr.hi = {{0.04, 0.04, 0.01 * pr.n_cells[2]}};
+    pr.degree = p;
+    pr.stiffness = VoigtStiffness::isotropic(2.0, 1.0);
+    pr.drive = [](double t) { return 1e-6 * std::exp(-std::pow((t - 0.06) / 0.01, 2)); };
+    ElasticWaveSolver solver(pr);
+    std::vector<double> step_cpu, frame_cpu, frame_wall;
+    const std::string stem = "/tmp/bench_continuum_fields";
+    for (int r = 0; r < repeats; ++r) {
+      double t0 = cpu_seconds();
+      for (int i = 0; i < 50; ++i) solver.step();
+      step_cpu.push_back((cpu_seconds() - t0) / 50);
+      t0 = cpu_seconds();
+      const auto w0 = std::chrono::steady_clock::now();
+      solver.write_fields(stem);
+      frame_cpu.push_back(cpu_seconds() - t0);
+      frame_wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+    }
+    std::FILE* f = std::fopen((stem + ".0.vtu").c_str(), "rb");
+    std::fseek(f, 0, SEEK_END);
+    const double mb = static_cast<double>(std::ftell(f)) / 1e6;
+    std::fclose(f);
+    std::remove((stem + ".0.vtu").c_str()), std::remove((stem + ".pvtu").c_str());
+    std::printf("| %u | %llu | %.2f | %.1f | %.1f | %.1f | %.2f |\n", p, static_cast<unsigned long long>(solver.n_dofs()),
+                1e3 * median(step_cpu), 1e3 * median(frame_cpu), 1e3 * median(frame_wall),
+                median(frame_cpu) / median(step_cpu), mb);
+  }
 }
 
 struct Errors {
@@ -149,7 +188,12 @@ void work_precision(int repeats) {
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  if (argc > 2 && std::string(argv[2]) == "fields") {  // only the field frames' table
+    field_output(repeats);
+    return 0;
+  }
   throughput(repeats);
   work_precision(repeats);
+  field_output(repeats);
   return 0;
 }

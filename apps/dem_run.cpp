@@ -23,6 +23,7 @@
 #include "common/app_errors.h"
 #include "common/errors.h"
 #include "common/h5_file.h"
+#include "common/memory_limit.h"
 #include "common/provenance.h"
 #include "common/scene.h"
 #include "common/temp_output.h"
@@ -73,6 +74,11 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
   gw::dem::RunSettings rs;
   gw::dem::setup_from_scene(scene, sys, rs);
   if (o.allow_unstable) rs.allow_unstable_dt = true;
+  const double snaps = gw::dem::snapshot_bytes(sys.particles.size(), rs.n_steps, rs.snapshot_every);
+  gw::check_disk(ck->file, "output.snapshot_every", snaps, gw::available_disk_bytes(o.output), o.output,
+                 "the particle snapshots, " + std::to_string(gw::dem::n_snapshots(rs.n_steps, rs.snapshot_every)) +
+                     " x " + std::to_string(sys.particles.size()) + " particles x " +
+                     std::to_string(int(gw::dem::kSnapshotBytesPerParticle)) + " B");
   const double m_ref = *std::min_element(sys.particles.mass.begin(), sys.particles.mass.end());
   const double t_c = gw::dem::contact_time(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
   const double r = gw::dem::restitution(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);

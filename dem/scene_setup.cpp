@@ -337,7 +337,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
   const double snaps = snapshot_bytes(s.particles.size(), rs.n_steps, rs.snapshot_every);
   check_memory(sc.file(), "output.snapshot_every", n * kBytesPerParticle + records + snaps, limits.memory_bytes,
                std::to_string(n_snapshots(rs.n_steps, rs.snapshot_every)) + " snapshots of " + fmt_number(n) +
-                   " spheres x " + fmt_number(8.0 * kSnapshotDoublesPerParticle + 8.0) + " B over " +
+                   " spheres x " + fmt_number(kSnapshotBytesPerParticle) + " B over " +
                    std::to_string(rs.n_steps) + " steps, with the run itself");
 }
 

@@ -79,7 +79,7 @@ std::size_t n_snapshots(std::int64_t steps, std::int64_t every) {
 }
 
 double snapshot_bytes(std::size_t n_particles, std::int64_t steps, std::int64_t every) {
-  return double(n_snapshots(steps, every)) * double(n_particles) * (8.0 * kSnapshotDoublesPerParticle + 8.0);
+  return double(n_snapshots(steps, every)) * double(n_particles) * kSnapshotBytesPerParticle;
 }
 
 void write_snapshots(h5::File& f, const System& s, const SnapshotRecord& r, const std::string& prefix) {

@@ -17,6 +17,8 @@ namespace gw::dem {
 /// Doubles per particle and snapshot: position, velocity, angular velocity, displacement (3 each) and the
 /// stress tensor (9).
 constexpr int kSnapshotDoublesPerParticle = 21;
+/// Bytes per particle and snapshot in memory and in run.h5: those doubles and the 8-byte rank.
+constexpr double kSnapshotBytesPerParticle = 8.0 * kSnapshotDoublesPerParticle + 8.0;
 
 /// The snapshots recorded so far; each per-particle series is n_snapshots × n_particles × width, row-major.
 struct SnapshotRecord {

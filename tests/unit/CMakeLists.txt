@@ -1,6 +1,7 @@
 gw_add_test(unit_common LABEL unit
   SOURCES common/test_scene.cpp common/test_h5_file.cpp common/test_pulse.cpp common/test_temp_output.cpp
           common/test_stiffness_schema.cpp common/test_probe_schema.cpp common/test_fabric_schema.cpp
+          common/test_memory_limit.cpp
   LIBS gw_common gw_hdf5)
 gw_add_test(unit_analysis LABEL unit
   SOURCES analysis/test_time_of_flight.cpp analysis/test_spectrum.cpp analysis/test_band_limit.cpp

@@ -40,7 +40,7 @@ std::vector<double> rows(const std::vector<double>& v, std::size_t k, std::size_
 
 /// One HDF5 dataset as an XDMF DataItem.
 void data_item(std::ostream& o, const std::string& ref, std::size_t n, int width, const char* type, int precision) {
-  o << "        <DataItem Dimensions=\"" << n;
+  o << "          <DataItem Dimensions=\"" << n;
   if (width > 1) o << ' ' << width;
   o << "\" NumberType=\"" << type << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << ref
     << "</DataItem>\n";
@@ -48,9 +48,9 @@ void data_item(std::ostream& o, const std::string& ref, std::size_t n, int width
 
 void attribute(std::ostream& o, const std::string& name, const char* kind, const std::string& ref, std::size_t n,
                int width, const char* type = "Float") {
-  o << "      <Attribute Name=\"" << name << "\" AttributeType=\"" << kind << "\" Center=\"Node\">\n";
+  o << "        <Attribute Name=\"" << name << "\" AttributeType=\"" << kind << "\" Center=\"Node\">\n";
   data_item(o, ref, n, width, type, 8);
-  o << "      </Attribute>\n";
+  o << "        </Attribute>\n";
 }
 
 }  // namespace
@@ -117,12 +117,12 @@ std::string snapshot_xdmf(const std::string& h5_name, const std::string& prefix,
   for (std::size_t k = 0; k < time.size(); ++k) {
     const std::string g = base + index_name(k) + "/";
     o << "      <Grid Name=\"snapshot_" << index_name(k) << "\" GridType=\"Uniform\">\n"
-      << "      <Time Value=\"" << time[k] << "\"/>\n"
-      << "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n";
+      << "        <Time Value=\"" << time[k] << "\"/>\n"
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n";
     data_item(o, base + "vertex", n, 1, "Int", 8);
-    o << "      </Topology>\n      <Geometry GeometryType=\"XYZ\">\n";
+    o << "        </Topology>\n        <Geometry GeometryType=\"XYZ\">\n";
     data_item(o, g + "position", n, 3, "Float", 8);
-    o << "      </Geometry>\n";
+    o << "        </Geometry>\n";
     attribute(o, "radius", "Scalar", base + "radius", n, 1);
     attribute(o, "velocity", "Vector", g + "velocity", n, 3);
     attribute(o, "angular_velocity", "Vector", g + "angular_velocity", n, 3);

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git python3 python3-matplotlib bc
   libeigen3-dev libfftw3-dev libhdf5-openmpi-dev libdeal.ii-dev
   catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-  libxdmf-dev libxml2-dev python3-vtk9 python3-h5py python3-numpy
+  libxdmf-dev libxml2-dev libboost-dev python3-vtk9 python3-h5py python3-numpy
 )
 
 missing=()

@@ -4,7 +4,9 @@
 // compared with the datasets dem_run wrote into run.h5, read with the project's own reader. The values
 // must be equal bit for bit (==): both readers return the stored doubles, no arithmetic in between.
 // The XDMF and HDF5 files are moved to another directory first: the XDMF names run.h5 relative to itself.
-// A sweep writes one XDMF per value, naming its group.
+// A sweep writes one XDMF per value, naming its group. And the particle stresses are the slab probes'
+// per-particle sums: over a slab they add up to its probe stress (with the kinetic part from the snapshot
+// velocities).
 #include <catch2/catch.hpp>
 
 #include <XdmfAttribute.hpp>
@@ -17,6 +19,8 @@
 #include <XdmfTopologyType.hpp>
 #include <XdmfUnstructuredGrid.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <sys/stat.h>
@@ -98,4 +102,50 @@ TEST_CASE("a sweep writes one XDMF file per value, over its group", "[cross_mode
   const gw::h5::File h5("xsw.h5", gw::h5::File::Mode::kRead);
   compare("xsw_sweep_000.xdmf", h5, "sweep/000/");
   compare("xsw_sweep_001.xdmf", h5, "sweep/001/");
+}
+
+TEST_CASE("the snapshots' particle stresses sum to the slab probes' stress", "[cross_model][snapshots]") {
+  // The particle stress is the slab probes' per-particle contact sum over the particle's volume: so on a
+  // step that is both a snapshot (every 40) and a probe step (every 4), (1/V_slab) [sum over the slab's
+  // particles of sigma_p V_p + m (v - v_mean)(v - v_mean)] is the probe's sigma_zz. The two sums add the
+  // same terms in another order, and sigma_p V_p undoes a division: 1e-12 of the largest layer stress
+  // covers that round-off (a few ulps per term, 80 particles per slab), far below any physics.
+  const std::string sets = " --set packing.n_x=4 --set packing.n_y=4 --set packing.n_layers=20 --set time.duration=8e-5 "
+                           "--set probes.positions=[0.005,0.01] --set output.snapshot_every=40";
+  REQUIRE(gw::test::run_tool(kDemRun + " " + kScenes + "seed_fig4_periodic.toml -q" + sets + " -o xst.h5", "xst.log") == 0);
+  const gw::h5::File h5("xst.h5", gw::h5::File::Mode::kRead);
+  const std::vector<double> lo = h5.get_attr_doubles("box", "lo"), hi = h5.get_attr_doubles("box", "hi");
+  const double area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+  const std::vector<double> z = h5.read_double("probes/layers/z"), th = h5.read_double("probes/layers/thickness");
+  const std::vector<double> probe_t = h5.read_double("probes/time"), layer = h5.read_double("probes/layers/stress");
+  const std::vector<double> snap_t = h5.read_double("snapshots/time"), a = h5.read_double("snapshots/radius");
+  const std::vector<double> m = h5.read_double("particles/mass");
+  const std::size_t n_l = z.size(), n = a.size();
+  double scale = 0;
+  for (double v : layer) scale = std::max(scale, std::abs(v));
+  REQUIRE(snap_t.size() == 6);
+  for (std::size_t k = 0; k < snap_t.size(); ++k) {
+    const std::size_t i_probe = 10 * k;  // step 40 k is probe sample 40 k / 4
+    REQUIRE(probe_t[i_probe] == snap_t[k]);
+    char name[32];
+    std::snprintf(name, sizeof name, "snapshots/%06zu/", k);
+    const std::vector<double> x = h5.read_double(std::string(name) + "position"),
+                              v = h5.read_double(std::string(name) + "velocity"),
+                              sigma = h5.read_double(std::string(name) + "stress");
+    for (std::size_t l = 0; l < n_l; ++l) {
+      double contact = 0, count = 0, v_sum = 0, kinetic = 0;
+      std::vector<std::size_t> in;
+      for (std::size_t p = 0; p < n; ++p)
+        if (x[3 * p + 2] >= z[l] - 0.5 * th[l] && x[3 * p + 2] < z[l] + 0.5 * th[l]) in.push_back(p);
+      for (std::size_t p : in) {
+        contact += sigma[9 * p + 8] * (4.0 / 3.0 * M_PI * a[p] * a[p] * a[p]);  // zz
+        count += 1, v_sum += v[3 * p + 2];
+      }
+      for (std::size_t p : in) kinetic += m[p] * std::pow(v[3 * p + 2] - v_sum / count, 2);
+      INFO("snapshot " << k << ", slab " << l << " (" << in.size() << " particles)");
+      CHECK(in.size() == 16);  // one FCC layer of 4 x 4
+      const double from_snapshots = (contact + kinetic) / (th[l] * area);
+      CHECK(std::abs(from_snapshots - layer[(i_probe * n_l + l) * 6 + 2]) <= 1e-12 * scale);
+    }
+  }
 }

@@ -35,8 +35,8 @@ target_compile_definitions(cross_model_restart PRIVATE GW_DEM_RUN_EXE="$<TARGET_
 # The particle snapshots' XDMF file read by the XDMF library that ParaView's readers use (Debian's libxdmf-dev,
 # its OpenMPI build: the project's HDF5 flavour, design.md §7; scripts/setup.sh installs it).
 find_path(GW_XDMF_INCLUDE_DIR XdmfReader.hpp)
-find_library(GW_XDMF_LIBRARY Xdmf PATHS /usr/lib/x86_64-linux-gnu/xdmf/openmpi NO_DEFAULT_PATH)
-find_library(GW_XDMF_CORE_LIBRARY XdmfCore PATHS /usr/lib/x86_64-linux-gnu/xdmf/openmpi NO_DEFAULT_PATH)
+find_library(GW_XDMF_LIBRARY Xdmf PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/xdmf/openmpi NO_DEFAULT_PATH)
+find_library(GW_XDMF_CORE_LIBRARY XdmfCore PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/xdmf/openmpi NO_DEFAULT_PATH)
 find_package(LibXml2)
 if(GW_XDMF_INCLUDE_DIR AND GW_XDMF_LIBRARY AND GW_XDMF_CORE_LIBRARY AND LibXml2_FOUND)
   gw_add_test(cross_model_xdmf LABEL cross_model

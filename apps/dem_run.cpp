@@ -203,7 +203,9 @@ int run(const Options& o) {
     f.close();
   }
   out.commit();
-  for (const auto& x : xdmf) x->commit();
+  std::vector<std::string> written;
+  for (const auto& x : xdmf) x->commit(), written.push_back(x->final_path());
+  gw::dem::remove_stale_snapshot_xdmf(o.output, written);  // an earlier run's, naming datasets now gone
   summary["output"] = o.output;
   if (!o.summary.empty()) gw::write_summary_file(o.summary, summary.dump(2));
   if (!o.quiet) std::printf("wrote %s\n", o.output.c_str());

@@ -1,9 +1,16 @@
 #include "dem/snapshots.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <sstream>
+
+#include "common/errors.h"
+#include "common/xml_text.h"
 
 namespace gw::dem {
 namespace {
@@ -17,17 +24,26 @@ std::string index_name(std::size_t k) {
   return name;
 }
 
-/// `text` with the XML special characters escaped (a file name in the document).
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
+/// Whether `name` is "<stem>.xdmf" or "<stem>_sweep_<digits>.xdmf" (snapshot_xdmf_path()'s names).
+bool is_xdmf_name_of(const std::string& name, const std::string& stem) {
+  const std::string ext = ".xdmf", sweep = stem + "_sweep_";
+  if (name == stem + ext) return true;
+  if (name.size() <= sweep.size() + ext.size() || name.compare(0, sweep.size(), sweep) != 0 ||
+      name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+    return false;
+  const auto first = name.begin() + static_cast<std::ptrdiff_t>(sweep.size()), last = name.end() - 5;
+  return std::all_of(first, last, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+}
+
+/// Whether the XDMF file at `path` refers to the HDF5 file `h5_name`: its first data item's text begins with
+/// "<h5_name>:/" (snapshot_xdmf() writes one within its first kilobyte).
+bool refers_to(const std::filesystem::path& path, const std::string& h5_name) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(4096, '\0');
+  f.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(f.gcount()));
+  const std::size_t item = head.find("Format=\"HDF\">");
+  return item != std::string::npos && head.compare(item + 13, h5_name.size() + 2, h5_name + ":/") == 0;
 }
 
 void append(std::vector<double>& out, const Vec3& x) { out.insert(out.end(), {x.x, x.y, x.z}); }
@@ -139,6 +155,27 @@ std::string snapshot_xdmf_path(const std::string& run_path, const std::string& t
   const bool h5 = run_path.size() > 3 && run_path.compare(run_path.size() - 3, 3, ".h5") == 0;
   const std::string stem = h5 ? run_path.substr(0, run_path.size() - 3) : run_path;
   return stem + (tag.empty() ? "" : "_" + tag) + ".xdmf";
+}
+
+std::vector<std::string> remove_stale_snapshot_xdmf(const std::string& run_path, const std::vector<std::string>& written) {
+  namespace fs = std::filesystem;
+  const fs::path run(run_path), dir = run.has_parent_path() ? run.parent_path() : fs::path(".");
+  const std::string h5_name = run.filename().string(), xdmf = fs::path(snapshot_xdmf_path(h5_name)).filename().string();
+  const std::string stem = xdmf.substr(0, xdmf.size() - 5);
+  std::vector<std::string> kept, removed;
+  for (const std::string& w : written) kept.push_back(fs::path(w).filename().string());
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!is_xdmf_name_of(name, stem) || std::find(kept.begin(), kept.end(), name) != kept.end()) continue;
+    if (!it->is_regular_file(ec) || !refers_to(it->path(), xml_escaped(h5_name))) continue;
+    std::error_code rm;
+    if (!fs::remove(it->path(), rm) && rm)
+      throw IoError("cannot remove " + it->path().string() + ", the XDMF file of an earlier run onto " + run_path +
+                    " (it names datasets the new run file does not have): " + rm.message());
+    removed.push_back(it->path().string());
+  }
+  return removed;
 }
 
 }  // namespace gw::dem

@@ -59,4 +59,12 @@ std::string snapshot_xdmf(const std::string& h5_name, const std::string& prefix,
 /// with a non-empty `tag` (a sweep's group) "run_<tag>.xdmf".
 std::string snapshot_xdmf_path(const std::string& run_path, const std::string& tag = "");
 
+/// Removes the XDMF files that an earlier run onto `run_path` left beside it and that this run did not
+/// write (`written`, paths as snapshot_xdmf_path() gave them): they would name datasets the new run file
+/// no longer has. Only files named as snapshot_xdmf_path() names them for this run file ("run.xdmf",
+/// "run_sweep_<digits>.xdmf") whose first data item refers to this run file ("run.h5:/") are removed, so
+/// the XDMF of another run file that happens to share the name ("run_sweep_000.h5") is kept. Call it after
+/// the run file is committed. Returns the removed paths; gw::IoError naming a file that cannot be removed.
+std::vector<std::string> remove_stale_snapshot_xdmf(const std::string& run_path, const std::vector<std::string>& written);
+
 }  // namespace gw::dem

@@ -4,7 +4,8 @@
 // compared with the datasets dem_run wrote into run.h5, read with the project's own reader. The values
 // must be equal bit for bit (==): both readers return the stored doubles, no arithmetic in between.
 // The XDMF and HDF5 files are moved to another directory first: the XDMF names run.h5 relative to itself.
-// A sweep writes one XDMF per value, naming its group. And the particle stresses are the slab probes'
+// A sweep writes one XDMF per value, naming its group; a new run onto the same output removes the XDMF
+// files of an earlier one that it did not write. And the particle stresses are the slab probes'
 // per-particle sums: over a slab they add up to its probe stress (with the kinetic part from the snapshot
 // velocities).
 #include <catch2/catch.hpp>
@@ -102,6 +103,29 @@ TEST_CASE("a sweep writes one XDMF file per value, over its group", "[cross_mode
   const gw::h5::File h5("xsw.h5", gw::h5::File::Mode::kRead);
   compare("xsw_sweep_000.xdmf", h5, "sweep/000/");
   compare("xsw_sweep_001.xdmf", h5, "sweep/001/");
+}
+
+TEST_CASE("a new run onto the same output leaves none of an earlier run's XDMF files behind", "[cross_model][snapshots]") {
+  // A sweep of two values with snapshots, then a sweep of one value, then a run without snapshots: each
+  // XDMF file the newer run did not write names datasets its run file no longer has, and must be gone.
+  const std::string base = kDemRun + " " + kScenes + "seed_fig4_periodic.toml -q --set packing.n_x=3 --set packing.n_y=3 "
+                           "--set packing.n_layers=12 --set time.duration=2e-5 --set probes.positions=[0.005,0.01]";
+  auto exists = [](const char* path) {
+    struct stat st {};
+    return ::stat(path, &st) == 0;
+  };
+  const std::string snaps = " --set output.snapshot_every=20";
+  REQUIRE(gw::test::run_tool(base + snaps + " --sweep material.mu=0,0.5 -o xstale.h5", "xstale_1.log") == 0);
+  REQUIRE(exists("xstale_sweep_000.xdmf"));
+  REQUIRE(exists("xstale_sweep_001.xdmf"));
+  REQUIRE(gw::test::run_tool(base + snaps + " --sweep material.mu=0.5 -o xstale.h5", "xstale_2.log") == 0);
+  CHECK_FALSE(exists("xstale_sweep_001.xdmf"));
+  compare("xstale_sweep_000.xdmf", gw::h5::File("xstale.h5", gw::h5::File::Mode::kRead), "sweep/000/");
+  REQUIRE(gw::test::run_tool(base + snaps + " -o xstale.h5", "xstale_3.log") == 0);
+  CHECK_FALSE(exists("xstale_sweep_000.xdmf"));
+  REQUIRE(exists("xstale.xdmf"));
+  REQUIRE(gw::test::run_tool(base + " -o xstale.h5", "xstale_4.log") == 0);
+  CHECK_FALSE(exists("xstale.xdmf"));
 }
 
 TEST_CASE("the snapshots' particle stresses sum to the slab probes' stress", "[cross_model][snapshots]") {

@@ -1,5 +1,5 @@
 # Thin mains: parse the command line and the scene, call the library, write files.
-add_executable(dem_run dem_run.cpp dem_run_summary.cpp run_speeds.cpp)
+add_executable(dem_run dem_run.cpp dem_run_disk.cpp dem_run_summary.cpp run_speeds.cpp)
 target_link_libraries(dem_run PRIVATE gw_dem gw_analysis gw_common CLI11::CLI11 nlohmann_json::nlohmann_json gw_flags)
 add_executable(stiffness_from_fabric stiffness_from_fabric.cpp stiffness_summary.cpp)
 target_link_libraries(stiffness_from_fabric PRIVATE gw_analysis gw_common CLI11::CLI11 nlohmann_json::nlohmann_json gw_flags)

@@ -34,6 +34,7 @@
 #include "dem/run_writer.h"
 #include "dem/snapshots.h"
 #include "dem/stability.h"
+#include "dem_run_disk.h"
 #include "dem_run_summary.h"
 
 namespace {
@@ -74,11 +75,8 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
   gw::dem::RunSettings rs;
   gw::dem::setup_from_scene(scene, sys, rs);
   if (o.allow_unstable) rs.allow_unstable_dt = true;
-  const double snaps = gw::dem::snapshot_bytes(sys.particles.size(), rs.n_steps, rs.snapshot_every);
-  gw::check_disk(ck->file, "output.snapshot_every", snaps, gw::available_disk_bytes(o.output), o.output,
-                 "the particle snapshots, " + std::to_string(gw::dem::n_snapshots(rs.n_steps, rs.snapshot_every)) +
-                     " x " + std::to_string(sys.particles.size()) + " particles x " +
-                     std::to_string(int(gw::dem::kSnapshotBytesPerParticle)) + " B");
+  gw::apps::check_snapshot_disk(ck->file, o.output,
+                                {{sys.particles.size(), gw::dem::n_snapshots(rs.n_steps, rs.snapshot_every)}});
   const double m_ref = *std::min_element(sys.particles.mass.begin(), sys.particles.mass.end());
   const double t_c = gw::dem::contact_time(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
   const double r = gw::dem::restitution(sys.params.k_n, sys.params.gamma_n, 0.5 * m_ref);
@@ -178,6 +176,7 @@ int run(const Options& o) {
       code = exit_code(summary);
     } else {
       const auto [key, values] = parse_sweep(o.sweep);
+      gw::apps::check_snapshot_disk(o.scene, o.output, gw::apps::sweep_snapshots(o.scene, o.sets, key, values));
       f.set_attr("sweep", "key", key);
       std::string joined;
       summary = {{"sweep_key", key}, {"runs", nlohmann::json::array()}};

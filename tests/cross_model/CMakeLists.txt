@@ -32,6 +32,15 @@ gw_add_test(cross_model_restart LABEL cross_model
   LIBS gw_hdf5 nlohmann_json::nlohmann_json)
 add_dependencies(cross_model_restart dem_run)
 target_compile_definitions(cross_model_restart PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>")
+# dem_run's disk check of the snapshots, with the free space set by a preloaded statvfs().
+add_library(free_space_shim MODULE free_space_shim.cpp)
+target_link_libraries(free_space_shim PRIVATE ${CMAKE_DL_LIBS})
+gw_add_test(cross_model_snapshot_disk LABEL cross_model
+  SOURCES test_snapshot_disk.cpp
+  LIBS gw_common gw_hdf5)
+add_dependencies(cross_model_snapshot_disk dem_run free_space_shim)
+target_compile_definitions(cross_model_snapshot_disk PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>"
+  GW_FREE_SPACE_SHIM="$<TARGET_FILE:free_space_shim>")
 # The particle snapshots' XDMF file read by the XDMF library that ParaView's readers use (Debian's libxdmf-dev,
 # its OpenMPI build: the project's HDF5 flavour, design.md §7; scripts/setup.sh installs it).
 find_path(GW_XDMF_INCLUDE_DIR XdmfReader.hpp)

@@ -11,6 +11,7 @@
 
 #include "common/errors.h"
 #include "common/temp_output.h"
+#include "common/xml_text.h"
 
 namespace gw::continuum {
 
@@ -37,7 +38,7 @@ void FieldSeries::add(const ElasticWaveSolver& solver) {
     f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
     for (const auto& [t, file] : frames_)
-      f << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+      f << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << xml_escaped(file) << "\"/>\n";
     f << "  </Collection>\n</VTKFile>\n";
     f.close();
     if (!f) throw IoError("cannot write the field series " + pvd_);

@@ -5,7 +5,8 @@
 /// 1e-5 tolerance: deal.II writes float32). Two outputs: the 1-D plane-wave column (p = 4, written as
 /// linear segments through p + 1 points per element, the probe planes on those points) and the resolved
 /// 3-D column (p = 2, Lagrange hexahedra of degree 2, planes inside elements), the latter under
-/// `mpirun -np 2` when it is there (a .vtu per rank named by the .pvtu).
+/// `mpirun -np 2` when it is there (a .vtu per rank named by the .pvtu). An output name with &, < and "
+/// gives a .pvd that an XML parser reads.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -31,18 +32,22 @@ std::string slurp(const std::string& path) {
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
+/// The isotropic test column with the mesh given by its element count, written to `path`.
+void write_column_scene(const std::string& path) {
+  std::string scene = slurp(kScene);
+  const std::size_t at = scene.find("nodes_per_wavelength = 10");
+  REQUIRE(at != std::string::npos);
+  scene.replace(at, 25, "elements_per_length = 40");
+  std::ofstream(path) << scene;
+}
+
 }  // namespace
 
 TEST_CASE("field files of the 1-D column read by VTK equal the probe series", "[continuum][app][fields]") {
   // 40 elements of h = 0.025 m (p = 4: patch points every h/4); the planes at 9.5 h, 20.25 h, 30.75 h lie on
   // patch points inside elements (where the stress is continuous). A frame every 40 steps (the reader
   // checks their number against the probe samples').
-  // The isotropic test column with the mesh given by its element count.
-  std::string scene = slurp(kScene);
-  const std::size_t at = scene.find("nodes_per_wavelength = 10");
-  REQUIRE(at != std::string::npos);
-  scene.replace(at, 25, "elements_per_length = 40");
-  std::ofstream("ff1.toml") << scene;
+  write_column_scene("ff1.toml");
   const std::string sets = " -q --set time.duration=0.3 --set continuum.snapshot_every=40 "
                            "--set probes.positions=[0.2375,0.50625,0.76875]";
   REQUIRE(run(kExe + " ff1.toml" + sets + " -o ff1.h5 > ff1.log 2>&1") == 0);
@@ -50,6 +55,19 @@ TEST_CASE("field files of the 1-D column read by VTK equal the probe series", "[
   REQUIRE(run(kReader + " ff1.pvd ff1.h5 40 x > ff1_read.log 2>&1") == 0);
   INFO(slurp("ff1_read.log"));
   CHECK(slurp("ff1_read.log").find("frames ") != std::string::npos);
+}
+
+TEST_CASE("an output name with XML's special characters gives a .pvd that parses", "[continuum][app][fields]") {
+  // The .pvd names each frame by the directory named after the output: &, < and " must be escaped there.
+  // The reader parses the .pvd as XML and opens every frame it names.
+  write_column_scene("ffx.toml");
+  const std::string out = "ff&x<y\"z";
+  REQUIRE(run(kExe + " ffx.toml -q --set time.duration=0.1 --set continuum.snapshot_every=40 "
+              "--set probes.positions=[0.2375,0.50625,0.76875] -o '" + out + ".h5' > ffx.log 2>&1") == 0);
+  CHECK(slurp(out + ".pvd").find("file=\"ff&amp;x&lt;y&quot;z_fields/fields_000000.pvtu\"") != std::string::npos);
+  REQUIRE(run(kReader + " '" + out + ".pvd' '" + out + ".h5' 40 x > ffx_read.log 2>&1") == 0);
+  INFO(slurp("ffx_read.log"));
+  CHECK(slurp("ffx_read.log").find("frames ") != std::string::npos);
 }
 
 TEST_CASE("field files of the 3-D column (Lagrange cells, one piece per rank) read by VTK equal the probes",

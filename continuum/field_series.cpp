@@ -2,11 +2,15 @@
 /// See field_series.h.
 #include "continuum/field_series.h"
 
+#include <mpi.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "common/errors.h"
@@ -14,6 +18,40 @@
 #include "common/xml_text.h"
 
 namespace gw::continuum {
+namespace {
+
+/// The frame index of a field file's name as add() and write_field_frame() name them,
+/// "fields_<index>.pvtu" or "fields_<index>.<rank>.vtu", else -1.
+long long frame_index(const std::string& name) {
+  const std::string prefix = "fields_";
+  auto digits = [&](std::size_t from, std::size_t to) {
+    return to > from && std::all_of(name.begin() + static_cast<std::ptrdiff_t>(from), name.begin() + static_cast<std::ptrdiff_t>(to),
+                                    [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+  };
+  if (name.compare(0, prefix.size(), prefix) != 0) return -1;
+  const std::size_t dot = name.find('.', prefix.size());
+  if (dot == std::string::npos || !digits(prefix.size(), dot) || dot - prefix.size() > 18) return -1;
+  const std::string rest = name.substr(dot);
+  const bool pvtu = rest == ".pvtu";
+  const bool vtu = rest.size() > 5 && rest.compare(rest.size() - 4, 4, ".vtu") == 0 && digits(dot + 1, name.size() - 4);
+  return pvtu || vtu ? std::stoll(name.substr(prefix.size(), dot - prefix.size())) : -1;
+}
+
+/// Removes the field files in `dir` of frames from `first` on (an earlier, longer run's), only names that
+/// frame_index() recognises; gw::IoError naming a file that cannot be removed.
+void remove_frames_from(const std::string& dir, std::size_t first) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const long long k = frame_index(it->path().filename().string());
+    if (k < 0 || static_cast<unsigned long long>(k) < first) continue;
+    std::error_code rm;
+    if (!fs::remove(it->path(), rm) && rm)
+      throw IoError("cannot remove " + it->path().string() + ", a field file of an earlier run: " + rm.message());
+  }
+}
+
+}  // namespace
 
 FieldSeries::FieldSeries(const std::string& output_path) {
   const bool h5 = output_path.size() > 3 && output_path.compare(output_path.size() - 3, 3, ".h5") == 0;
@@ -30,7 +68,15 @@ void FieldSeries::add(const ElasticWaveSolver& solver) {
   std::snprintf(name, sizeof name, "fields_%06zu", frames_.size());
   solver.write_fields(dir_ + "/" + name);
   frames_.emplace_back(solver.time() - solver.dt(), dir_name_ + "/" + name + ".pvtu");
-  if (MpiSession::rank() != 0) return;
+  const bool first = frames_.size() == 1;
+  if (MpiSession::rank() == 0) write_pvd();
+  // Once the first frame's series replaces an earlier run's, that run's later frames go (rank 0), before
+  // any rank writes this run's next frame under one of their names.
+  if (first && MpiSession::rank() == 0) remove_frames_from(dir_, 1);
+  if (first) MPI_Barrier(MPI_COMM_WORLD);
+}
+
+void FieldSeries::write_pvd() const {
   TempOutput tmp(pvd_);
   {
     std::ofstream f(tmp.path());

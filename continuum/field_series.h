@@ -20,13 +20,18 @@ public:
   /// directory; gw::IoError when it cannot.
   explicit FieldSeries(const std::string& output_path);
   /// Writes the frame of `solver` at the start time of its last step and rewrites the .pvd (rank 0,
-  /// atomically) with every frame so far. Collective over MPI_COMM_WORLD.
+  /// atomically) with every frame so far. With the first frame's .pvd in place, the field files of later
+  /// frames that an earlier, longer run onto the same output left in the directory are removed (only
+  /// the names this class writes: fields_<index>.pvtu, fields_<index>.<rank>.vtu). Collective over
+  /// MPI_COMM_WORLD.
   void add(const ElasticWaveSolver& solver);
   const std::string& pvd_path() const { return pvd_; }
   const std::string& directory() const { return dir_; }
   std::size_t size() const { return frames_.size(); }
 
 private:
+  void write_pvd() const;  // the .pvd naming frames_ (file names XML-escaped), atomically
+
   std::string dir_, pvd_, dir_name_;                   // dir_name_: dir_ relative to the .pvd
   std::vector<std::pair<double, std::string>> frames_;  // time [s], .pvtu relative to the .pvd
 };

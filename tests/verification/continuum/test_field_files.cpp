@@ -5,8 +5,9 @@
 /// 1e-5 tolerance: deal.II writes float32). Two outputs: the 1-D plane-wave column (p = 4, written as
 /// linear segments through p + 1 points per element, the probe planes on those points) and the resolved
 /// 3-D column (p = 2, Lagrange hexahedra of degree 2, planes inside elements), the latter under
-/// `mpirun -np 2` when it is there (a .vtu per rank named by the .pvtu). An output name with &, < and "
-/// gives a .pvd that an XML parser reads.
+/// `mpirun -np 2` when it is there (a .vtu per rank named by the .pvtu). A shorter run onto the same output
+/// leaves none of the earlier run's later frames, and an output name with &, < and " gives a .pvd that an
+/// XML parser reads.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -41,6 +42,14 @@ void write_column_scene(const std::string& path) {
   std::ofstream(path) << scene;
 }
 
+/// The number of frames a .pvd names.
+std::size_t n_datasets(const std::string& pvd) {
+  const std::string text = slurp(pvd);
+  std::size_t n = 0;
+  for (std::size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1)) ++n;
+  return n;
+}
+
 }  // namespace
 
 TEST_CASE("field files of the 1-D column read by VTK equal the probe series", "[continuum][app][fields]") {
@@ -55,6 +64,32 @@ TEST_CASE("field files of the 1-D column read by VTK equal the probe series", "[
   REQUIRE(run(kReader + " ff1.pvd ff1.h5 40 x > ff1_read.log 2>&1") == 0);
   INFO(slurp("ff1_read.log"));
   CHECK(slurp("ff1_read.log").find("frames ") != std::string::npos);
+}
+
+TEST_CASE("a shorter run onto the same output leaves none of the earlier run's later frames", "[continuum][app][fields]") {
+  // The 1-D column twice onto one output: frames every 40 steps, then every 80 (about half as many).
+  // Afterwards the directory holds exactly the frames the new .pvd names, and the files whose names the
+  // tool does not write (a note, a copy of a frame under another name) are still there.
+  write_column_scene("ffs.toml");
+  const std::string base = kExe + " ffs.toml -q --set time.duration=0.3 --set probes.positions=[0.2375,0.50625,0.76875]";
+  REQUIRE(run(base + " --set continuum.snapshot_every=40 -o ffs.h5 > ffs1.log 2>&1") == 0);
+  const std::size_t n_long = n_datasets("ffs.pvd");
+  REQUIRE(n_long > 4);
+  std::ofstream("ffs_fields/notes.txt") << "mine\n";
+  std::ofstream("ffs_fields/fields_000003.pvtu.orig") << slurp("ffs_fields/fields_000003.pvtu");
+  REQUIRE(run(base + " --set continuum.snapshot_every=80 -o ffs.h5 > ffs2.log 2>&1") == 0);
+  const std::size_t n_short = n_datasets("ffs.pvd");
+  REQUIRE(n_short < n_long);
+  for (std::size_t k = 0; k < n_long; ++k) {
+    char name[48];
+    std::snprintf(name, sizeof name, "ffs_fields/fields_%06zu", k);
+    INFO(name);
+    CHECK(exists(name + std::string(".pvtu")) == (k < n_short));
+    CHECK(exists(name + std::string(".0.vtu")) == (k < n_short));
+  }
+  CHECK(exists("ffs_fields/notes.txt"));
+  CHECK(exists("ffs_fields/fields_000003.pvtu.orig"));
+  REQUIRE(run(kReader + " ffs.pvd ffs.h5 80 x > ffs_read.log 2>&1") == 0);
 }
 
 TEST_CASE("an output name with XML's special characters gives a .pvd that parses", "[continuum][app][fields]") {

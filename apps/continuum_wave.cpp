@@ -160,6 +160,7 @@ int run(const Options& o) {
   const int code = outcome.completed() ? gw::kExitOk : gw::kExitNumerical;
   if (!root) return code;
   write_output(o, scene, run, solver, rec, outcome);
+  if (!fields) gc::FieldSeries::remove_earlier(o.output);  // an earlier run's fields would pass for this one's
   nlohmann::json j = summary(o, run, solver, rec, outcome, seconds);
   if (fields) j["fields"] = {{"series", fields->pvd_path()}, {"n_frames", fields->size()}};
   if (!o.summary.empty()) gw::write_summary_file(o.summary, j.dump(2));

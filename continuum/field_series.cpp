@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -51,11 +52,16 @@ void remove_frames_from(const std::string& dir, std::size_t first) {
   }
 }
 
+/// The output's name without its .h5 extension: "continuum.h5" -> "continuum".
+std::string stem_of(const std::string& output_path) {
+  const bool h5 = output_path.size() > 3 && output_path.compare(output_path.size() - 3, 3, ".h5") == 0;
+  return h5 ? output_path.substr(0, output_path.size() - 3) : output_path;
+}
+
 }  // namespace
 
 FieldSeries::FieldSeries(const std::string& output_path) {
-  const bool h5 = output_path.size() > 3 && output_path.compare(output_path.size() - 3, 3, ".h5") == 0;
-  const std::string stem = h5 ? output_path.substr(0, output_path.size() - 3) : output_path;
+  const std::string stem = stem_of(output_path);
   dir_ = stem + "_fields";
   pvd_ = stem + ".pvd";
   dir_name_ = dir_.substr(dir_.find_last_of('/') + 1);
@@ -90,6 +96,23 @@ void FieldSeries::write_pvd() const {
     if (!f) throw IoError("cannot write the field series " + pvd_);
   }
   tmp.commit();
+}
+
+void FieldSeries::remove_earlier(const std::string& output_path) {
+  const std::string stem = stem_of(output_path), dir = stem + "_fields", pvd = stem + ".pvd";
+  const std::string dir_name = dir.substr(dir.find_last_of('/') + 1);
+  std::ifstream in(pvd);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  in.close();
+  // Only a series written by add(): a VTK collection whose first frame is in this output's directory.
+  if (head.find("<VTKFile type=\"Collection\"") != std::string::npos &&
+      head.find("file=\"" + xml_escaped(dir_name + "/fields_")) != std::string::npos && std::remove(pvd.c_str()) != 0)
+    throw IoError("cannot remove " + pvd + ", the field series of an earlier run onto " + output_path + ": " +
+                  std::strerror(errno));
+  remove_frames_from(dir, 0);
+  ::rmdir(dir.c_str());  // only when that left it empty (rmdir refuses a directory with files in it)
 }
 
 }  // namespace gw::continuum

@@ -25,6 +25,12 @@ public:
   /// the names this class writes: fields_<index>.pvtu, fields_<index>.<rank>.vtu). Collective over
   /// MPI_COMM_WORLD.
   void add(const ElasticWaveSolver& solver);
+  /// For a run onto `output_path` that writes no frames, once its output is committed: removes the field
+  /// series an earlier run left there, which would pass for this run's: the .pvd when it is one that add()
+  /// wrote (a VTK collection naming this output's directory), every frame in the directory (only the names
+  /// add() writes) and the directory itself when that leaves it empty. gw::IoError naming a file that
+  /// cannot be removed. Not collective: one rank calls it.
+  static void remove_earlier(const std::string& output_path);
   const std::string& pvd_path() const { return pvd_; }
   const std::string& directory() const { return dir_; }
   std::size_t size() const { return frames_.size(); }

@@ -6,9 +6,11 @@
 /// linear segments through p + 1 points per element, the probe planes on those points) and the resolved
 /// 3-D column (p = 2, Lagrange hexahedra of degree 2, planes inside elements), the latter under
 /// `mpirun -np 2` when it is there (a .vtu per rank named by the .pvtu). A shorter run onto the same output
-/// leaves none of the earlier run's later frames, and an output name with &, < and " gives a .pvd that an
+/// leaves none of the earlier run's later frames, a run without frames none of its series, and an output name with &, < and " gives a .pvd that an
 /// XML parser reads.
 #include <catch2/catch.hpp>
+
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -67,7 +69,7 @@ TEST_CASE("field files of the 1-D column read by VTK equal the probe series", "[
 }
 
 TEST_CASE("a shorter run onto the same output leaves none of the earlier run's later frames", "[continuum][app][fields]") {
-  // The 1-D column twice onto one output: frames every 40 steps, then every 80 (about half as many).
+  // The 1-D column onto one output: frames every 40 steps, then every 80 (about half as many), then none.
   // Afterwards the directory holds exactly the frames the new .pvd names, and the files whose names the
   // tool does not write (a note, a copy of a frame under another name) are still there.
   write_column_scene("ffs.toml");
@@ -90,6 +92,21 @@ TEST_CASE("a shorter run onto the same output leaves none of the earlier run's l
   CHECK(exists("ffs_fields/notes.txt"));
   CHECK(exists("ffs_fields/fields_000003.pvtu.orig"));
   REQUIRE(run(kReader + " ffs.pvd ffs.h5 80 x > ffs_read.log 2>&1") == 0);
+  // A run without frames: the earlier series would pass for its own, so it goes, the files not the tool's
+  // stay, and the directory goes too once nothing else is in it.
+  REQUIRE(run(base + " -o ffs.h5 > ffs3.log 2>&1") == 0);
+  CHECK_FALSE(exists("ffs.pvd"));
+  CHECK_FALSE(exists("ffs_fields/fields_000000.pvtu"));
+  CHECK_FALSE(exists("ffs_fields/fields_000000.0.vtu"));
+  CHECK(exists("ffs_fields/notes.txt"));
+  REQUIRE(std::remove("ffs_fields/notes.txt") == 0);
+  REQUIRE(std::remove("ffs_fields/fields_000003.pvtu.orig") == 0);
+  REQUIRE(run(base + " --set continuum.snapshot_every=80 -o ffs.h5 > ffs4.log 2>&1") == 0);
+  REQUIRE(exists("ffs.pvd"));
+  REQUIRE(run(base + " -o ffs.h5 > ffs5.log 2>&1") == 0);
+  CHECK_FALSE(exists("ffs.pvd"));
+  struct stat st {};
+  CHECK(::stat("ffs_fields", &st) != 0);
 }
 
 TEST_CASE("an output name with XML's special characters gives a .pvd that parses", "[continuum][app][fields]") {

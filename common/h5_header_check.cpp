@@ -43,7 +43,8 @@ bool dataspace_elements(const unsigned char* ds, std::size_t n, const Sizes& z, 
 }
 
 /// Whether the attribute message `m` of `n` bytes holds its parts (HDF5 spec, "Attribute Message",
-/// versions 1–3): name (NUL-terminated), datatype, dataspace, then the data of count × element size.
+/// versions 1–3): name (NUL-terminated), an unshared datatype of a class grainwave writes (integer,
+/// float, fixed-length string), an unshared dataspace, then the data of count × element size.
 bool attribute_fits(const unsigned char* m, std::size_t n, const Sizes& z) {
   if (n < 8) return false;
   const unsigned version = m[0], flags = version == 1 ? 0u : m[1];
@@ -60,12 +61,17 @@ bool attribute_fits(const unsigned char* m, std::size_t n, const Sizes& z) {
   const unsigned char* space = m + p;
   p += pad(ds);
   if (p > n) return false;
-  if (flags & 0x3) return true;  // a shared datatype or dataspace: its size is elsewhere, libhdf5 reads it
-  if (dt < 8) return false;
-  // Datatype message: class in the low 4 bits of byte 0, element size in bytes 4..7; a variable-length
-  // element is stored as its length and a global heap ID (4 + sizeof_addr + 4 bytes).
-  std::uint64_t element = little_endian(type + 4, 4);
-  if ((type[0] & 0x0f) == 9) element = 4 + z.offsets + 4;
+  // A shared datatype or dataspace (a reference to another message) is not checked here: refused.
+  if (flags & 0x3) return false;
+  // Datatype message: class in the low 4 bits of byte 0, element size in bytes 4..7, then the class's
+  // properties. Only the classes grainwave's attributes use are accepted, with their full properties:
+  // fixed-point (class 0: offset and precision, 4 bytes), floating point (1: 12 bytes), string (3: none).
+  // libhdf5's decoding of the other classes reads member names and enumeration values without bounds
+  // (a 4-byte read past the header, tests/fuzz/crashes/continuum_h5/crash-aca1…).
+  static const std::size_t kProperties[4] = {4, 12, 0, 0};
+  const unsigned cls = type[0] & 0x0f;
+  if (dt < 8 || (cls != 0 && cls != 1 && cls != 3) || dt < 8 + kProperties[cls]) return false;
+  const std::uint64_t element = little_endian(type + 4, 4);
   std::uint64_t count = 0;
   if (!dataspace_elements(space, ds, z, &count)) return false;
   if (count != 0 && element > ~std::uint64_t{0} / count) return false;
@@ -105,7 +111,7 @@ void check_attribute_messages(long long file, const std::string& path, const std
       const unsigned char* body = chunk.data() + p + 8;
       if (n > chunk.size() - p - 8) refuse(path, object, "a message overruns its chunk");
       if (type == kAttribute && !(flags & 0x2) && !attribute_fits(body, n, z))
-        refuse(path, object, "an attribute message does not hold its name, type, dataspace and data");
+        refuse(path, object, "an attribute message does not hold its name, type, dataspace and data, or its type is not an integer, float or string");
       if (type == kContinuation && n >= z.offsets + z.lengths)
         chunks.emplace_back(little_endian(body, z.offsets), little_endian(body + z.offsets, z.lengths));
       p += 8 + n;

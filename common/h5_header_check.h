@@ -20,7 +20,8 @@ namespace gw::h5 {
 /// Throws gw::InputError(path, object, ...) when the version-1 object header at `header_addr` of the
 /// open file `file` (an hid_t opened through the checked read driver), or a continuation chunk of it,
 /// holds a message that overruns its chunk or an attribute message whose name (NUL-terminated),
-/// datatype, dataspace and data do not fit in the message. Does nothing for other header versions or for
+/// datatype, dataspace and data do not fit in the message, or whose datatype is shared or of a class other
+/// than integer, float and fixed-length string. Does nothing for other header versions or for
 /// files not opened through the checked driver.
 void check_attribute_messages(long long file, const std::string& path, const std::string& object,
                               std::uint64_t header_addr);

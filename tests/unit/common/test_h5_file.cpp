@@ -272,3 +272,34 @@ TEST_CASE("an attribute message that does not hold its data or its name is refus
   check_refused(unterminated);
   std::remove(path.c_str());
 }
+
+// libhdf5 1.10 decodes the datatype of every attribute of an object on any lookup, and its decoding of
+// enumeration and compound types reads their values and member names without bounds (a read past a
+// version-1 header, a fuzzer finding). An attribute of a class grainwave never writes (here an
+// enumeration) makes the object's attributes unreadable, as a corrupt header, naming the object.
+TEST_CASE("an attribute of a type grainwave does not write makes the object's attributes refused", "[h5]") {
+  const std::string path = "test_h5_attr_enum.h5";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);  // v1 headers
+    const hid_t group = H5Gcreate2(file, "g", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const double x = 1.5;
+    const hid_t ok = H5Acreate2(group, "x", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(H5Awrite(ok, H5T_NATIVE_DOUBLE, &x) >= 0);
+    const hid_t colour = H5Tenum_create(H5T_NATIVE_INT);
+    const int red = 0;
+    REQUIRE(H5Tenum_insert(colour, "red", &red) >= 0);
+    const hid_t odd = H5Acreate2(group, "colour", colour, space, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(H5Awrite(odd, colour, &red) >= 0);
+    H5Aclose(odd), H5Aclose(ok), H5Tclose(colour), H5Sclose(space), H5Gclose(group), H5Fclose(file);
+  }
+  const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+  try {
+    f.get_attr_double("g", "x");
+    FAIL("no InputError");
+  } catch (const gw::InputError& e) {
+    CHECK(e.key() == "g");
+    CHECK(std::string(e.what()).find("integer, float or string") != std::string::npos);
+  }
+  std::remove(path.c_str());
+}

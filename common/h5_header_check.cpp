@@ -112,7 +112,10 @@ void check_attribute_messages(long long file, const std::string& path, const std
       if (n > chunk.size() - p - 8) refuse(path, object, "a message overruns its chunk");
       if (type == kAttribute && !(flags & 0x2) && !attribute_fits(body, n, z))
         refuse(path, object, "an attribute message does not hold its name, type, dataspace and data, or its type is not an integer, float or string");
-      if (type == kContinuation && n >= z.offsets + z.lengths)
+      // libhdf5 decodes a continuation's address and length whatever the message's size says (a
+      // continuation of size 0 led it into a chunk this check would not have read, crash-aca1…).
+      if (type == kContinuation && n < z.offsets + z.lengths) refuse(path, object, "a continuation message too short for its address and length");
+      if (type == kContinuation)
         chunks.emplace_back(little_endian(body, z.offsets), little_endian(body + z.offsets, z.lengths));
       p += 8 + n;
     }

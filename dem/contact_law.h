@@ -1,149 +1,157 @@
 #pragma once
 /// \file contact_law.h
-/// The contact laws as pure functions of geometry, parameters, their own history and dt (design.md §3).
-/// Both particle pairs and particle–wall contacts call these; nothing here touches shared state.
+/// The linear contact law as pure functions of geometry, parameters, their own history and dt (design.md
+/// §3), written once as templates over the value type V (dem/lanes.h): V = double for one contact (wall
+/// contacts, diagnostics, preparation, tests), V = DoubleLanes for one contact per lane (the batched pair
+/// kernel). Branches are masks and select(), so both compile from the same text. LinearLaw bundles the
+/// law for the kernels, which take the law as a template argument (contact_forces.cpp picks it).
 #include <cmath>
 
 #include "common/vec3.h"
 #include "dem/contact_params.h"
+#include "dem/lanes.h"
 
 namespace gw::dem {
 
-/// max(a, b) as one maxsd/vmaxpd (std::fmax is a libm call that blocks vectorisation).
-inline double max_of(double a, double b) { return a > b ? a : b; }
+/// Floor of |ξ|² in the spring's rescale factor [m²]: ξ = 0 gives the factor 1 with every quotient
+/// finite, and |ξ|² r² (r ≈ 1e-3 m) stays a normal double in the batched kernel's shared division.
+inline constexpr double kSpringFloor2 = 1e-100;
+/// Floor of |proj|²/|ξ|² (a spring along n: its projection is zero up to round-off; factor ≤ 1e15).
+inline constexpr double kProjectionFloor = 1e-30;
+/// Floor of |f_t|² under the Coulomb cap's square root [N²] (f_t = 0 never slides: the cap is unused).
+inline constexpr double kForceFloor2 = 1e-300;
 
 /// Linear spring–dashpot normal force magnitude f_n = k δ + γ_n δ̇ (seed §2.1), positive = repulsive.
 /// With DashpotTension::kClip the force is never attractive: f_n = max(0, k δ + γ_n δ̇).
-inline double normal_force(const ContactParams& p, double delta, double delta_dot) {
-  const double f = p.k_n * delta + p.gamma_n * delta_dot;
-  // Branch-free (a max with a floor of 0 or −∞) so that the batched contact loop vectorises.
-  const double floor = p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL;
-  return max_of(f, floor);
+template <class V>
+GW_LANE_INLINE V normal_force(const ContactParams& p, const V& delta, const V& delta_dot) {
+  const V f = V(p.k_n) * delta + V(p.gamma_n) * delta_dot;
+  return max_of(f, V(p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL));
 }
-
-/// Tangential part of the relative velocity at the contact point, v_t = v_c − (v_c·n) n with
-/// v_c = dv − ws × n: `dv` = v_i − v_j, `ws` = arm_i ω_i + arm_j ω_j, `n` the unit normal from j to i.
-/// Scalars only, so that the batched contact loop vectorises.
-inline void contact_point_tangential(const double dv[3], const double ws[3], const double n[3], double vt[3]) {
-  const double vc[3] = {dv[0] - (ws[1] * n[2] - ws[2] * n[1]), dv[1] - (ws[2] * n[0] - ws[0] * n[2]),
-                        dv[2] - (ws[0] * n[1] - ws[1] * n[0])};
-  const double vcn = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2];
-  for (int d = 0; d < 3; ++d) vt[d] = vc[d] - vcn * n[d];
-}
-
-/// Keeps the stored spring in the current tangent plane as the contact rotates: ξ is projected onto the
-/// plane normal to `n` and rescaled to its old length, so a rigid rotation of a contact pair does not
-/// change |ξ| (convention of Luding 2008, "Cohesive, frictional powders", Granular Matter 10:235, §2.2,
-/// projection; the rescaling makes the rotation objective to all orders, as in LAMMPS' "history"
-/// tangential models). Then the Cundall–Strack spring with dashpot and Coulomb limit (Cundall & Strack
-/// 1979; Luding 2008 §2.2):
-///   ξ ← rotate(ξ) + v_t dt,   f_t = −k_t ξ − γ_t v_t,
-///   if |f_t| > μ f_n:  f_t ← μ f_n f_t/|f_t|  and  ξ ← −(f_t + γ_t v_t)/k_t  (the spring sits at the cone).
-/// `n` is the unit normal, `vt` the tangential relative velocity of i w.r.t. j at the contact point that
-/// advances the spring (mid-step in velocity Verlet), `vt_d` the one the dashpot sees (the predicted
-/// end-of-step velocity, see engine.h; equal to vt outside the time loop), `s` the spring (updated in
-/// place), `f` receives the tangential force on i. Returns 1 when sliding, else 0.
-/// Written on scalars, without branches or aggregates, so that the batched contact loop vectorises;
-/// a spring along n leaves a zero projection, and the floors keep every quotient finite.
-inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
-                             double f_n, double dt, double s[3], double f[3]);
 
 /// The factor that restores |ξ| after the projection onto the tangent plane: |proj|² = |ξ|² − (ξ·n)², so
-/// it is sqrt(|ξ|² / |proj|²) (one division and one square root). `s2` = |ξ|², `sn2` = (ξ·n)². Floors:
-/// ξ = 0 gives 1, ξ along n caps the factor at 1e15 (its projection is zero up to round-off).
-inline double spring_rescale(double s2, double sn2) {
-  const double s2f = max_of(s2, 1e-200);
-  return std::sqrt(s2f / max_of(s2f - sn2, 1e-30 * s2f));
+/// it is sqrt(|ξ|² / |proj|²). `s2` = |ξ|², `sn2` = (ξ·n)²; floors as above.
+template <class V>
+GW_LANE_INLINE V spring_rescale(const V& s2, const V& sn2) {
+  const V s2f = max_of(s2, V(kSpringFloor2));
+  return sqrt_of(s2f / max_of(s2f - sn2, V(kProjectionFloor) * s2f));
 }
 
-/// The first half of tangential_law, before the Coulomb limit: ξ' = rescale (ξ − (ξ·n) n) + v_t dt and
-/// f_t = −k_t ξ' − γ_t v_t,d. `sn` = ξ·n and `rescale` = spring_rescale(|ξ|², sn²) are passed in (the
-/// batched pair loop computes them with a division it shares with 1/r).
-inline void spring_force(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
-                         double dt, double sn, double rescale, const double s[3], double xi[3], double ft[3]) {
-  for (int d = 0; d < 3; ++d) {
-    xi[d] = rescale * (s[d] - sn * n[d]) + dt * vt[d];
-    ft[d] = -p.k_t * xi[d] - p.gamma_t * vt_d[d];
-  }
+/// The trial spring and force of the tangential law, before the Coulomb limit.
+template <class V>
+struct SpringTrial {
+  Vec3Of<V> xi;  ///< ξ' = rescale (ξ − (ξ·n) n) + v_t dt [m]
+  Vec3Of<V> ft;  ///< f_t = −k_t ξ' − γ_t v_t,d [N]
+};
+
+/// The Cundall–Strack spring kept in the current tangent plane (Cundall & Strack 1979; Luding 2008,
+/// "Cohesive, frictional powders", Granular Matter 10:235, §2.2): ξ is projected onto the plane normal
+/// to `n` and rescaled to its old length, so a rigid rotation of a contact pair does not change |ξ|
+/// (the rescaling as in LAMMPS' "history" tangential models), then advanced: ξ' = rescale (ξ − (ξ·n) n)
+/// + v_t dt and f_t = −k_t ξ' − γ_t v_t,d. `vt` advances the spring (mid-step in velocity Verlet), `vt_d`
+/// is what the dashpot sees (the predicted end-of-step velocity, engine.h). `sn` = ξ·n and `rescale` =
+/// spring_rescale(|ξ|², sn²) are passed in (the batched kernel shares a division with 1/r for them).
+template <class V>
+GW_LANE_INLINE SpringTrial<V> spring_force(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt, const Vec3Of<V>& vt_d,
+                            const V& dt, const V& sn, const V& rescale, const Vec3Of<V>& s) {
+  SpringTrial<V> t;
+  const V kt(-p.k_t), gt(p.gamma_t);
+  t.xi = {rescale * (s.x - sn * n.x) + dt * vt.x, rescale * (s.y - sn * n.y) + dt * vt.y,
+          rescale * (s.z - sn * n.z) + dt * vt.z};
+  t.ft = {kt * t.xi.x - gt * vt_d.x, kt * t.xi.y - gt * vt_d.y, kt * t.xi.z - gt * vt_d.z};
+  return t;
 }
 
-/// 1 if the trial force `ft` lies outside the Coulomb cone |f_t| ≤ μ f_n, else 0.
-inline double is_sliding(const ContactParams& p, double f_n, const double ft[3]) {
-  const double f_max = p.mu * max_of(f_n, 0.0);
-  return static_cast<double>(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2] > f_max * f_max);
+/// Whether the trial force lies outside the Coulomb cone |f_t| ≤ μ max(f_n, 0).
+template <class V>
+GW_LANE_INLINE Mask<V> is_sliding(const ContactParams& p, const V& f_n, const Vec3Of<V>& ft) {
+  const V f_max = V(p.mu) * max_of(f_n, V(0.0));
+  return dot(ft, ft) > f_max * f_max;
 }
 
-/// The second half of tangential_law: from the trial spring `xi` and force `ft`, the force `f` and the
-/// new spring `s`, capped at the Coulomb cone when sliding. Returns 1 when sliding, else 0.
-inline double coulomb_limit(const ContactParams& p, double f_n, const double vt_d[3], const double xi[3],
-                            const double ft[3], double f[3], double s[3]) {
-  const double f_max = p.mu * max_of(f_n, 0.0);
-  const double ft2 = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
-  const double slide = is_sliding(p, f_n, ft);
-  const double cap = f_max / std::sqrt(max_of(ft2, 1e-300));  // evaluated always: no branch
-  const double scale = slide * cap + (1.0 - slide);
-  for (int d = 0; d < 3; ++d) {
-    f[d] = scale * ft[d];
-    const double xi_cone = (-1.0 / p.k_t) * (f[d] + p.gamma_t * vt_d[d]);
-    s[d] = slide * xi_cone + (1.0 - slide) * xi[d];
-  }
+/// The Coulomb limit of the lanes in `slide`: f_t ← μ f_n f_t/|f_t| and the spring at the cone, ξ ←
+/// −(f_t + γ_t v_t,d)/k_t (Luding 2008 §2.2), written into the lanes `slide` of the force `f` and the
+/// spring `s`; the other lanes of f and s are left as they are.
+template <class V>
+GW_LANE_INLINE void coulomb_limit(const ContactParams& p, const V& f_n, const Vec3Of<V>& vt_d, const SpringTrial<V>& t,
+                   const Mask<V>& slide, Vec3Of<V>& f, Vec3Of<V>& s) {
+  const V f_max = V(p.mu) * max_of(f_n, V(0.0));
+  const V cap = f_max / sqrt_of(max_of(dot(t.ft, t.ft), V(kForceFloor2)));
+  const V neg_inv_kt(-1.0 / p.k_t), gt(p.gamma_t);
+  const Vec3Of<V> fc = cap * t.ft;
+  const Vec3Of<V> sc = {neg_inv_kt * (fc.x + gt * vt_d.x), neg_inv_kt * (fc.y + gt * vt_d.y),
+                        neg_inv_kt * (fc.z + gt * vt_d.z)};
+  f = select(slide, fc, f);
+  s = select(slide, sc, s);
+}
+
+/// The whole tangential law: spring `s` (updated in place) and force `f` on i; returns the sliding mask.
+template <class V>
+GW_LANE_INLINE Mask<V> tangential_law(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt, const Vec3Of<V>& vt_d,
+                       const V& f_n, const V& dt, Vec3Of<V>& s, Vec3Of<V>& f) {
+  const V sn = dot(s, n);
+  const SpringTrial<V> t = spring_force(p, n, vt, vt_d, dt, sn, spring_rescale(dot(s, s), sn * sn), s);
+  const Mask<V> slide = is_sliding(p, f_n, t.ft);
+  f = t.ft, s = t.xi;
+  if (any_of(slide)) coulomb_limit(p, f_n, vt_d, t, slide, f, s);
   return slide;
 }
 
-inline double tangential_law(const ContactParams& p, const double n[3], const double vt[3], const double vt_d[3],
-                             double f_n, double dt, double s[3], double f[3]) {
-  const double s2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
-  const double sn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
-  double xi[3], ft[3];
-  spring_force(p, n, vt, vt_d, dt, sn, spring_rescale(s2, sn * sn), s, xi, ft);
-  return coulomb_limit(p, f_n, vt_d, xi, ft, f, s);
-}
-
 /// Power of the normal dashpot on the relative motion [W]: the force beyond the spring, f_n − k_n δ
-/// (γ_n δ̇, or −k_n δ where DashpotTension::kClip cut f_n to 0), times δ̇; ≥ 0 in both cases. `f_n`
-/// the normal force of normal_force(p, delta, delta_dot), `delta_dot` the one the dashpot saw.
-inline double normal_dashpot_power(const ContactParams& p, double delta, double delta_dot, double f_n) {
-  return (f_n - p.k_n * delta) * delta_dot;
+/// (γ_n δ̇, or −k_n δ where DashpotTension::kClip cut f_n to 0), times δ̇; ≥ 0 in both cases.
+template <class V>
+GW_LANE_INLINE V normal_dashpot_power(const ContactParams& p, const V& delta, const V& delta_dot, const V& f_n) {
+  return (f_n - V(p.k_n) * delta) * delta_dot;
 }
 
 /// Energy the Coulomb limit took from the spring in one step [J], consistent with the integrator.
-/// Over a step the spring goes from ξ_r (the old spring rotated into the tangent plane, spring_force)
-/// to the trial ξ' = ξ_r + Δ (Δ = v_t dt) and is then cut back to ξ on the cone. Velocity Verlet
-/// applies each force over half a step on both sides of its evaluation, so the spring force does the
-/// trapezoidal work ½ k_t (ξ_r + ξ)·Δ on the relative motion while the spring's energy changes by
-/// ½ k_t (|ξ|² − |ξ_r|²); the difference is the energy lost,
-///   D = ½ k_t (ξ_r + ξ)·Δ − ½ k_t (|ξ|² − |ξ_r|²) = ½ k_t (ξ' − ξ)·(ξ_r + ξ),
-/// zero for a sticking contact (ξ = ξ'), μ f_n |Δ| for steady sliding (ξ_r = ξ on the cone, along Δ:
-/// the Coulomb work μ F_n × slip), and ½ k_t (|ξ_r|² + ξ_r·Δ) for a spring forgotten by an opening
-/// contact (ξ = 0). (The bare drop ½ k_t (|ξ'|² − |ξ|²) would add ½ k_t (ξ' − ξ)·Δ, second order per
-/// step and so first order over a run.) With a tangential dashpot the spring on the cone is
-/// −(f_t + γ_t v_t)/k_t, which lies beyond ξ' where the dashpot's force alone exceeds the cone: D < 0
-/// there, and the dashpot's γ_t |v_t|² carries the difference. `xt` = ξ', `xr` = ξ_r, `xn` = ξ.
-inline double sliding_loss(double k_t, const double xt[3], const double xr[3], const double xn[3]) {
-  return 0.5 * k_t * ((xt[0] - xn[0]) * (xr[0] + xn[0]) + (xt[1] - xn[1]) * (xr[1] + xn[1]) +
-                      (xt[2] - xn[2]) * (xr[2] + xn[2]));
+/// Over a step the spring goes from ξ_r (the old spring rotated into the tangent plane) to the trial
+/// ξ' = ξ_r + Δ (Δ = v_t dt) and is then cut back to ξ on the cone. Velocity Verlet applies each force
+/// over half a step on both sides of its evaluation, so the spring force does the trapezoidal work
+/// ½ k_t (ξ_r + ξ)·Δ while the spring's energy changes by ½ k_t (|ξ|² − |ξ_r|²); the difference is
+///   D = ½ k_t (ξ' − ξ)·(ξ_r + ξ),
+/// zero for a sticking contact (ξ = ξ'), μ f_n |Δ| for steady sliding, ½ k_t (|ξ_r|² + ξ_r·Δ) for a
+/// spring forgotten by an opening contact (ξ = 0). With a tangential dashpot the spring on the cone is
+/// −(f_t + γ_t v_t)/k_t, beyond ξ' where the dashpot's force alone exceeds the cone: D < 0 there, and
+/// the dashpot's γ_t |v_t|² carries the difference. `xt` = ξ', `xr` = ξ_r, `xn` = ξ.
+template <class V>
+GW_LANE_INLINE V sliding_loss(double k_t, const Vec3Of<V>& xt, const Vec3Of<V>& xr, const Vec3Of<V>& xn) {
+  return V(0.5 * k_t) * dot(xt - xn, xr + xn);
 }
 
-/// Result of the tangential law.
+/// The linear law as one type, the template argument of the force kernels (a second law supplies the
+/// same members).
+struct LinearLaw {
+  template <class V>
+  GW_LANE_INLINE static V normal(const ContactParams& p, const V& delta, const V& delta_dot) {
+    return normal_force(p, delta, delta_dot);
+  }
+  template <class V>
+  GW_LANE_INLINE static SpringTrial<V> tangential_trial(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt,
+                                         const Vec3Of<V>& vt_d, const V& dt, const V& sn, const V& rescale,
+                                         const Vec3Of<V>& s) {
+    return spring_force(p, n, vt, vt_d, dt, sn, rescale, s);
+  }
+};
+
+/// Result of the tangential law on Vec3.
 struct TangentialResult {
   Vec3 force;      ///< tangential force on particle i [N]
   Vec3 spring;     ///< new tangential spring elongation ξ [m]
   bool sliding;    ///< the Coulomb limit was reached this step
 };
 
-/// The tangential law on Vec3 (see tangential_law), with one velocity for spring and dashpot.
-inline TangentialResult tangential_force(const ContactParams& p, const Vec3& n, const Vec3& v_t, double f_n,
+/// The tangential law on Vec3 (tangential_law), with one velocity for spring and dashpot.
+GW_LANE_INLINE TangentialResult tangential_force(const ContactParams& p, const Vec3& n, const Vec3& v_t, double f_n,
                                          const Vec3& spring, double dt) {
-  const double nn[3] = {n.x, n.y, n.z}, vv[3] = {v_t.x, v_t.y, v_t.z};
-  double s[3] = {spring.x, spring.y, spring.z}, f[3];
-  const double slide = tangential_law(p, nn, vv, vv, f_n, dt, s, f);
-  return {{f[0], f[1], f[2]}, {s[0], s[1], s[2]}, slide > 0.5};
+  Vec3Of<double> s = of(spring), f{};
+  const bool slide = tangential_law(p, of(n), of(v_t), of(v_t), f_n, dt, s, f);
+  return {to_vec3(f), to_vec3(s), slide};
 }
 
 /// The spring rotation alone (used by tests): ξ projected on the plane normal to n, length kept.
-inline Vec3 rotate_spring(const Vec3& spring, const Vec3& n) {
-  // k_t = 1, no dashpot, no cap; μ = 1e100 (not 1e300) keeps μ² and the cap μ/|f_t| finite, so a zero
-  // projection gives 0 · cap = 0 rather than 0 · inf = NaN.
+GW_LANE_INLINE Vec3 rotate_spring(const Vec3& spring, const Vec3& n) {
+  // k_t = 1, no dashpot, no cap; μ = 1e100 (not 1e300) keeps μ² finite.
   const ContactParams unit{0, 0, 1, 0, 1e100, DashpotTension::kAllow};
   return -1.0 * tangential_force(unit, n, {}, 1.0, spring, 0.0).force;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "common/contact_geometry.h"
+
 namespace gw::analysis {
 namespace {
 
@@ -36,9 +38,9 @@ ContactHessian::ContactHessian(const Fabric& fab, bool normal_only, const std::v
     c.i = order[static_cast<std::size_t>(k.i)];
     c.j = order[static_cast<std::size_t>(k.j)];
     c.n = {k.normal[0], k.normal[1], k.normal[2]};
-    // Arms α = a − δ/2 to the mid-overlap contact point (relaxed_stiffness.h).
-    c.alpha_i = fab.radius[static_cast<std::size_t>(k.i)] - 0.5 * k.overlap;
-    c.alpha_j = fab.radius[static_cast<std::size_t>(k.j)] - 0.5 * k.overlap;
+    // Arms α = a − δ/2 to the mid-overlap contact point (common/contact_geometry.h).
+    c.alpha_i = pair_lever_arm(fab.radius[static_cast<std::size_t>(k.i)], k.overlap);
+    c.alpha_j = pair_lever_arm(fab.radius[static_cast<std::size_t>(k.j)], k.overlap);
     c.k_n = k.k_n;
     c.k_t = (normal_only || k.sliding) ? 0.0 : k.k_t;
     contacts_.push_back(c);

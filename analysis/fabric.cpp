@@ -4,6 +4,7 @@
 #include <random>
 #include <utility>
 
+#include "common/contact_geometry.h"
 #include "common/errors.h"
 #include "common/fabric_schema.h"
 #include "common/h5_file.h"
@@ -72,7 +73,7 @@ void read_wall_contacts(const h5::File& f, Fabric& fab) {
     w.gamma_n = in.has_gamma ? in.gamma_n[c] : law.gamma_n;
     w.gamma_t = in.has_gamma ? in.gamma_t[c] : law.gamma_t;
     w.sliding = in.has_k && in.sliding[c] != 0;
-    w.arm = fab.radius[static_cast<std::size_t>(w.particle)] - w.overlap;  // > 0: checked by validate_fabric
+    w.arm = wall_lever_arm(fab.radius[static_cast<std::size_t>(w.particle)], w.overlap);  // > 0: validate_fabric
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/contact_geometry.h"
 #include "common/errors.h"
 
 namespace gw::analysis {
@@ -35,8 +36,8 @@ LatticeBond bond_of(const Fabric& fab, const Contact& c, const LatticeOptions& o
   b.normal = c.normal;
   b.k_n = c.k_n;
   b.k_t = (opt.normal_only || c.sliding) ? 0.0 : c.k_t;
-  b.arm_i = fab.radius[b.i] - 0.5 * c.overlap;  // α = a − δ/2: mid-overlap contact point
-  b.arm_j = fab.radius[b.j] - 0.5 * c.overlap;
+  b.arm_i = pair_lever_arm(fab.radius[b.i], c.overlap);  // α = a − δ/2: mid-overlap contact point
+  b.arm_j = pair_lever_arm(fab.radius[b.j], c.overlap);
   if (opt.prestress) b.k_geometric = -c.f_n / c.branch.norm();  // repulsive f_n softens transverse motion
   return b;
 }

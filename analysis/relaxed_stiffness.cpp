@@ -12,6 +12,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "analysis/contact_hessian.h"
+#include "common/contact_geometry.h"
 #include "common/errors.h"
 
 namespace gw::analysis {
@@ -62,8 +63,8 @@ Assembly assemble(const Fabric& fab, const VolumeSelection& sel, const std::vect
   for (std::size_t c = 0; c < fab.n_contacts(); ++c) {
     const Contact& k = fab.contacts[c];
     const double w = sel.weight[c];
-    const double a_i = fab.radius[static_cast<std::size_t>(k.i)] - 0.5 * k.overlap;  // α = a − δ/2
-    const double a_j = fab.radius[static_cast<std::size_t>(k.j)] - 0.5 * k.overlap;
+    const double a_i = pair_lever_arm(fab.radius[static_cast<std::size_t>(k.i)], k.overlap);  // α = a − δ/2
+    const double a_j = pair_lever_arm(fab.radius[static_cast<std::size_t>(k.j)], k.overlap);
     const std::array<double, 3> n{{k.normal[0], k.normal[1], k.normal[2]}};
     const Eigen::Matrix3d kc = contact_spring(n, k.k_n, (normal_only || k.sliding) ? 0.0 : k.k_t);
     const Eigen::Matrix<double, 3, 6> l = strain_map(k.branch);

@@ -365,7 +365,7 @@ void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
       ++c.n_wall_contacts;
       if (fn < 0) ++c.n_tension;
       Vec3 fc = fn * nrm;
-      const double arm = P.radius[i] - 0.5 * delta;
+      const double arm = wall_lever_arm(P.radius[i], delta);  // the contact point on the plane
       if constexpr (kFriction) {
         const Vec3 vt = to_vec3(tangential_velocity(of(dv), of(arm * P.omega[i]), of(nrm)));
         const Vec3 ut = to_vec3(tangential_velocity(of(du), of(arm * (pred_w ? P.omega_pred[i] : P.omega[i])), of(nrm)));

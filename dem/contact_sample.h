@@ -31,8 +31,9 @@ struct ContactSample {
   double elastic_normal = 0;      ///< Σ ½ k_n δ² over closed pair and wall contacts [J]
   double elastic_tangential = 0;  ///< Σ ½ k_t |ξ|² over the springs after the pass [J]
   /// Per particle p (level kSampleStress), Σ_c f^c ⊗ (x_p − x^c) symmetrised, Voigt xx, yy, zz, yz,
-  /// xz, xy, with f^c the force on p and x^c the contact point mid-overlap (x_p − x^c = (a_p − δ/2) n
-  /// pointing from the contact to p), so compression is positive [N m]; Luding (2004), Int. J. Solids
+  /// xz, xy, with f^c the force on p and x^c the contact point (x_p − x^c = arm n pointing from the
+  /// contact to p, arm = a_p − δ/2 for a pair, a_p − δ for a wall: common/contact_geometry.h), so
+  /// compression is positive [N m]; Luding (2004), Int. J. Solids
   /// Struct. 41:5821, Eq. (8), the contact part of σ before the division by the volume. Each array
   /// holds n + kStressPadding values, the last ones zero, so that a vector kernel's 8-wide access at
   /// i ≤ n − 1 stays inside it.

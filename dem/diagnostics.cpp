@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dem/contact_law.h"
+#include "dem/contact_point.h"
 
 namespace gw::dem {
 namespace {
@@ -19,7 +20,7 @@ void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
   for (std::uint32_t i = 0; i < P.size(); ++i)
     for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::uint32_t j = s.list.partner()[e];
-      const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+      const Vec3 l = pair_branch(P.position[i], P.position[j], s.list.shift(s.list.shift_code()[e]));
       const double r = norm(l), sum = P.radius[i] + P.radius[j];
       if (r >= sum) continue;
       const Vec3 n = (1.0 / r) * l;
@@ -28,26 +29,24 @@ void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
       const double fn = normal_force(s.params, delta, -dot(dv, n));
       TangentialResult tr{{}, {}, false};
       if (fr) {
-        const double ai = P.radius[i] - 0.5 * delta, aj = P.radius[j] - 0.5 * delta;
-        const Vec3 vc = dv - cross(ai * P.omega[i] + aj * P.omega[j], n);
-        tr = tangential_force(s.params, n, vc - dot(vc, n) * n, fn, springs[e], 0.0);
+        const Vec3 vt = pair_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i], P.radius[j], P.omega[j]);
+        tr = tangential_force(s.params, n, vt, fn, springs[e], 0.0);
       }
       on_pair(i, j, e, l, n, delta, fn, tr);
     }
   for (std::uint32_t w = 0; w < s.walls.size(); ++w) {
     const Wall& wall = s.walls[w];
-    Vec3 n{};
-    n[wall.axis] = wall.inward();
+    const Vec3 n = wall_normal(wall);
     for (std::uint32_t i : s.wall_candidates[w]) {
-      const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
+      const double delta = wall_overlap(wall, P.position[i], P.radius[i]);
       if (delta <= 0) continue;
       Vec3 dv = P.velocity[i];
       dv[wall.axis] -= wall.velocity;
       const double fn = normal_force(s.params, delta, -dot(dv, n));
       TangentialResult tr{{}, {}, false};
       if (fr) {
-        const Vec3 vc = dv - cross((P.radius[i] - 0.5 * delta) * P.omega[i], n);
-        tr = tangential_force(s.params, n, vc - dot(vc, n) * n, fn, s.wall_spring[w][i], 0.0);
+        tr = tangential_force(s.params, n, wall_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i]), fn,
+                              s.wall_spring[w][i], 0.0);
       }
       on_wall(i, w, n, delta, fn, tr);
     }
@@ -115,15 +114,15 @@ ContactSample contact_sums(const System& s) {
                   double fn, const TangentialResult& tr) {
     const Vec3 f = fn * n + tr.force;  // force on i
     const double fv[3] = {f.x, f.y, f.z}, nv[3] = {n.x, n.y, n.z};
-    add_sym_outer(out.stress, i, fv, nv, P.radius[i] - 0.5 * delta);
-    add_sym_outer(out.stress, j, fv, nv, P.radius[j] - 0.5 * delta);
+    add_sym_outer(out.stress, i, fv, nv, pair_lever_arm(P.radius[i], delta));
+    add_sym_outer(out.stress, j, fv, nv, pair_lever_arm(P.radius[j], delta));
     out.elastic_normal += 0.5 * kn * delta * delta;
     if (!springs.empty()) out.elastic_tangential += 0.5 * kt * norm2(springs[e]);
   };
   auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
     const Vec3 f = fn * n + tr.force;
     const double fv[3] = {f.x, f.y, f.z}, nv[3] = {n.x, n.y, n.z};
-    add_sym_outer(out.stress, i, fv, nv, P.radius[i] - 0.5 * delta);
+    add_sym_outer(out.stress, i, fv, nv, wall_lever_arm(P.radius[i], delta));
     out.elastic_normal += 0.5 * kn * delta * delta;
     if (!s.wall_spring.empty()) out.elastic_tangential += 0.5 * kt * norm2(s.wall_spring[w][i]);
   };

@@ -11,7 +11,14 @@
 ///   Vec3Of<V>         three V: one 3-vector, or the x, y and z of one 3-vector per lane.
 #include <cmath>
 #include <cstddef>
+// GCC 12's _mm*_undefined_pd() (a self-initialised variable inside several AVX-512 intrinsics that
+// <experimental/simd> uses) trips -W(maybe-)uninitialized once inlined (GCC bug 105593); nothing reads
+// an undefined value.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <experimental/simd>
+#pragma GCC diagnostic pop
 #include <type_traits>
 
 #include "common/contact_geometry.h"

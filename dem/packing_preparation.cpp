@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "dem/contact_law.h"
+#include "dem/contact_point.h"
 #include "dem/diagnostics.h"
 #include "dem/engine.h"
 #include "dem/fire.h"
@@ -56,7 +57,7 @@ void for_each_pair_contact(const System& s, Fn&& on_pair) {
   for (std::uint32_t i = 0; i < P.size(); ++i)
     for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::uint32_t j = s.list.partner()[e];
-      const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+      const Vec3 l = pair_branch(P.position[i], P.position[j], s.list.shift(s.list.shift_code()[e]));
       const double sum = P.radius[i] + P.radius[j], r2 = norm2(l);
       if (r2 > 1.000001 * sum * sum) continue;  // surely apart (the skin's pairs): no square root
       const double r = std::sqrt(r2), delta = sum - r;
@@ -78,8 +79,8 @@ Measure measure(const System& s) {
     const double fn = normal_force(s.params, delta, -dot(dv, n));
     Vec3 f = fn * n;
     if (fr) {
-      const Vec3 vc = dv - cross((P.radius[i] - 0.5 * delta) * P.omega[i] + (P.radius[j] - 0.5 * delta) * P.omega[j], n);
-      f += tangential_force(s.params, n, vc - dot(vc, n) * n, fn, springs[e], 0.0).force;
+      const Vec3 vt = pair_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i], P.radius[j], P.omega[j]);
+      f += tangential_force(s.params, n, vt, fn, springs[e], 0.0).force;
     }
     add_outer(m.stress, f, l, inv_v);  // σ = (1/V) Σ f ⊗ l (Luding 2004, Eq. 8, static part)
     m.mean_fn += fn;
@@ -89,11 +90,10 @@ Measure measure(const System& s) {
   for (std::size_t w = 0; w < s.walls.size(); ++w) {
     const Wall& wall = s.walls[w];
     for (std::uint32_t i : s.wall_candidates[w]) {
-      const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
+      const double delta = wall_overlap(wall, P.position[i], P.radius[i]);
       if (delta <= 0) continue;
-      Vec3 n{};
-      n[wall.axis] = wall.inward();
-      add_outer(m.stress, s.params.k_n * delta * n, (P.radius[i] - 0.5 * delta) * n, inv_v);  // centre to contact
+      const Vec3 n = wall_normal(wall);
+      add_outer(m.stress, s.params.k_n * delta * n, wall_lever_arm(P.radius[i], delta) * n, inv_v);  // centre to contact
     }
   }
   if (m.n_contacts) m.mean_fn /= double(m.n_contacts), m.mean_elastic /= double(m.n_contacts);

@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "dem/contact_point.h"
+
 namespace gw::dem {
 namespace {
 
@@ -36,17 +38,17 @@ struct Network {
     for (std::uint32_t i = 0; i < n; ++i)
       for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
         const std::uint32_t j = s.list.partner()[e];
-        const Vec3 l = P.position[i] - P.position[j] + s.list.shift(s.list.shift_code()[e]);
+        const Vec3 l = pair_branch(P.position[i], P.position[j], s.list.shift(s.list.shift_code()[e]));
         const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
-        if (delta > 0) links.push_back({i, j, (1.0 / r) * l, P.radius[i] - 0.5 * delta, P.radius[j] - 0.5 * delta});
+        if (delta > 0)
+          links.push_back({i, j, (1.0 / r) * l, pair_lever_arm(P.radius[i], delta), pair_lever_arm(P.radius[j], delta)});
       }
     for (std::size_t w = 0; w < s.walls.size(); ++w) {
       const Wall& wall = s.walls[w];
-      Vec3 nrm{};
-      nrm[wall.axis] = wall.inward();
+      const Vec3 nrm = wall_normal(wall);
       for (std::uint32_t i : s.wall_candidates[w]) {
-        const double delta = P.radius[i] - (P.position[i][wall.axis] - wall.position) * wall.inward();
-        if (delta > 0) links.push_back({i, -1, nrm, P.radius[i] - 0.5 * delta, 0.0});
+        const double delta = wall_overlap(wall, P.position[i], P.radius[i]);
+        if (delta > 0) links.push_back({i, -1, nrm, wall_lever_arm(P.radius[i], delta), 0.0});
       }
     }
   }

@@ -25,6 +25,7 @@
 #include "analysis/stiffness_file.h"
 #include "analysis/stiffness_tensor.h"
 #include "common/h5_file.h"
+#include "dem/diagnostics.h"
 #include "dem/engine.h"
 #include "dem/regular_packing.h"
 #include "dem/run_writer.h"
@@ -44,8 +45,8 @@ an::Tensor4 scaled(an::Tensor4 c, double s) {
   return c;
 }
 
-/// Builds the packing with gw_dem, writes it with dem::write_run and reads it back with an::read_fabric.
-an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::string& path) {
+/// The regular packing at P0 built with gw_dem, its list and wall candidates built by an Engine.
+dem::System dem_packing(bool periodic_z, double mu, int n_layers) {
   dem::System sys;
   sys.density = 2000;
   sys.params.k_n = kK;
@@ -63,6 +64,11 @@ an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::s
   dem::build_regular_packing(spec, sys.params.k_n, sys);
   sys.list = dem::NeighbourList(0.2 * kA);
   dem::Engine engine(sys, 2e-7);  // builds the neighbour list (and the wall candidates)
+  return sys;
+}
+
+/// Writes `sys` with dem::write_run and reads it back with an::read_fabric.
+an::Fabric round_trip(const dem::System& sys, const std::string& path) {
   dem::RunSettings rs;
   rs.dt = 2e-7;
   dem::RunRecord rec;
@@ -74,6 +80,11 @@ an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::s
   an::Fabric fab = an::read_fabric(path);
   std::remove(path.c_str());
   return fab;
+}
+
+/// The packing through run.h5.
+an::Fabric dem_round_trip(bool periodic_z, double mu, int n_layers, const std::string& path) {
+  return round_trip(dem_packing(periodic_z, mu, n_layers), path);
 }
 
 }  // namespace
@@ -156,4 +167,36 @@ TEST_CASE("DEM walls and dashpots through run.h5: the column and the affine visc
   const an::AffineStiffness cp = an::affine_stiffness(periodic, {}), ep = an::affine_viscosity(periodic, {});
   CHECK((ep.normal - scaled(cp.normal, kGammaN / kK)).norm() < 1e-12 * ep.normal.norm());
   CHECK((ep.tangential - scaled(cp.tangential, kGammaT / (0.2 * kK))).norm() < 1e-12 * ep.tangential.norm());
+}
+
+TEST_CASE("DEM stress = fabric stress = applied wall stress for a packing between walls", "[cross_model][stiffness]") {
+  // Three routes to σ_zz of the packing between the walls: the DEM's contact stress sums (diagnostics.h
+  // contact_sums, Σ_c f ⊗ (x_p − x^c) over pair and wall contacts) over the volume between the wall
+  // planes, the analysis' fabric stress over the same volume (from run.h5), and the walls' own normal
+  // stress F/A. In static equilibrium the virial theorem makes the first two equal to the third exactly
+  // when a wall contact's point lies on the wall plane (arm a − δ, common/contact_geometry.h): the
+  // pair terms cancel and the wall terms give F (z_top − z_bottom). A contact point mid-overlap
+  // (a − δ/2) would give F (H − δ_w)/H, off by δ_w/H ≈ 6e-4 here. Tolerance 1e-10: the packing is
+  // built by exact lattice arithmetic, so what is left is round-off over ~10³ contacts (~1e-15), and the
+  // lattice is static to round-off (every particle's net force vanishes by symmetry).
+  for (const double mu : {0.0, 0.5}) {
+    INFO("mu = " << mu);
+    const int n_l = 6;
+    const dem::System sys = dem_packing(false, mu, n_l);
+    REQUIRE(sys.walls.size() == 2);
+    const dem::Wall &bottom = sys.walls[0], &top = sys.walls[1];
+    const double area = bottom.area, volume = area * (top.position - bottom.position);
+    const dem::ContactSample sums = dem::contact_sums(sys);
+    double dem_zz = 0;
+    for (std::size_t i = 0; i < sys.particles.size(); ++i) dem_zz += sums.stress[2][i];
+    dem_zz /= volume;
+    an::AveragingVolume walls;
+    walls.walls = true;
+    const double fabric_zz = an::fabric_stress(round_trip(sys, "test_bridge_wall_stress.h5"), walls)(kZ, kZ);
+    CHECK_THAT(bottom.normal_stress(), WithinRel(kP0, 1e-10));
+    CHECK_THAT(top.normal_stress(), WithinRel(kP0, 1e-10));
+    CHECK_THAT(dem_zz, WithinRel(bottom.normal_stress(), 1e-10));
+    CHECK_THAT(fabric_zz, WithinRel(bottom.normal_stress(), 1e-10));
+    CHECK_THAT(an::select_volume(round_trip(sys, "test_bridge_wall_volume.h5"), walls).volume, WithinRel(volume, 1e-12));
+  }
 }

@@ -31,14 +31,23 @@ gw_library_interface(gw_dem dem)
 target_link_libraries(gw_dem PUBLIC gw_common PRIVATE $<BUILD_INTERFACE:gw_flags>)
 
 option(GW_NATIVE "Compile the DEM kernels for this machine's instruction set (-march=native)" ON)
-# The batched contact loop, the integrator's particle loops and the list build are written for the
-# vectoriser (the build also inlines nearbyint as one instruction instead of a libm call):
-# -fno-math-errno lets sqrt vectorise (no errno branch), -march=native lets them use the machine's
+set(GW_MARCH "" CACHE STRING
+    "Instruction set of the DEM kernels (-march=<value>, e.g. x86-64-v2, x86-64-v3, skylake-avx512); overrides GW_NATIVE")
+# The batched contact kernel runs the contact law (contact_law.h) on std::experimental::native_simd<double>,
+# whose width follows -march: 2 lanes for x86-64(-v2) (SSE2), 4 for x86-64-v3 / AVX2, 8 for AVX-512
+# (which also compiles in pair_kernel_avx512.cpp). The integrator's particle loops and the list build are
+# written for the vectoriser (the build also inlines nearbyint as one instruction instead of a libm
+# call): -fno-math-errno lets sqrt vectorise (no errno branch), -march lets them use the target's
 # widest vectors, and -mprefer-vector-width=512 asks GCC for 512-bit vectors where the CPU has them
-# (GCC's default for AVX-512 CPUs is 256 bits).
+# (GCC's default for AVX-512 CPUs is 256 bits). GW_MARCH builds for another machine than this one
+# (CI: -DGW_MARCH=x86-64-v2 checks the SIMD path on an instruction set without AVX).
 set(GW_KERNEL_FLAGS -fno-math-errno)
-if(GW_NATIVE)
+if(GW_MARCH)
+  list(APPEND GW_KERNEL_FLAGS -march=${GW_MARCH})
+elseif(GW_NATIVE)
   list(APPEND GW_KERNEL_FLAGS -march=native)
+endif()
+if(GW_MARCH OR GW_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-mprefer-vector-width=512 GW_HAS_PREFER_VECTOR_WIDTH)
   if(GW_HAS_PREFER_VECTOR_WIDTH)

@@ -3,16 +3,22 @@
 # (unit, verification, cross_model, regression, install — never bench).
 #   scripts/test.sh               Release build in build/, all default tiers
 #   scripts/test.sh --sanitize    additionally an ASan+UBSan build in build-asan/, unit + verification tiers
-# In CI (CI=true) warnings are errors and the sanitizer pass runs too.
+#   scripts/test.sh --old-isa     additionally a build of the DEM kernels for x86-64-v2 (SSE4.2, no AVX) in
+#                                 build-v2/ without the continuum, and its DEM unit + verification tests:
+#                                 the SIMD contact law (dem/lanes.h) at 2 lanes, whatever this host has
+# In CI (CI=true) warnings are errors and the sanitizer and old-instruction-set passes run too.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 sanitize=0
-[[ "${CI:-}" == "true" ]] && { export GW_WERROR=ON; sanitize=1; }
+old_isa=0
+[[ "${CI:-}" == "true" ]] && { export GW_WERROR=ON; sanitize=1; old_isa=1; }
 for a in "$@"; do
   case "$a" in
     --sanitize) sanitize=1 ;;
     --no-sanitize) sanitize=0 ;;
-    *) echo "test.sh: unknown option '$a' (allowed: --sanitize, --no-sanitize)" >&2; exit 2 ;;
+    --old-isa) old_isa=1 ;;
+    --no-old-isa) old_isa=0 ;;
+    *) echo "test.sh: unknown option '$a' (allowed: --sanitize, --no-sanitize, --old-isa, --no-old-isa)" >&2; exit 2 ;;
   esac
 done
 jobs=$(nproc)
@@ -24,4 +30,9 @@ if ((sanitize)); then
   GW_BUILD_TYPE=RelWithDebInfo GW_SANITIZE=ON "$here/scripts/setup.sh" "$here/build-asan"
   (cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j "$jobs" -L 'unit|verification')
+fi
+
+if ((old_isa)); then
+  "$here/scripts/setup.sh" "$here/build-v2" -DGW_MARCH=x86-64-v2 -DGW_WITH_CONTINUUM=OFF
+  (cd "$here/build-v2" && ctest --output-on-failure -j "$jobs" -R '^(unit|verification)_dem:')
 fi

@@ -234,6 +234,15 @@ double spectral_radius(double omega, double c, double dt) {
 
 }  // namespace
 
+std::vector<double> network_stiffness_product(const System& s, const std::vector<double>& x) {
+  Network net(s);
+  std::fill(net.sm.begin(), net.sm.end(), 1.0);  // K x, not M^{-1/2} K M^{-1/2} x
+  std::fill(net.si.begin(), net.si.end(), 1.0);
+  std::vector<double> y(x.size());
+  apply(net, s.params, s.params.k_t > 0 && s.params.mu > 0, kBoth, x, y);
+  return y;
+}
+
 double damped_verlet_limit(double omega, double c) {
   if (omega <= 0) return INFINITY;
   double lo = 0.0, hi = 2.0 / omega * 1.5;

@@ -3,6 +3,8 @@
 /// The highest eigenfrequencies of the linearised contact network (translations, rotations, both) and
 /// the stability limit of the integrator that follows from them (design.md §3: for k_t/k_n large
 /// enough the rotational branch, not the translational one, is the fastest).
+#include <vector>
+
 #include "dem/system.h"
 
 namespace gw::dem {
@@ -28,6 +30,11 @@ struct StabilityReport {
 /// mode of frequency ω is damped at the rate c = ω² γ/k) the limit is that of the engine's scheme on
 /// x'' = −ω² x − c x', computed by damped_verlet_limit().
 StabilityReport estimate_stability(const System& s, int max_iterations = 300);
+
+/// y = K x for the linearised contact network of `s` (the operator estimate_stability() takes the
+/// spectrum of, without the mass scaling): x holds (u, θ) per particle (6 values), y the restoring
+/// forces and torques with their sign reversed, −dF/dq x, pre-stress terms left out as above.
+std::vector<double> network_stiffness_product(const System& s, const std::vector<double>& x);
 
 /// Largest dt for which the engine's velocity Verlet with predicted dashpot velocity is stable on the
 /// damped oscillator x'' = −ω² x − c x' (spectral radius of the one-step map ≤ 1), by bisection [s].

@@ -15,5 +15,5 @@ gw_add_test(unit_analysis LABEL unit
 gw_add_test(unit_dem LABEL unit
   SOURCES dem/test_contact_law.cpp dem/test_neighbour_list.cpp dem/test_scene_errors.cpp dem/test_perturbation.cpp
           dem/test_random_packing.cpp dem/test_pair_kernel.cpp dem/test_pair_runs.cpp dem/test_contact_sample.cpp
-          dem/test_particle_order.cpp dem/test_checkpoint.cpp dem/test_scene_limits.cpp
+          dem/test_particle_order.cpp dem/test_checkpoint.cpp dem/test_scene_limits.cpp dem/test_law_linearisation.cpp
   LIBS gw_dem gw_common)

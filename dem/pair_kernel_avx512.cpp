@@ -11,6 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "dem/contact_law.h"
+#include "dem/contact_point.h"
+#include "dem/lanes.h"
 #include "dem/pair_runs.h"
 
 // Why intrinsics, and why runs. The batched kernel of contact_forces.cpp spends most of its time
@@ -294,15 +297,29 @@ struct Counts {
   std::size_t on = 0, slide = 0, tension = 0;
 };
 
-/// The contact laws of contact_law.h on lanes. Inputs per pair: in[0..2] l = x_i − x_j + shift,
-/// in[3..5] u_i − u_j (predicted velocities: the normal dashpot), in[6..8] v_i − v_j (mid-step: the
-/// spring), in[9..11] ω_i, in[12..14] ω_j, in[15] a_i, in[16] a_j. Outputs: f on i (3), n × f_t (3),
-/// the lever arms a_i − δ/2 and a_j − δ/2 (torques −arm n × f_t), n (3) and δ (0 out of contact), the
-/// sliding loss over ½ k_t (contact_law.h sliding_loss) and the normal dashpot's power
+/// The contact law of contact_law.h on lanes: this kernel's inputs and outputs are __m512d, the law's
+/// value type is L = native_simd<double> (8 lanes here), and the two convert without cost. Inputs per
+/// pair: in[0..2] l = x_i − x_j + shift, in[3..5] u_i − u_j (predicted velocities: the normal dashpot),
+/// in[6..8] v_i − v_j (mid-step: the spring), in[9..11] ω_i, in[12..14] ω_j, in[15] a_i, in[16] a_j.
+/// Outputs: f on i (3), n × f_t (3), the lever arms (torques −arm n × f_t), n (3) and δ (0 out of
+/// contact), the sliding loss (contact_law.h sliding_loss) and the normal dashpot's power
 /// (normal_dashpot_power), the last six for sampled passes only (dead code otherwise). Lanes out of
-/// contact give zero force and a zero spring.
+/// contact give zero force and a zero spring. What is this kernel's own is how it gets 1/r and the
+/// spring's rescale factor: 1/sqrt from vrsqrt14pd and one correction (rsqrt) instead of sqrt and division.
 struct Law {
-  V kn, gn, kt, mu_kt, dt, floor_n, neg_inv_kt;  // mu_kt = μ/k_t, neg_inv_kt = −1/k_t
+  using L = DoubleLanes;
+  static_assert(L::size() == 8, "one law lane per __m512d lane");
+  ContactParams p;
+  double dt;
+
+  static L lanes(V a) { return L(a); }
+  static V raw(const L& a) { return static_cast<V>(a); }
+  static Vec3Of<L> lanes3(V x, V y, V z) { return {L(x), L(y), L(z)}; }
+  /// The lanes of k as a mask of L, and back.
+  static Mask<L> mask_of(__mmask8 k) { return L(_mm512_maskz_mov_pd(k, _mm512_set1_pd(1.0))) != L(0.0); }
+  static __mmask8 bits_of(const Mask<L>& m) {
+    return _mm512_cmp_pd_mask(raw(dem::select(m, L(1.0), L(0.0))), _mm512_setzero_pd(), _CMP_NEQ_OQ);
+  }
 
   /// The normal part: contact mask (within `mask`), r², 1/r, n, δ and f_n (0 out of contact).
   struct Normal {
@@ -317,11 +334,12 @@ struct Law {
     N.inv_r = rsqrt(N.r2);
     N.nx = lx * N.inv_r, N.ny = ly * N.inv_r, N.nz = lz * N.inv_r;
     N.delta = asum - N.r2 * N.inv_r;
-    // f_n = k δ + γ_n δ̇ with δ̇ = −(u_i − u_j)·n (seed §2.1; contact_law.h normal_force).
-    const V ul = dot(x[3], x[4], x[5], lx, ly, lz);
-    N.fn = keep(N.on, vmax(fnma(gn * N.inv_r, ul, kn * N.delta), floor_n));
+    // δ̇ = −(u_i − u_j)·n; f_n and the dashpot's power from the law (contact_law.h).
+    const L ddot = -(lanes(dot(x[3], x[4], x[5], lx, ly, lz)) * lanes(N.inv_r)), delta = lanes(N.delta);
+    const L fn = normal_force(p, delta, ddot);
+    N.fn = keep(N.on, raw(fn));
     N.tension = _mm512_mask_cmp_pd_mask(N.on, N.fn, _mm512_setzero_pd(), _CMP_LT_OQ);
-    N.power = keep(N.on, fnma(kn, N.delta, N.fn) * (ul * N.inv_r)) * splat(-1.0);  // (f_n − k_n δ) δ̇
+    N.power = keep(N.on, raw(normal_dashpot_power(p, delta, ddot, fn)));
     return N;
   }
 
@@ -330,8 +348,7 @@ struct Law {
                                                   Counts& cnt) const {
     const Normal N = normal(x, mask);
     out[0] = N.fn * N.nx, out[1] = N.fn * N.ny, out[2] = N.fn * N.nz;
-    const V hd = splat(0.5) * N.delta;
-    out[6] = x[15] - hd, out[7] = x[16] - hd;
+    out[6] = raw(pair_lever_arm(lanes(x[15]), lanes(N.delta))), out[7] = raw(pair_lever_arm(lanes(x[16]), lanes(N.delta)));
     out[8] = N.nx, out[9] = N.ny, out[10] = N.nz, out[11] = keep(N.on, N.delta);
     out[12] = _mm512_setzero_pd(), out[13] = N.power;
     cnt.on += static_cast<std::size_t>(__builtin_popcount(N.on));
@@ -339,60 +356,40 @@ struct Law {
   }
 
   /// The 8 pairs of the lanes in `mask` (other lanes count as out of contact): inputs x, outputs out
-  /// (layout above); the springs (sx, sy, sz) in, the new ones out.
+  /// (layout above); the springs (sx, sy, sz) in, the new ones out. γ_t = 0 (pair_forces picks this
+  /// kernel only then), so the dashpot's tangential velocity is zero.
   [[gnu::always_inline]] inline void operator()(const V x[kInputs], __mmask8 mask, V& sx, V& sy, V& sz,
                                                 V out[kOutputs], Counts& cnt) const {
     const Normal N = normal(x, mask);
-    const V lx = x[0], ly = x[1], lz = x[2], ai = x[15], aj = x[16];
-    const V r2 = N.r2, inv_r = N.inv_r, nx = N.nx, ny = N.ny, nz = N.nz, fn = N.fn;
-    const __mmask8 on = N.on, tension = N.tension;
-    const V hd = splat(0.5) * N.delta;
-    // The spring projected on the tangent plane and rescaled to its old length (contact_law.h,
-    // spring_rescale): in terms of l, independent of 1/r so that the two 1/sqrt run side by side,
-    // with q = |ξ|² r² and D = q − (ξ·l)² = r² |proj|² the factor is sqrt(q/D) = q / sqrt(q D). The
-    // floor of |ξ|² is 1e-100 (not 1e-200) so that q D stays a normal double for ξ = 0 (factor 1).
+    const V lx = x[0], ly = x[1], lz = x[2];
+    // The spring's rescale factor (contact_law.h spring_rescale) in terms of l, independent of 1/r so
+    // that the two 1/sqrt run side by side: with q = |ξ|² r² and D = q − (ξ·l)² = r² |proj|² it is
+    // sqrt(q/D) = q / sqrt(q D); the floors of contact_law.h.
     const V s2 = dot(sx, sy, sz, sx, sy, sz), sl = dot(sx, sy, sz, lx, ly, lz);
-    const V q = vmax(s2, splat(1e-100)) * r2;
-    const V dd = vmax(fnma(sl, sl, q), splat(1e-30) * q);
-    const V rescale = q * rsqrt(q * dd), sn = sl * inv_r;
-    // Contact-point velocity v_c = (v_i − v_j) − (arm_i ω_i + arm_j ω_j) × n, the contact point
-    // mid-overlap (arm = a − δ/2, contact_law.h); its normal part is (v_i − v_j)·n since the
-    // rotational term is normal to n. v_c,x = Δv_x − (ws_y n_z − ws_z n_y) as two fused operations.
-    const V arm_i = ai - hd, arm_j = aj - hd;
-    const V wsx = fma(arm_i, x[9], arm_j * x[12]), wsy = fma(arm_i, x[10], arm_j * x[13]),
-            wsz = fma(arm_i, x[11], arm_j * x[14]);
-    const V vcn = dot(x[6], x[7], x[8], lx, ly, lz) * inv_r;
-    const V vcx = fma(wsz, ny, fnma(wsy, nz, x[6])), vcy = fma(wsx, nz, fnma(wsz, nx, x[7])),
-            vcz = fma(wsy, nx, fnma(wsx, ny, x[8]));
-    // ξ' = rescale (ξ − (ξ·n) n) + v_t dt, f_t = −k_t ξ' (γ_t = 0; contact_law.h spring_force).
-    auto advance = [&](V sp, V nn, V vc) { return fma(rescale, fnma(sn, nn, sp), dt * fnma(vcn, nn, vc)); };
-    const V xx = advance(sx, nx, vcx), xy = advance(sy, ny, vcy), xz = advance(sz, nz, vcz);
-    // ξ_r = rescale (ξ − (ξ·n) n), the old spring rotated into the tangent plane (sampled passes only).
-    const V rx = rescale * fnma(sn, nx, sx), ry = rescale * fnma(sn, ny, sy), rz = rescale * fnma(sn, nz, sz);
-    // Coulomb: |f_t| = k_t |ξ'| ≤ μ max(f_n, 0); beyond it f_t = −μ f_n ξ'/|ξ'| (on the cone) and
-    // ξ = −f_t / k_t.
-    const V x2 = dot(xx, xy, xz, xx, xy, xz);
-    const V lim = mu_kt * vmax(fn, _mm512_setzero_pd());  // μ f_n / k_t
-    const __mmask8 slide = _mm512_mask_cmp_pd_mask(on, x2, lim * lim, _CMP_GT_OQ);
-    V scale = _mm512_setzero_pd() - kt;  // f_t = scale ξ'
-    if (slide)  // the cap's 1/sqrt only where some lane slides (a static packing: rarely)
-      scale = select(slide, scale, _mm512_setzero_pd() - kt * lim * rsqrt(vmax(x2, splat(1e-300))));
-    const V ftx = keep(on, scale * xx), fty = keep(on, scale * xy), ftz = keep(on, scale * xz);
-    // New spring: ξ' sticking, −f_t/k_t sliding, 0 out of contact (an open contact forgets it).
-    sx = keep(on, xx), sy = keep(on, xy), sz = keep(on, xz);
-    if (slide) {
-      sx = select(slide, sx, neg_inv_kt * ftx), sy = select(slide, sy, neg_inv_kt * fty);
-      sz = select(slide, sz, neg_inv_kt * ftz);
-    }
-    out[0] = fma(fn, nx, ftx), out[1] = fma(fn, ny, fty), out[2] = fma(fn, nz, ftz);
-    out[3] = cross_x(ny, nz, fty, ftz), out[4] = cross_x(nz, nx, ftz, ftx), out[5] = cross_x(nx, ny, ftx, fty);
-    out[6] = arm_i, out[7] = arm_j;
-    out[8] = nx, out[9] = ny, out[10] = nz, out[11] = keep(on, N.delta);
-    // (ξ' − ξ)·(ξ_r + ξ): zero where the spring sticks, the cut where it slides, ξ'·ξ_r where it opens.
-    out[12] = keep(mask, dot(xx - sx, xy - sy, xz - sz, rx + sx, ry + sy, rz + sz)), out[13] = N.power;
-    cnt.on += static_cast<std::size_t>(__builtin_popcount(on));
-    cnt.slide += static_cast<std::size_t>(__builtin_popcount(slide));
-    cnt.tension += static_cast<std::size_t>(__builtin_popcount(tension));
+    const V q = vmax(s2, splat(kSpringFloor2)) * N.r2;
+    const V dd = vmax(fnma(sl, sl, q), splat(kProjectionFloor) * q);
+    const L rescale = lanes(q * rsqrt(q * dd)), sn = lanes(sl * N.inv_r);
+    const Vec3Of<L> n = lanes3(N.nx, N.ny, N.nz), sp = lanes3(sx, sy, sz), zero{L(0.0), L(0.0), L(0.0)};
+    const L delta = lanes(N.delta), fn = lanes(N.fn);
+    const L arm_i = pair_lever_arm(lanes(x[15]), delta), arm_j = pair_lever_arm(lanes(x[16]), delta);
+    const Vec3Of<L> vt = tangential_velocity(
+        lanes3(x[6], x[7], x[8]), pair_spin(arm_i, lanes3(x[9], x[10], x[11]), arm_j, lanes3(x[12], x[13], x[14])), n);
+    const SpringTrial<L> t = spring_force(p, n, vt, zero, L(dt), sn, rescale, sp);
+    const Mask<L> on = mask_of(N.on), slide = on && is_sliding(p, fn, t.ft);
+    Vec3Of<L> ft = dem::select(on, t.ft, zero), s = dem::select(on, t.xi, zero);  // an open contact forgets its spring
+    if (any_of(slide)) coulomb_limit(p, fn, zero, t, slide, ft, s);  // the cap only where some lane slides
+    const V ftx = raw(ft.x), fty = raw(ft.y), ftz = raw(ft.z);
+    sx = raw(s.x), sy = raw(s.y), sz = raw(s.z);
+    out[0] = fma(N.fn, N.nx, ftx), out[1] = fma(N.fn, N.ny, fty), out[2] = fma(N.fn, N.nz, ftz);
+    const Vec3Of<L> c = cross(n, ft);
+    out[3] = raw(c.x), out[4] = raw(c.y), out[5] = raw(c.z);
+    out[6] = raw(arm_i), out[7] = raw(arm_j);
+    out[8] = N.nx, out[9] = N.ny, out[10] = N.nz, out[11] = keep(N.on, N.delta);
+    // ξ_r = ξ' − v_t dt, the old spring rotated into the tangent plane (sampled passes only).
+    out[12] = keep(mask, raw(sliding_loss(p.k_t, t.xi, t.xi - L(dt) * vt, s))), out[13] = N.power;
+    cnt.on += static_cast<std::size_t>(__builtin_popcount(N.on));
+    cnt.slide += count(slide);
+    cnt.tension += static_cast<std::size_t>(__builtin_popcount(N.tension));
   }
 };
 
@@ -435,13 +432,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
   const State st{P.position.data(), P.velocity_pred.size() == n ? P.velocity_pred.data() : P.velocity.data(),
                  P.velocity.data(), kFriction ? P.omega.data() : nullptr, P.radius.data()};
   const ContactParams& p = s.params;
-  const Law law{_mm512_set1_pd(p.k_n),
-                _mm512_set1_pd(p.gamma_n),
-                _mm512_set1_pd(p.k_t),
-                _mm512_set1_pd(kFriction ? p.mu / p.k_t : 0.0),
-                _mm512_set1_pd(dt),
-                _mm512_set1_pd(p.tension == DashpotTension::kClip ? 0.0 : -HUGE_VAL),
-                _mm512_set1_pd(kFriction ? -1.0 / p.k_t : 0.0)};
+  const Law law{p, dt};
   double* const run_xi = kFriction ? springs.run_order(kWriteHistory) : nullptr;
   double* spring = kFriction && !springs.empty() ? &springs.outside_runs()->x : nullptr;  // the groups'
   Counts cnt;
@@ -600,7 +591,7 @@ bool pair_forces_avx512(System& s, double dt, StepCounters& c, double half_kick,
   unpack<kFriction>(S, P, half_kick);
   if constexpr (kSample >= kSampleDissipation) {
     smp->dashpot_power += _mm512_reduce_add_pd(d_power);
-    if constexpr (kFriction) smp->sliding_loss += 0.5 * p.k_t * _mm512_reduce_add_pd(d_loss);
+    if constexpr (kFriction) smp->sliding_loss += _mm512_reduce_add_pd(d_loss);
   }
   if constexpr (kSample >= kSampleEnergy) {
     smp->elastic_normal += 0.5 * p.k_n * _mm512_reduce_add_pd(e_delta2);

@@ -52,8 +52,9 @@ struct SpringTrial {
 /// is what the dashpot sees (the predicted end-of-step velocity, engine.h). `sn` = ξ·n and `rescale` =
 /// spring_rescale(|ξ|², sn²) are passed in (the batched kernel shares a division with 1/r for them).
 template <class V>
-GW_LANE_INLINE SpringTrial<V> spring_force(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt, const Vec3Of<V>& vt_d,
-                            const V& dt, const V& sn, const V& rescale, const Vec3Of<V>& s) {
+GW_LANE_INLINE SpringTrial<V> spring_force(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt,
+                                           const Vec3Of<V>& vt_d, const V& dt, const V& sn, const V& rescale,
+                                           const Vec3Of<V>& s) {
   SpringTrial<V> t;
   const V kt(-p.k_t), gt(p.gamma_t);
   t.xi = {rescale * (s.x - sn * n.x) + dt * vt.x, rescale * (s.y - sn * n.y) + dt * vt.y,
@@ -73,8 +74,8 @@ GW_LANE_INLINE Mask<V> is_sliding(const ContactParams& p, const V& f_n, const Ve
 /// −(f_t + γ_t v_t,d)/k_t (Luding 2008 §2.2), written into the lanes `slide` of the force `f` and the
 /// spring `s`; the other lanes of f and s are left as they are.
 template <class V>
-GW_LANE_INLINE void coulomb_limit(const ContactParams& p, const V& f_n, const Vec3Of<V>& vt_d, const SpringTrial<V>& t,
-                   const Mask<V>& slide, Vec3Of<V>& f, Vec3Of<V>& s) {
+GW_LANE_INLINE void coulomb_limit(const ContactParams& p, const V& f_n, const Vec3Of<V>& vt_d,
+                                  const SpringTrial<V>& t, const Mask<V>& slide, Vec3Of<V>& f, Vec3Of<V>& s) {
   const V f_max = V(p.mu) * max_of(f_n, V(0.0));
   const V cap = f_max / sqrt_of(max_of(dot(t.ft, t.ft), V(kForceFloor2)));
   const V neg_inv_kt(-1.0 / p.k_t), gt(p.gamma_t);
@@ -87,8 +88,8 @@ GW_LANE_INLINE void coulomb_limit(const ContactParams& p, const V& f_n, const Ve
 
 /// The whole tangential law: spring `s` (updated in place) and force `f` on i; returns the sliding mask.
 template <class V>
-GW_LANE_INLINE Mask<V> tangential_law(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt, const Vec3Of<V>& vt_d,
-                       const V& f_n, const V& dt, Vec3Of<V>& s, Vec3Of<V>& f) {
+GW_LANE_INLINE Mask<V> tangential_law(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt,
+                                      const Vec3Of<V>& vt_d, const V& f_n, const V& dt, Vec3Of<V>& s, Vec3Of<V>& f) {
   const V sn = dot(s, n);
   const SpringTrial<V> t = spring_force(p, n, vt, vt_d, dt, sn, spring_rescale(dot(s, s), sn * sn), s);
   const Mask<V> slide = is_sliding(p, f_n, t.ft);
@@ -127,9 +128,9 @@ struct LinearLaw {
     return normal_force(p, delta, delta_dot);
   }
   template <class V>
-  GW_LANE_INLINE static SpringTrial<V> tangential_trial(const ContactParams& p, const Vec3Of<V>& n, const Vec3Of<V>& vt,
-                                         const Vec3Of<V>& vt_d, const V& dt, const V& sn, const V& rescale,
-                                         const Vec3Of<V>& s) {
+  GW_LANE_INLINE static SpringTrial<V> tangential_trial(const ContactParams& p, const Vec3Of<V>& n,
+                                                        const Vec3Of<V>& vt, const Vec3Of<V>& vt_d, const V& dt,
+                                                        const V& sn, const V& rescale, const Vec3Of<V>& s) {
     return spring_force(p, n, vt, vt_d, dt, sn, rescale, s);
   }
 };

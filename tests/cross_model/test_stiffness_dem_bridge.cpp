@@ -18,8 +18,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <string>
 
+#include "analysis/contact_hessian.h"
 #include "analysis/fabric.h"
 #include "analysis/relaxed_stiffness.h"
 #include "analysis/stiffness_file.h"
@@ -29,6 +31,7 @@
 #include "dem/engine.h"
 #include "dem/regular_packing.h"
 #include "dem/run_writer.h"
+#include "tests/law_derivative.h"
 
 namespace an = gw::analysis;
 namespace dem = gw::dem;
@@ -199,4 +202,38 @@ TEST_CASE("DEM stress = fabric stress = applied wall stress for a packing betwee
     CHECK_THAT(fabric_zz, WithinRel(bottom.normal_stress(), 1e-10));
     CHECK_THAT(an::select_volume(round_trip(sys, "test_bridge_wall_volume.h5"), walls).volume, WithinRel(volume, 1e-12));
   }
+}
+
+TEST_CASE("the contact Hessian of the DEM's fabric is the numerical derivative of the DEM's contact law",
+          "[cross_model][stiffness]") {
+  // The homogenization's stiffness matrix H (analysis/contact_hessian.h) of a frictional cluster on a
+  // wall, from the fabric dem_run writes (run.h5), against the DEM's force passes differentiated
+  // numerically (tests/law_derivative.h; the derivation and the tolerance as in the stability
+  // operator's test, tests/unit/dem/test_law_linearisation.cpp: overlaps of δ/a ≈ 1e-2 so that a
+  // wrong lever arm or stiffness shows at ≥ 1e-3, round-off ≈ 2e-9, bound 1e-7). H leaves out the
+  // pre-stress term as the stability operator does; it is added from the law's f_n.
+  dem::System sys = gw::test::cluster();
+  dem::Engine engine(sys, gw::test::kDt);  // the list, the wall candidates, zero springs, rotations
+  const an::Fabric fab = round_trip(sys, "test_bridge_hessian.h5");
+  REQUIRE(fab.wall_contacts.size() == 2);
+  REQUIRE(fab.n_contacts() >= 2);
+  const std::size_t n = fab.n_particles();
+  std::vector<std::int32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const an::ContactHessian hessian(fab, false, order);
+  const std::vector<double> q = gw::test::random_direction(n);
+  an::DofColumns x(n, an::DofBlock::Zero()), y;
+  for (std::size_t p = 0; p < n; ++p)
+    for (int d = 0; d < 6; ++d) x[p](d, 0) = q[6 * p + static_cast<std::size_t>(d)];
+  hessian.apply(x, y);
+  const std::vector<double> geo = gw::test::geometric_product(sys, q);
+  std::vector<double> expected(q.size());
+  for (std::size_t p = 0; p < n; ++p)
+    for (int d = 0; d < 6; ++d) {
+      const std::size_t k = 6 * p + static_cast<std::size_t>(d);
+      expected[k] = y[p](d, 0) + geo[k];
+    }
+  const std::vector<double> numeric = gw::test::law_derivative(sys, q, 1e-10);
+  CHECK(gw::test::worst(numeric, expected, 0) < 1e-7);
+  CHECK(gw::test::worst(numeric, expected, 1) < 1e-7);
 }

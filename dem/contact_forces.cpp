@@ -10,7 +10,7 @@
 namespace gw::dem {
 namespace {
 
-/// Pairs per batch: the batch arrays (62 × 64 doubles = 31 kB) stay in L1. A multiple of every lane
+/// Pairs per batch: the batch arrays (54 × 64 doubles = 28 kB) stay in L1. A multiple of every lane
 /// count (2, 4, 8), so that the law loop runs on whole vectors.
 constexpr std::size_t kBatch = 64;
 static_assert(kBatch % DoubleLanes::size() == 0, "the batch holds whole vectors");

@@ -15,7 +15,9 @@
 // <experimental/simd> uses) trips -W(maybe-)uninitialized once inlined (GCC bug 105593); nothing reads
 // an undefined value.
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #include <experimental/simd>
 #pragma GCC diagnostic pop

@@ -14,12 +14,14 @@ namespace {
 /// count (2, 4, 8), so that the law loop runs on whole vectors.
 constexpr std::size_t kBatch = 64;
 static_assert(kBatch % DoubleLanes::size() == 0, "the batch holds whole vectors");
+static_assert(kBatch == PairSprings::kBatchWidth, "one block of batch-order springs per batch");
 
 /// Per-batch inputs and results, structure of arrays. The gather loop fills the inputs from the
 /// particle arrays with scalar loads, the law loop reads and writes only contiguous arrays, one vector
 /// of pairs at a time (aligned loads; gathers are slow on the reference machines: a hand-timed loop of
 /// 9 gathered doubles per pair took 6.7 ns per pair with vgatherdpd, 3.5 ns with scalar loads), the
-/// scatter loop adds the results into the particles and writes the springs back.
+/// scatter loop adds the results into the particles. The springs stay in batch order between steps
+/// (pair_springs.h): the law loop loads and stores them as vectors.
 struct Batch {
   alignas(64) double lx[kBatch], ly[kBatch], lz[kBatch];     // branch vector x_i − x_j (+ image shift)
   alignas(64) double ul[kBatch];                             // (u_i − u_j)·l (the normal dashpot's input)
@@ -28,7 +30,7 @@ struct Batch {
   alignas(64) double vx[kBatch], vy[kBatch], vz[kBatch];     // v_i − v_j (mid-step: advances the springs)
   alignas(64) double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];  // ω
   alignas(64) double qix[kBatch], qiy[kBatch], qiz[kBatch], qjx[kBatch], qjy[kBatch], qjz[kBatch];  // pred. ω
-  alignas(64) double px[kBatch], py[kBatch], pz[kBatch];     // the stored springs
+  alignas(64) double px[kBatch], py[kBatch], pz[kBatch];     // the stored springs (sampled, read-only passes)
   alignas(64) double fx[kBatch], fy[kBatch], fz[kBatch];     // force on i
   alignas(64) double cx[kBatch], cy[kBatch], cz[kBatch];     // n × f_t (the torques are −arm n × f_t)
   alignas(64) double arm_i[kBatch], arm_j[kBatch];           // lever arms (common/contact_geometry.h)
@@ -56,7 +58,6 @@ struct PairInputs {
   const Vec3* shift;
   const Vec3 *x, *u, *v, *w, *q;
   const double* a;
-  const double* spring;  // (x, y, z) per pair, list order
 };
 
 /// State of particle i of a row, kept in registers while the row lasts.
@@ -75,8 +76,8 @@ RowState row_state(const PairInputs& in, std::uint32_t i) {
 }
 
 /// Scalar gather of the pairs e0 … e0+m−1 into the batch, and lanes m … m_pad−1 filled with pairs out
-/// of contact (l = (1 m, 0, 0), zero radii, velocities and springs), which give zero forces, springs
-/// and sums. Pairs come row by row (sorted by i), so the state of i is loaded once per row.
+/// of contact (l = (1 m, 0, 0), zero radii and velocities; their springs are zero, pair_springs.h),
+/// which give zero forces, springs and sums. Pairs come row by row (sorted by i), so the state of i is loaded once per row.
 template <bool kFriction, bool kDashpotT>
 void batch_gather(const PairInputs& in, std::size_t e0, std::size_t m, std::size_t m_pad, Batch& b) {
   std::uint32_t i_row = in.pi[e0];
@@ -95,8 +96,6 @@ void batch_gather(const PairInputs& in, std::size_t e0, std::size_t m, std::size
       b.vx[k] = dv.x, b.vy[k] = dv.y, b.vz[k] = dv.z;
       b.wix[k] = r.w.x, b.wiy[k] = r.w.y, b.wiz[k] = r.w.z;
       b.wjx[k] = wj.x, b.wjy[k] = wj.y, b.wjz[k] = wj.z;
-      const double* sp = in.spring ? in.spring + 3 * e : nullptr;  // none: a list without springs yet
-      b.px[k] = sp ? sp[0] : 0.0, b.py[k] = sp ? sp[1] : 0.0, b.pz[k] = sp ? sp[2] : 0.0;
     }
     if constexpr (kDashpotT) {
       const Vec3 qj = in.q[j];
@@ -107,17 +106,19 @@ void batch_gather(const PairInputs& in, std::size_t e0, std::size_t m, std::size
   for (std::size_t k = m; k < m_pad; ++k) {
     b.lx[k] = 1.0, b.ly[k] = b.lz[k] = b.ul[k] = b.ai[k] = b.aj[k] = 0.0;
     double* zero[] = {b.ux, b.uy, b.uz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz,
-                      b.qix, b.qiy, b.qiz, b.qjx, b.qjy, b.qjz, b.px, b.py, b.pz};
+                      b.qix, b.qiy, b.qiz, b.qjx, b.qjy, b.qjz};
     for (double* z : zero) z[k] = 0.0;
   }
 }
 
 /// The law for the W pairs of lanes k … k+W−1 (W = V's lane count): normal force, and with friction the
-/// tangential law (Law, contact_law.h) with the geometry of contact_point.h. Reads and writes only the
-/// batch. Sampled passes store what batch_sample needs: stores only, so that the force's arithmetic
+/// tangential law (Law, contact_law.h) with the geometry of contact_point.h. Reads and writes the batch
+/// and the batch's block of springs `sb` (batch order, pair_springs.h; written with kWriteHistory).
+/// Sampled passes store what batch_sample needs: stores only, so that the force's arithmetic
 /// (and how the compiler fuses its multiply–adds) is the same, bit for bit, as in an unsampled pass.
-template <class Law, class V, bool kFriction, bool kDashpotT, int kSample>
-GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k, Batch& b, Counts& cnt) {
+template <class Law, class V, bool kFriction, bool kDashpotT, bool kWriteHistory, int kSample>
+GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k, double* sb, Batch& b,
+                              Counts& cnt) {
   const Vec3Of<V> l = load3<V>(b.lx, b.ly, b.lz, k);
   const V ai = load<V>(b.ai + k), aj = load<V>(b.aj + k);
   const V r2 = dot(l, l), sum = ai + aj;
@@ -128,7 +129,8 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
   if constexpr (kFriction) {
     // One division serves 1/r and the spring's rescale factor (spring_rescale): with q = |ξ|² r² and
     // D = q − (ξ·l)² = r² (|ξ|² − (ξ·n)²), 1/(r D) gives 1/r = D/(r D) and |ξ|²/|proj|² = q r/(r D).
-    sp = load3<V>(b.px, b.py, b.pz, k);
+    sp = {load_unaligned<V>(sb + k), load_unaligned<V>(sb + kBatch + k), load_unaligned<V>(sb + 2 * kBatch + k)};
+    if constexpr (kSample >= kSampleEnergy && !kWriteHistory) store3(sp, b.px, b.py, b.pz, k);
     const V q = max_of(dot(sp, sp), V(kSpringFloor2)) * r2, sl = dot(sp, l);
     const V D = max_of(q - sl * sl, V(kProjectionFloor) * q), inv = V(1.0) / (r * D);
     inv_r = D * inv;
@@ -162,7 +164,9 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
     cnt.sliding += count(slide);
     fc = fc + ft;
     store3(cross(n, ft), b.cx, b.cy, b.cz, k);
-    store3(s, b.ox, b.oy, b.oz, k);
+    if constexpr (kSample >= kSampleDissipation) store3(s, b.ox, b.oy, b.oz, k);
+    if constexpr (kWriteHistory)
+      store_unaligned(s.x, sb + k), store_unaligned(s.y, sb + kBatch + k), store_unaligned(s.z, sb + 2 * kBatch + k);
     store(arm_i, b.arm_i + k), store(arm_j, b.arm_j + k);
     if constexpr (kSample >= kSampleDissipation) {
       store3(t.xi, b.sx, b.sy, b.sz, k), store3(vt, b.tx, b.ty, b.tz, k);
@@ -214,12 +218,11 @@ void batch_sample(const ContactParams& p, double dt, std::size_t m_pad, const Ba
   }
 }
 
-/// Adds the batch's forces and torques into both particles of each pair (Newton's third law) and writes
-/// the new springs back. Pairs come row by row (sorted by i), so the sums for i stay in registers while
+/// Adds the batch's forces and torques into both particles of each pair (Newton's third law). Pairs come row by row (sorted by i), so the sums for i stay in registers while
 /// i repeats and are written once per row; j differs from pair to pair.
-template <bool kFriction, bool kWriteHistory, int kSample>
+template <bool kFriction, int kSample>
 void batch_scatter(const Batch& b, const std::uint32_t* pi, const std::uint32_t* pj, std::size_t m, Vec3* f,
-                   Vec3* t, double* spring, ContactSample* smp) {
+                   Vec3* t, ContactSample* smp) {
   std::uint32_t i_run = pi[0];
   Vec3 f_run{}, t_run{};
   for (std::size_t k = 0; k < m; ++k) {
@@ -240,7 +243,6 @@ void batch_scatter(const Batch& b, const std::uint32_t* pi, const std::uint32_t*
       const Vec3 nxf{b.cx[k], b.cy[k], b.cz[k]};
       t_run += (-b.arm_i[k]) * nxf;  // (−arm_i n) × f_t
       t[j] += (-b.arm_j[k]) * nxf;   // (arm_j n) × (−f_t)
-      if (kWriteHistory && spring) spring[3 * k] = b.ox[k], spring[3 * k + 1] = b.oy[k], spring[3 * k + 2] = b.oz[k];
     }
     if constexpr (kSample >= kSampleStress) {
       // f ⊗ (x_i − x^c) = arm_i f ⊗ n for i; for j the force −f and the arm −arm_j n give arm_j f ⊗ n.
@@ -271,11 +273,11 @@ void pair_kernel(System& s, double dt, StepCounters& c, ContactSample* smp) {
   // Dashpots see the predicted velocities when the engine provides them (damped scenes), else the same ones.
   const auto& u = P.velocity_pred.size() == P.size() ? P.velocity_pred : P.velocity;
   const auto& q = P.omega_pred.size() == P.size() ? P.omega_pred : P.omega;
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "springs are read as flat (x, y, z) triples");
-  double* spring = kFriction && !s.pair_spring.empty() ? &s.pair_spring.edit()[0].x : nullptr;
+  // Springs in batch order; a list without springs (none allocated yet) reads zeros and keeps none.
+  double* spring = kFriction && s.has_list_springs() ? s.pair_spring.batch_order(kWriteHistory) : nullptr;
+  alignas(64) static thread_local double no_springs[3 * kBatch] = {};
   const PairInputs in{s.list.first().data(), s.list.partner().data(), s.list.shift_code().data(), shift,
-                      P.position.data(), u.data(), P.velocity.data(), P.omega.data(), q.data(), P.radius.data(),
-                      spring};
+                      P.position.data(), u.data(), P.velocity.data(), P.omega.data(), q.data(), P.radius.data()};
   const std::size_t n_pairs = s.list.n_pairs();
   static thread_local Batch b;  // reused, no allocation
   Counts cnt;
@@ -283,12 +285,17 @@ void pair_kernel(System& s, double dt, StepCounters& c, ContactSample* smp) {
   for (std::size_t e0 = 0; e0 < n_pairs; e0 += kBatch) {
     const std::size_t m = std::min(kBatch, n_pairs - e0), m_pad = (m + W - 1) / W * W;
     batch_gather<kFriction, kDashpotT>(in, e0, m, m_pad, b);
-    for (std::size_t k = 0; k < m_pad; k += W) lanes_law<Law, V, kFriction, kDashpotT, kSample>(p, dt_v, k, b, cnt);
+    double* sb = spring ? spring + 3 * e0 : no_springs;  // the batch's block (e0 is a multiple of kBatch)
+    if (spring || !kWriteHistory)
+      for (std::size_t k = 0; k < m_pad; k += W)
+        lanes_law<Law, V, kFriction, kDashpotT, kWriteHistory, kSample>(p, dt_v, k, sb, b, cnt);
+    else
+      for (std::size_t k = 0; k < m_pad; k += W)
+        lanes_law<Law, V, kFriction, kDashpotT, false, kSample>(p, dt_v, k, sb, b, cnt);
     if constexpr (kSample >= kSampleDissipation)
       batch_sample<V, kFriction, kDashpotT, kWriteHistory, kSample>(p, dt, m_pad, b, smp);
-    batch_scatter<kFriction, kWriteHistory, kSample>(b, in.pi + e0, in.pj + e0, m, P.force.data(),
-                                                     kFriction ? P.torque.data() : nullptr,
-                                                     spring ? spring + 3 * e0 : nullptr, smp);
+    batch_scatter<kFriction, kSample>(b, in.pi + e0, in.pj + e0, m, P.force.data(),
+                                      kFriction ? P.torque.data() : nullptr, smp);
   }
   c.n_contacts += cnt.contacts;
   c.n_sliding += cnt.sliding;

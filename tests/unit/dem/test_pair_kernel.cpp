@@ -272,15 +272,14 @@ TEST_CASE("frictionless pair kernel equals the normal force law pair by pair", "
 
 TEST_CASE("springs held in run order across steps and list rebuilds give the same run as springs handed back every step",
           "[unit][dem][contact]") {
-  // Where the CPU has AVX-512 the kernel keeps the run lanes' springs in its own order between steps
-  // (pair_springs.h) and writes them back only when someone reads them, or before a list rebuild
-  // remaps them. Run B hands them back after every step (edit(): written back and dropped, so the
+  // Where the CPU has AVX-512 the kernel keeps the run lanes' springs in its own order between steps,
+  // elsewhere the batched kernel keeps them in batch order (pair_springs.h); either writes them back
+  // only when someone reads them, or before a list rebuild remaps them. Run B hands them back after every step (edit(): written back and dropped, so the
   // kernel makes its copy from the list again); run A keeps them and reads energies now and then. The
   // arithmetic is the same, so the two runs agree bit for bit; a copy lost, stale or written to the
   // wrong pair at a rebuild would not. Random velocities of 3 m/s (overlaps up to ≈ 3 % of a radius)
   // make contacts open and close, pairs enter and leave the list and many slide; a common drift of
   // (1, 0.6, 0.4) m/s carries the lattice across the periodic faces: 12 list builds in 3000 steps.
-  // (Without AVX-512 both runs take the batched kernel and agree trivially.)
   auto make = [] {
     System s = make_lattice(0.0);
     std::mt19937_64 rng(21);

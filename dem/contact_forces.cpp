@@ -44,6 +44,9 @@ struct Batch {
   alignas(64) double dx[kBatch], dy[kBatch], dz[kBatch];     // tangential velocity the dashpot saw
 };
 
+/// Loads and stores of the spring blocks (batch order, pair_springs.h), aligned to a double only.
+constexpr stdx::element_aligned_tag kAny{};
+
 /// Running counts of the law loop.
 struct Counts {
   std::size_t contacts = 0, sliding = 0, tension = 0;
@@ -129,7 +132,7 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
   if constexpr (kFriction) {
     // One division serves 1/r and the spring's rescale factor (spring_rescale): with q = |ξ|² r² and
     // D = q − (ξ·l)² = r² (|ξ|² − (ξ·n)²), 1/(r D) gives 1/r = D/(r D) and |ξ|²/|proj|² = q r/(r D).
-    sp = {load_unaligned<V>(sb + k), load_unaligned<V>(sb + kBatch + k), load_unaligned<V>(sb + 2 * kBatch + k)};
+    sp = {load<V>(sb + k, kAny), load<V>(sb + kBatch + k, kAny), load<V>(sb + 2 * kBatch + k, kAny)};
     if constexpr (kSample >= kSampleEnergy && !kWriteHistory) store3(sp, b.px, b.py, b.pz, k);
     const V q = max_of(dot(sp, sp), V(kSpringFloor2)) * r2, sl = dot(sp, l);
     const V D = max_of(q - sl * sl, V(kProjectionFloor) * q), inv = V(1.0) / (r * D);
@@ -166,7 +169,7 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
     store3(cross(n, ft), b.cx, b.cy, b.cz, k);
     if constexpr (kSample >= kSampleDissipation) store3(s, b.ox, b.oy, b.oz, k);
     if constexpr (kWriteHistory)
-      store_unaligned(s.x, sb + k), store_unaligned(s.y, sb + kBatch + k), store_unaligned(s.z, sb + 2 * kBatch + k);
+      store(s.x, sb + k, kAny), store(s.y, sb + kBatch + k, kAny), store(s.z, sb + 2 * kBatch + k, kAny);
     store(arm_i, b.arm_i + k), store(arm_j, b.arm_j + k);
     if constexpr (kSample >= kSampleDissipation) {
       store3(t.xi, b.sx, b.sy, b.sz, k), store3(vt, b.tx, b.ty, b.tz, k);

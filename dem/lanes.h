@@ -91,19 +91,23 @@ GW_LANE_INLINE stdx::simd<double, A> sqrt_of(const stdx::simd<double, A>& x) {
   return stdx::sqrt(x);
 }
 
-/// V loaded from / stored to p (aligned to the vector's size for DoubleLanes).
-template <class V>
-GW_LANE_INLINE V load(const double* p) {
+/// V loaded from / stored to p, aligned to the vector's size (the default) or, with
+/// stdx::element_aligned, to a double.
+template <class V, class Align = stdx::vector_aligned_tag>
+GW_LANE_INLINE V load(const double* p, Align = {}) {
   if constexpr (std::is_same_v<V, double>) {
     return *p;
   } else {
-    return V(p, stdx::vector_aligned);
+    return V(p, Align{});
   }
 }
-GW_LANE_INLINE void store(double x, double* p) { *p = x; }
-template <class A>
-GW_LANE_INLINE void store(const stdx::simd<double, A>& x, double* p) {
-  x.copy_to(p, stdx::vector_aligned);
+template <class Align = stdx::vector_aligned_tag>
+GW_LANE_INLINE void store(double x, double* p, Align = {}) {
+  *p = x;
+}
+template <class A, class Align = stdx::vector_aligned_tag>
+GW_LANE_INLINE void store(const stdx::simd<double, A>& x, double* p, Align = {}) {
+  x.copy_to(p, Align{});
 }
 
 /// Three V: a 3-vector, or one 3-vector per lane.
@@ -137,21 +141,6 @@ template <class V>
 GW_LANE_INLINE Vec3Of<V> select(const Mask<V>& m, const Vec3Of<V>& a, const Vec3Of<V>& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
-/// V loaded from / stored to p, any alignment.
-template <class V>
-GW_LANE_INLINE V load_unaligned(const double* p) {
-  if constexpr (std::is_same_v<V, double>) {
-    return *p;
-  } else {
-    return V(p, stdx::element_aligned);
-  }
-}
-GW_LANE_INLINE void store_unaligned(double x, double* p) { *p = x; }
-template <class A>
-GW_LANE_INLINE void store_unaligned(const stdx::simd<double, A>& x, double* p) {
-  x.copy_to(p, stdx::element_aligned);
-}
-
 /// Three V loaded from / stored to the component arrays px, py, pz at lane offset k.
 template <class V>
 GW_LANE_INLINE Vec3Of<V> load3(const double* px, const double* py, const double* pz, std::size_t k) {

@@ -3,10 +3,10 @@
 # (unit, verification, cross_model, regression, install — never bench).
 #   scripts/test.sh               Release build in build/, all default tiers
 #   scripts/test.sh --sanitize    additionally an ASan+UBSan build in build-asan/, unit + verification tiers
-#   scripts/test.sh --old-isa     additionally a build of the DEM kernels for x86-64-v2 (SSE4.2, no AVX) in
-#                                 build-v2/ without the continuum, and its DEM unit + verification tests:
-#                                 the SIMD contact law (dem/lanes.h) at 2 lanes, whatever this host has
-# In CI (CI=true) warnings are errors and the sanitizer and old-instruction-set passes run too.
+#   scripts/test.sh --old-isa     the ASan+UBSan build's DEM kernels for x86-64-v2 (SSE4.2, no AVX): the SIMD
+#                                 contact law (dem/lanes.h) at 2 lanes, whatever this host has, checked by the
+#                                 sanitizers too (the Release build runs it at this host's width)
+# In CI (CI=true) warnings are errors and the sanitizer pass runs too, on the old instruction set.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 sanitize=0
@@ -26,13 +26,14 @@ jobs=$(nproc)
 "$here/scripts/setup.sh" "$here/build"
 (cd "$here/build" && ctest --output-on-failure -j "$jobs" -LE bench)
 
+if ((old_isa)) && ((!sanitize)); then
+  echo "test.sh: --old-isa applies to the sanitizer build: add --sanitize" >&2; exit 2
+fi
 if ((sanitize)); then
-  GW_BUILD_TYPE=RelWithDebInfo GW_SANITIZE=ON "$here/scripts/setup.sh" "$here/build-asan"
+  march=()
+  ((old_isa)) && march=(-DGW_MARCH=x86-64-v2)
+  GW_BUILD_TYPE=RelWithDebInfo GW_SANITIZE=ON "$here/scripts/setup.sh" "$here/build-asan" "${march[@]}"
   (cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j "$jobs" -L 'unit|verification')
 fi
 
-if ((old_isa)); then
-  "$here/scripts/setup.sh" "$here/build-v2" -DGW_MARCH=x86-64-v2 -DGW_WITH_CONTINUUM=OFF
-  (cd "$here/build-v2" && ctest --output-on-failure -j "$jobs" -R '^(unit|verification)_dem:')
-fi

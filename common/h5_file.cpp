@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "common/errors.h"
@@ -48,10 +49,38 @@ std::set<long long>& corrupt_files() {
   fail(path, what);
 }
 
-/// Refuses to read `name` from a file that HDF5 failed to read before.
+/// The groups of each open file whose local heap was checked (check_group_heap).
+std::map<long long, std::set<std::string>>& checked_groups() {
+  static std::map<long long, std::set<std::string>> groups;
+  return groups;
+}
+
+void forget(long long file) {
+  corrupt_files().erase(file);
+  checked_groups().erase(file);
+}
+
+/// Refuses to read `name` from a file that HDF5 failed to read before, and checks the local heap of each
+/// group on the path to `name`, from the root down, before libhdf5 looks a link up in it
+/// (h5_header_check.h). Each group is found through its parent, already checked, and checked once.
 void check_readable(hid_t file, const std::string& path, const std::string& name) {
   if (corrupt_files().count(file))
     throw InputError(path, name, "not read: HDF5 failed to read this file before (corrupt file?)");
+  auto& checked = checked_groups()[file];
+  for (std::size_t end = 0; end != std::string::npos; end = name.find('/', end + 1)) {
+    const std::string group = end == 0 ? "/" : name.substr(0, end);
+    if (group.empty() || checked.count(group)) continue;
+    H5O_info_t info;
+    // A group that cannot be found is not checked here: the read that follows reports it.
+    if (H5Oget_info_by_name2(file, group.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return;
+    try {
+      check_group_heap(file, path, group, info.addr);
+    } catch (...) {
+      corrupt_files().insert(file);
+      throw;
+    }
+    checked.insert(group);
+  }
 }
 
 template <class T>
@@ -256,14 +285,14 @@ File::File(const std::string& name, const void* image, std::size_t size) : path_
 
 File::~File() {
   if (id_ < 0) return;
-  corrupt_files().erase(id_);
+  forget(id_);
   H5Fclose(static_cast<hid_t>(id_));
 }
 
 void File::close() {
   if (id_ < 0) return;
   const hid_t id = static_cast<hid_t>(id_);
-  corrupt_files().erase(id_);
+  forget(id_);
   id_ = -1;
   // H5Fflush first: it reports a failed write of the cached metadata, and a failed H5Fclose alone can
   // leave the library holding the half-written file until exit.

@@ -13,8 +13,8 @@ namespace gw::h5 {
 namespace {
 
 // Message types and layouts of the HDF5 File Format Specification (version 1 object headers, the
-// attribute, datatype and dataspace messages).
-constexpr unsigned kAttribute = 0x000C, kContinuation = 0x0010;
+// attribute, datatype, dataspace and symbol table messages).
+constexpr unsigned kAttribute = 0x000C, kContinuation = 0x0010, kSymbolTable = 0x0011;
 constexpr std::size_t kMaxChunks = 64;         // continuation chunks followed per header (loops end)
 constexpr std::size_t kMaxChunkBytes = 1 << 24;  // larger chunks are not read here (libhdf5 checks them)
 
@@ -82,19 +82,26 @@ bool attribute_fits(const unsigned char* m, std::size_t n, const Sizes& z) {
   throw InputError(path, object, "corrupt object header: " + what);
 }
 
-}  // namespace
-
-void check_attribute_messages(long long file, const std::string& path, const std::string& object,
-                              std::uint64_t header_addr) {
-  unsigned char prefix[16];
-  if (!read_raw(file, header_addr, sizeof prefix, prefix) || prefix[0] != 1) return;  // not version 1 (or unreadable: libhdf5 reports it)
-  Sizes z;
+/// The sizes of offsets and lengths of `file`, false when the superblock's are out of range (libhdf5
+/// refuses such a file itself).
+bool file_sizes(long long file, Sizes* z) {
   const hid_t fcpl = H5Fget_create_plist(static_cast<hid_t>(file));
   std::size_t so = 8, sl = 8;
   if (fcpl < 0 || H5Pget_sizes(fcpl, &so, &sl) < 0) so = sl = 8;
   if (fcpl >= 0) H5Pclose(fcpl);
-  if (so < 1 || so > 8 || sl < 1 || sl > 8) return;  // libhdf5 refuses such a superblock itself
-  z.offsets = so, z.lengths = sl;
+  if (so < 1 || so > 8 || sl < 1 || sl > 8) return false;
+  z->offsets = so, z->lengths = sl;
+  return true;
+}
+
+/// Calls `visit(type, flags, body, size)` for each message of the version-1 object header at
+/// `header_addr` and of its continuation chunks, after checking that the message fits its chunk. Does
+/// nothing for other versions or for files not opened through the checked driver.
+template <class Visit>
+void for_each_v1_message(long long file, const std::string& path, const std::string& object,
+                         std::uint64_t header_addr, const Sizes& z, Visit&& visit) {
+  unsigned char prefix[16];
+  if (!read_raw(file, header_addr, sizeof prefix, prefix) || prefix[0] != 1) return;  // not version 1 (or unreadable: libhdf5 reports it)
   // The prefix (version, reserved, message count, reference count, header size) is padded to 16 bytes;
   // chunk 0 follows it.
   std::vector<std::pair<std::uint64_t, std::uint64_t>> chunks{{header_addr + 16, little_endian(prefix + 8, 4)}};
@@ -110,16 +117,80 @@ void check_attribute_messages(long long file, const std::string& path, const std
       const std::size_t n = little_endian(&chunk[p + 2], 2), flags = chunk[p + 4];
       const unsigned char* body = chunk.data() + p + 8;
       if (n > chunk.size() - p - 8) refuse(path, object, "a message overruns its chunk");
-      if (type == kAttribute && !(flags & 0x2) && !attribute_fits(body, n, z))
-        refuse(path, object, "an attribute message does not hold its name, type, dataspace and data, or its type is not an integer, float or string");
       // libhdf5 decodes a continuation's address and length whatever the message's size says (a
       // continuation of size 0 led it into a chunk this check would not have read, crash-aca1…).
       if (type == kContinuation && n < z.offsets + z.lengths) refuse(path, object, "a continuation message too short for its address and length");
       if (type == kContinuation)
         chunks.emplace_back(little_endian(body, z.offsets), little_endian(body + z.offsets, z.lengths));
+      visit(type, flags, body, n);
       p += 8 + n;
     }
   }
+}
+
+/// Checks the local heap at `heap_addr` (HDF5 File Format Specification, "Local Heaps": signature
+/// "HEAP", version 0, data segment size, offset of the free list's head, data segment address; each free
+/// block starts with the offset of the next one and its own size). libhdf5 1.10 follows the free list
+/// without bounding its length (H5HL__fl_deserialize) and allocates a node per block, so a list that
+/// loops back allocates until the memory runs out (tests/fuzz/crashes/continuum_h5/oom-0843…).
+/// Free blocks do not overlap and each holds its two fields, so a sound list has at most
+/// size / (2 × sizeof_size) blocks.
+void check_local_heap(long long file, const std::string& path, const std::string& object, std::uint64_t heap_addr,
+                      const Sizes& z) {
+  constexpr std::uint64_t kFreeNull = 1;  // the list's terminator (H5HL_FREE_NULL)
+  unsigned char h[8 + 8 + 8 + 8];
+  const std::size_t header = 8 + 2 * z.lengths + z.offsets;
+  if (!read_raw(file, heap_addr, header, h)) refuse(path, object, "its group's local heap lies outside the file");
+  if (std::memcmp(h, "HEAP", 4) != 0 || h[4] != 0) return;  // not a local heap: libhdf5 refuses it itself
+  const std::uint64_t size = little_endian(h + 8, z.lengths);
+  std::uint64_t next = little_endian(h + 8 + z.lengths, z.lengths);
+  const std::uint64_t data = little_endian(h + 8 + 2 * z.lengths, z.offsets);
+  const std::uint64_t field = 2 * z.lengths;
+  for (std::uint64_t blocks = 0; next != kFreeNull; ++blocks) {
+    if (blocks > size / field) refuse(path, object, "its group's local heap has a free list that loops");
+    if (next > size || size - next < field) refuse(path, object, "its group's local heap has a free block outside the heap");
+    unsigned char b[16];
+    if (!read_raw(file, data + next, field, b)) refuse(path, object, "its group's local heap lies outside the file");
+    const std::uint64_t offset = next, length = little_endian(b + z.lengths, z.lengths);
+    next = little_endian(b, z.lengths);
+    if (length < field || length > size - offset) refuse(path, object, "its group's local heap has a free block of a wrong size");
+  }
+}
+
+}  // namespace
+
+void check_attribute_messages(long long file, const std::string& path, const std::string& object,
+                              std::uint64_t header_addr) {
+  Sizes z;
+  if (!file_sizes(file, &z)) return;
+  for_each_v1_message(file, path, object, header_addr, z,
+                      [&](unsigned type, std::size_t flags, const unsigned char* body, std::size_t n) {
+                        if (type == kAttribute && !(flags & 0x2) && !attribute_fits(body, n, z))
+                          refuse(path, object, "an attribute message does not hold its name, type, dataspace and data, or its type is not an integer, float or string");
+                      });
+}
+
+void check_group_heap(long long file, const std::string& path, const std::string& group, std::uint64_t header_addr) {
+  Sizes z;
+  if (!file_sizes(file, &z)) return;
+  for_each_v1_message(file, path, group, header_addr, z,
+                      [&](unsigned type, std::size_t flags, const unsigned char* body, std::size_t n) {
+                        // Symbol table message: the group's B-tree address, then its local heap's.
+                        if (type == kSymbolTable && !(flags & 0x2) && n >= 2 * z.offsets)
+                          check_local_heap(file, path, group, little_endian(body + z.offsets, z.offsets), z);
+                      });
+  if (group != "/") return;
+  // A version 0 or 1 superblock caches the root group's B-tree and heap addresses in its root symbol
+  // table entry (HDF5 spec, "Superblock" and "Symbol Table Entry": cache type 1, scratch pad B-tree
+  // address then heap address); libhdf5 may use that copy.
+  unsigned char sb[128];
+  const std::size_t o = z.offsets;
+  if (!read_raw(file, 0, 24 + 4 * o + 2 * o + 8 + 2 * o + 4, sb) || std::memcmp(sb, "\x89HDF\r\n\x1a\n", 8) != 0) return;
+  const unsigned version = sb[8];
+  if (version > 1) return;
+  const std::size_t entry = (version == 0 ? 24 : 28) + 4 * o;  // after the four addresses
+  if (!read_raw(file, 0, entry + 2 * o + 8 + 2 * o, sb)) return;
+  if (little_endian(sb + entry + 2 * o, 4) == 1) check_local_heap(file, path, group, little_endian(sb + entry + 2 * o + 8 + o, o), z);
 }
 
 }  // namespace gw::h5

@@ -1,7 +1,7 @@
 #pragma once
 /// \file h5_header_check.h
-/// A check of an object's attribute messages in the raw bytes of a version-1 object header, before
-/// libhdf5 decodes them.
+/// Checks of an object's attribute messages and of a group's local heap in the raw bytes of a version-1
+/// object header, before libhdf5 decodes them.
 ///
 /// Why: libhdf5 1.10 decodes every attribute message of an object on any attribute lookup (H5Aexists,
 /// H5Aopen), and copies the attribute's name (strdup) and data (memcpy of the dataspace's element count
@@ -25,5 +25,12 @@ namespace gw::h5 {
 /// files not opened through the checked driver.
 void check_attribute_messages(long long file, const std::string& path, const std::string& object,
                               std::uint64_t header_addr);
+
+/// Throws gw::InputError(path, group, ...) when the group whose version-1 object header is at
+/// `header_addr` keeps its links in a symbol table whose local heap has a free list that loops or leaves
+/// the heap (libhdf5 follows such a list without bound and allocates a node per step). For the root group
+/// "/" the copy of its heap address cached in a version 0 or 1 superblock is checked too. Does nothing for
+/// other header versions or for files not opened through the checked driver.
+void check_group_heap(long long file, const std::string& path, const std::string& group, std::uint64_t header_addr);
 
 }  // namespace gw::h5

@@ -303,3 +303,72 @@ TEST_CASE("an attribute of a type grainwave does not write makes the object's at
   }
   std::remove(path.c_str());
 }
+
+// A group of the 1.6 file format keeps its link names in a local heap whose free blocks form a list;
+// libhdf5 1.10 follows that list without bound, allocating a node per block, so a list that loops back
+// grows the memory until it runs out (a fuzzer finding). The heap is checked in the raw bytes first.
+TEST_CASE("a group heap whose free list loops or leaves the heap is refused before HDF5 follows it", "[h5]") {
+  const std::string path = "test_h5_group_heap.h5";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);  // 1.6 format: symbol tables
+    const hid_t group = H5Gcreate2(file, "g", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t two = 2;
+    const hid_t space = H5Screate_simple(1, &two, nullptr);
+    const hid_t ds = H5Dcreate2(group, "x", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const double v[2] = {3, 4};
+    REQUIRE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0);
+    H5Dclose(ds), H5Sclose(space), H5Gclose(group), H5Fclose(file);
+  }
+  std::vector<char> good;
+  {
+    std::ifstream in(path, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto u64 = [](const std::vector<char>& b, std::size_t at) {
+    std::uint64_t x = 0;
+    for (int k = 7; k >= 0; --k) x = x << 8 | std::uint8_t(b[at + k]);
+    return x;
+  };
+  const auto put64 = [](std::vector<char>& b, std::size_t at, std::uint64_t x) {
+    for (int k = 0; k < 8; ++k) b[at + k] = char(x >> (8 * k) & 0xff);
+  };
+  // Local heap (8-byte sizes and addresses): "HEAP", version, 3 reserved, data size, free-list head,
+  // data address; a free block holds the next block's offset, then its own size.
+  std::vector<std::size_t> heaps;
+  const std::string sig = "HEAP";
+  for (auto it = good.begin(); (it = std::search(it, good.end(), sig.begin(), sig.end())) != good.end(); ++it)
+    heaps.push_back(static_cast<std::size_t>(it - good.begin()));
+  REQUIRE(heaps.size() == 2);  // the root group's and g's
+  const auto corrupt = [&](auto&& edit) {
+    std::vector<char> bytes = good;
+    int edited = 0;
+    for (std::size_t h : heaps) {
+      const std::uint64_t head = u64(bytes, h + 16);
+      if (head != 1) edit(bytes, u64(bytes, h + 24) + head, head, u64(bytes, h + 8)), ++edited;
+    }
+    REQUIRE(edited > 0);  // some heap has a free block to corrupt
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  };
+  const auto refused = [&](const std::string& what) {
+    const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+    try {
+      f.read_double("g/x");
+      FAIL("no InputError");
+    } catch (const gw::InputError& e) {
+      CHECK(std::string(e.what()).find(what) != std::string::npos);
+      CHECK(std::string(e.what()).find(path) != std::string::npos);
+    }
+  };
+  {
+    const gw::h5::File f(path, gw::h5::File::Mode::kRead);
+    CHECK(f.read_double("g/x") == std::vector<double>{3, 4});
+  }
+  corrupt([&](std::vector<char>& b, std::size_t block, std::uint64_t offset, std::uint64_t) { put64(b, block, offset); });
+  refused("free list that loops");
+  corrupt([&](std::vector<char>& b, std::size_t block, std::uint64_t, std::uint64_t size) { put64(b, block, size - 8); });
+  refused("free block outside the heap");
+  corrupt([&](std::vector<char>& b, std::size_t block, std::uint64_t, std::uint64_t size) { put64(b, block + 8, size + 1); });
+  refused("free block of a wrong size");
+  std::remove(path.c_str());
+}

@@ -41,7 +41,7 @@ an::Fabric analysis_fabric(const gw::dem::System& s) {
   for (const gw::dem::FabricContact& c : gw::dem::extract_fabric(s).contacts) {
     an::Contact a;
     a.i = c.i, a.j = c.j, a.branch = v(c.branch), a.normal = v(c.normal), a.overlap = c.overlap, a.f_n = c.f_n;
-    a.f_t = v(c.f_t), a.k_n = s.params.k_n, a.k_t = fr ? s.params.k_t : 0.0, a.sliding = c.sliding;
+    a.f_t = v(c.f_t), a.k_n = c.k_n, a.k_t = fr ? c.k_t : 0.0, a.sliding = c.sliding;
     f.contacts.push_back(a);
   }
   return f;

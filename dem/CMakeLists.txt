@@ -5,6 +5,8 @@ add_library(gw_dem STATIC
   neighbour_list.cpp
   engine.cpp
   contact_forces.cpp
+  contact_eval.cpp
+  hertz_restitution.cpp
   pair_kernel_avx512.cpp
   pair_runs.cpp
   pair_springs.cpp

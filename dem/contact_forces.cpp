@@ -4,6 +4,7 @@
 
 #include "dem/contact_law.h"
 #include "dem/contact_point.h"
+#include "dem/hertz_mindlin_law.h"
 #include "dem/lanes.h"
 #include "dem/pair_kernel_avx512.h"
 
@@ -107,7 +108,9 @@ void batch_gather(const PairInputs& in, std::size_t e0, std::size_t m, std::size
     }
   }
   for (std::size_t k = m; k < m_pad; ++k) {
-    b.lx[k] = 1.0, b.ly[k] = b.lz[k] = b.ul[k] = b.ai[k] = b.aj[k] = 0.0;
+    // An open contact of unit length between radii 1/4: every law's quantities stay finite there.
+    b.lx[k] = 1.0, b.ly[k] = b.lz[k] = b.ul[k] = 0.0;
+    b.ai[k] = b.aj[k] = 0.25;
     double* zero[] = {b.ux, b.uy, b.uz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz,
                       b.qix, b.qiy, b.qiz, b.qjx, b.qjy, b.qjz};
     for (double* z : zero) z[k] = 0.0;
@@ -145,7 +148,8 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
   const Vec3Of<V> n = inv_r * l;                       // unit normal from j to i
   const V delta = sum - r;                             // overlap δ
   const V ddot = -load<V>(b.ul + k) * inv_r;           // δ̇ = −(u_i − u_j)·n
-  const V fn = select(on, Law::normal(p, delta, ddot), V(0.0));
+  const auto law = Law::at(p, ai, aj, delta);          // what the law needs of this contact
+  const V fn = select(on, Law::normal(p, law, delta, ddot), V(0.0));
   cnt.contacts += count(on);
   cnt.tension += count(fn < V(0.0));
   Vec3Of<V> fc = fn * n;
@@ -159,11 +163,11 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
       vt_d = tangential_velocity(
           load3<V>(b.ux, b.uy, b.uz, k),
           pair_spin(arm_i, load3<V>(b.qix, b.qiy, b.qiz, k), arm_j, load3<V>(b.qjx, b.qjy, b.qjz, k)), n);
-    const SpringTrial<V> t = Law::tangential_trial(p, n, vt, vt_d, dt, sn, rescale, sp);
+    const SpringTrial<V> t = Law::tangential_trial(p, law, n, vt, vt_d, dt, sn, rescale, sp);
     const Mask<V> slide = on && is_sliding(p, fn, t.ft);
     const Vec3Of<V> zero{V(0.0), V(0.0), V(0.0)};
     Vec3Of<V> ft = select(on, t.ft, zero), s = select(on, t.xi, zero);  // an open contact forgets its spring
-    if (any_of(slide)) coulomb_limit(p, fn, vt_d, t, slide, ft, s);  // the cap's 1/sqrt only where needed
+    if (any_of(slide)) Law::coulomb(p, law, fn, vt_d, t, slide, ft, s);  // the cap's 1/sqrt only where needed
     cnt.sliding += count(slide);
     fc = fc + ft;
     store3(cross(n, ft), b.cx, b.cy, b.cz, k);
@@ -188,28 +192,34 @@ GW_LANE_INLINE void lanes_law(const ContactParams& p, const V& dt, std::size_t k
 /// (normal_dashpot_power, + γ_t |v_t|² with a tangential dashpot), the sliding loss of every lane
 /// (sliding_loss: zero where the spring sticks, the cut where it slides, the forgotten spring where the
 /// contact opens), and at kSampleEnergy the elastic energies of the springs as the pass leaves them.
-template <class V, bool kFriction, bool kDashpotT, bool kWriteHistory, int kSample>
+template <class Law, class V, bool kFriction, bool kDashpotT, bool kWriteHistory, int kSample>
 void batch_sample(const ContactParams& p, double dt, std::size_t m_pad, const Batch& b, ContactSample* smp) {
   constexpr std::size_t W = lane_count<V>();
   V power(0.0), loss(0.0), e_n(0.0), e_t(0.0);
   for (std::size_t k = 0; k < m_pad; k += W) {
-    const V on = load<V>(b.on + k), delta = load<V>(b.delta + k);
-    V q = on * normal_dashpot_power(p, delta, load<V>(b.ddot + k), load<V>(b.fn + k));
+    const V on = load<V>(b.on + k), delta = load<V>(b.delta + k), ddot = load<V>(b.ddot + k);
+    const V ai = load<V>(b.ai + k), aj = load<V>(b.aj + k);
+    const auto law = Law::at(p, ai, aj, delta);
+    // The normal dashpot's power: the force beyond the spring, times δ̇ (normal_dashpot_power).
+    V q = on * ((load<V>(b.fn + k) - Law::elastic_normal(p, law, delta)) * ddot);
     if constexpr (kDashpotT) {
       const Vec3Of<V> vd = load3<V>(b.dx, b.dy, b.dz, k);
-      q = q + on * V(p.gamma_t) * dot(vd, vd);
+      q = q + on * Law::tangential_damping(p, law) * dot(vd, vd);
     }
     power = power + q;
     if constexpr (kFriction) {
       const Vec3Of<V> xt = load3<V>(b.sx, b.sy, b.sz, k), now = load3<V>(b.ox, b.oy, b.oz, k);
       const Vec3Of<V> xr = xt - V(dt) * load3<V>(b.tx, b.ty, b.tz, k);  // ξ_r = ξ' − v_t dt
-      loss = loss + sliding_loss(p.k_t, xt, xr, now);
+      // The spring's energy factor at the overlap it had: this step's, or for a contact that just
+      // opened (δ stored as 0) the last step's, δ − δ̇ dt.
+      const V h = Law::spring_energy(p, ai, aj, max_of(delta, V(-dt) * ddot));
+      loss = loss + sliding_loss_h(h, xt, xr, now);
     }
     if constexpr (kSample >= kSampleEnergy) {
-      e_n = e_n + V(0.5 * p.k_n) * delta * delta;
+      e_n = e_n + Law::normal_energy(p, law, delta);
       if constexpr (kFriction) {
         const Vec3Of<V> sp = kWriteHistory ? load3<V>(b.ox, b.oy, b.oz, k) : load3<V>(b.px, b.py, b.pz, k);
-        e_t = e_t + V(0.5 * p.k_t) * dot(sp, sp);
+        e_t = e_t + Law::spring_energy(p, ai, aj, delta) * dot(sp, sp);
       }
     }
   }
@@ -296,7 +306,7 @@ void pair_kernel(System& s, double dt, StepCounters& c, ContactSample* smp) {
       for (std::size_t k = 0; k < m_pad; k += W)
         lanes_law<Law, V, kFriction, kDashpotT, false, kSample>(p, dt_v, k, sb, b, cnt);
     if constexpr (kSample >= kSampleDissipation)
-      batch_sample<V, kFriction, kDashpotT, kWriteHistory, kSample>(p, dt, m_pad, b, smp);
+      batch_sample<Law, V, kFriction, kDashpotT, kWriteHistory, kSample>(p, dt, m_pad, b, smp);
     batch_scatter<kFriction, kSample>(b, in.pi + e0, in.pj + e0, m, P.force.data(),
                                       kFriction ? P.torque.data() : nullptr, smp);
   }
@@ -305,18 +315,9 @@ void pair_kernel(System& s, double dt, StepCounters& c, ContactSample* smp) {
   c.n_tension += cnt.tension;
 }
 
-template <bool kFriction, bool kWriteHistory, int kSample>
-bool pair_forces(System& s, double dt, StepCounters& c, double half_kick, ContactSample* smp) {
-  if constexpr (kHaveAvx512PairKernel) {  // sets forces (and torques) itself, and kicks, if it pays
-    const bool fits = !kFriction || (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs());
-    if (fits && pair_forces_avx512<kFriction, kWriteHistory, kSample>(s, dt, c, half_kick, smp)) return half_kick > 0;
-  }
-  // The batched kernel adds into the particles.
-  for (auto& f : s.particles.force) f = Vec3{};
-  if constexpr (kFriction)
-    for (auto& t : s.particles.torque) t = Vec3{};
-  // The one place that picks the law (and the value type) of the pair kernel.
-  using Law = LinearLaw;
+/// The batched kernel with the law `Law`, its compile-time choices made from the scene's.
+template <class Law, bool kFriction, bool kWriteHistory, int kSample>
+void pair_kernel_for(System& s, double dt, StepCounters& c, ContactSample* smp) {
   using V = DoubleLanes;
   if constexpr (kFriction) {
     if (s.params.gamma_t != 0.0) pair_kernel<Law, V, true, true, kWriteHistory, kSample>(s, dt, c, smp);
@@ -324,33 +325,50 @@ bool pair_forces(System& s, double dt, StepCounters& c, double half_kick, Contac
   } else {
     pair_kernel<Law, V, false, false, kWriteHistory, kSample>(s, dt, c, smp);
   }
+}
+
+template <bool kFriction, bool kWriteHistory, int kSample>
+bool pair_forces(System& s, double dt, StepCounters& c, double half_kick, ContactSample* smp) {
+  if constexpr (kHaveAvx512PairKernel) {  // the linear law: sets forces (and torques) itself, and kicks, if it pays
+    const bool fits = !s.params.hertz_mindlin() &&
+                      (!kFriction || (s.params.gamma_t == 0.0 && s.pair_spring.size() == s.list.n_pairs()));
+    if (fits && pair_forces_avx512<kFriction, kWriteHistory, kSample>(s, dt, c, half_kick, smp)) return half_kick > 0;
+  }
+  // The batched kernel adds into the particles.
+  for (auto& f : s.particles.force) f = Vec3{};
+  if constexpr (kFriction)
+    for (auto& t : s.particles.torque) t = Vec3{};
+  // The one place that picks the law (and the value type) of the pair kernel.
+  if (s.params.hertz_mindlin()) pair_kernel_for<HertzMindlinLaw, kFriction, kWriteHistory, kSample>(s, dt, c, smp);
+  else pair_kernel_for<LinearLaw, kFriction, kWriteHistory, kSample>(s, dt, c, smp);
   return false;  // the batched kernel leaves the kick to the caller
 }
 
 namespace {
 
-/// A wall contact's dissipation in a sampled pass: the dashpots' power (contact_law.h
-/// normal_dashpot_power, + γ_t |u_t|²) and, with friction, the loss of the spring that went from `old`
-/// (before the pass) to `now` (after it) through the trial spring, recomputed here (sliding_loss).
+/// A wall contact's dissipation in a sampled pass: the dashpots' power (the normal force beyond its
+/// elastic part times δ̇, + γ_t |u_t|²) and, with friction, the loss of the spring that went from `old`
+/// (before the pass) to `now` (after it) through the trial spring, recomputed here (sliding_loss_h).
 /// Out of line so that the force's own arithmetic is compiled as in an unsampled pass (a product
 /// shared with this code would change how its multiply–adds are fused).
-[[gnu::noinline]] void wall_dissipation(const ContactParams& p, double delta, double delta_dot, double f_n,
+template <class Law>
+[[gnu::noinline]] void wall_dissipation(const ContactParams& p, double a, double delta, double delta_dot, double f_n,
                                         const Vec3& n, const Vec3& vt, const Vec3& ut, double dt, const Vec3& old,
                                         const Vec3& now, bool friction, ContactSample* smp) {
-  smp->dashpot_power += normal_dashpot_power(p, delta, delta_dot, f_n);
+  const auto law = Law::at_wall(p, a, delta);
+  smp->dashpot_power += (f_n - Law::elastic_normal(p, law, delta)) * delta_dot;
   if (!friction) return;
-  smp->dashpot_power += p.gamma_t * norm2(ut);
+  smp->dashpot_power += Law::tangential_damping(p, law) * norm2(ut);
   const double sn = dot(old, n);
   const SpringTrial<double> t =
-      spring_force(p, of(n), of(vt), of(ut), dt, sn, spring_rescale(norm2(old), sn * sn), of(old));
+      Law::tangential_trial(p, law, of(n), of(vt), of(ut), dt, sn, spring_rescale(norm2(old), sn * sn), of(old));
   const Vec3Of<double> xr = t.xi - dt * of(vt);  // ξ_r = ξ' − v_t dt
-  smp->sliding_loss += sliding_loss(p.k_t, t.xi, xr, of(now));
+  smp->sliding_loss += sliding_loss_h(Law::spring_energy_wall(p, a, delta), t.xi, xr, of(now));
 }
 
-}  // namespace
-
-template <bool kFriction, bool kWriteHistory, int kSample>
-void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
+/// wall_forces() with the law `Law`.
+template <class Law, bool kFriction, bool kWriteHistory, int kSample>
+void wall_forces_for(System& s, double dt, StepCounters& c, ContactSample* smp) {
   Particles& P = s.particles;
   const ContactParams p = s.params;
   const bool pred = P.velocity_pred.size() == P.size(), pred_w = P.omega_pred.size() == P.size();
@@ -360,38 +378,42 @@ void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
     const Vec3 nrm = wall_normal(wall);
     double f_wall = 0;
     for (std::uint32_t i : s.wall_candidates[wi]) {
-      const double delta = wall_overlap(wall, P.position[i], P.radius[i]);
+      const double a = P.radius[i], delta = wall_overlap(wall, P.position[i], a);
       if (delta <= 0) {
-        if constexpr (kFriction && kSample >= kSampleDissipation)  // the spring an opening contact forgets
-          smp->sliding_loss += 0.5 * p.k_t * norm2(s.wall_spring[wi][i]);
+        if constexpr (kFriction && kSample >= kSampleDissipation) {  // the spring an opening contact forgets
+          const double last = delta + (dot(P.velocity[i], nrm) - wall.velocity * nrm[ax]) * dt;  // δ − δ̇ dt
+          smp->sliding_loss += Law::spring_energy_wall(p, a, last) * norm2(s.wall_spring[wi][i]);
+        }
         if constexpr (kFriction && kWriteHistory) s.wall_spring[wi][i] = Vec3{};
         continue;
       }
       Vec3 dv = P.velocity[i], du = pred ? P.velocity_pred[i] : P.velocity[i];
       dv[ax] -= wall.velocity;
       du[ax] -= wall.velocity_pred;
-      const double fn = LinearLaw::normal(p, delta, -dot(du, nrm));
-      if constexpr (kSample >= kSampleEnergy) smp->elastic_normal += 0.5 * p.k_n * delta * delta;
+      const auto law = Law::at_wall(p, a, delta);
+      const double fn = Law::normal(p, law, delta, -dot(du, nrm));
+      if constexpr (kSample >= kSampleEnergy) smp->elastic_normal += Law::normal_energy(p, law, delta);
       ++c.n_wall_contacts;
       if (fn < 0) ++c.n_tension;
       Vec3 fc = fn * nrm;
-      const double arm = wall_lever_arm(P.radius[i], delta);  // the contact point on the plane
+      const double arm = wall_lever_arm(a, delta);  // the contact point on the plane
       if constexpr (kFriction) {
         const Vec3 vt = to_vec3(tangential_velocity(of(dv), of(arm * P.omega[i]), of(nrm)));
         const Vec3 ut = to_vec3(tangential_velocity(of(du), of(arm * (pred_w ? P.omega_pred[i] : P.omega[i])), of(nrm)));
         const Vec3 old = s.wall_spring[wi][i];
         Vec3Of<double> sp = of(old), ft{};
-        c.n_sliding += count(tangential_law(p, of(nrm), of(vt), of(ut), fn, dt, sp, ft));
+        c.n_sliding += count(law_tangential<Law>(p, law, of(nrm), of(vt), of(ut), fn, dt, sp, ft));
         if constexpr (kSample >= kSampleDissipation)
-          wall_dissipation(p, delta, -dot(du, nrm), fn, nrm, vt, ut, dt, old, to_vec3(sp), true, smp);
+          wall_dissipation<Law>(p, a, delta, -dot(du, nrm), fn, nrm, vt, ut, dt, old, to_vec3(sp), true, smp);
         if constexpr (kWriteHistory) s.wall_spring[wi][i] = to_vec3(sp);
-        if constexpr (kSample >= kSampleEnergy) smp->elastic_tangential += 0.5 * p.k_t * norm2(s.wall_spring[wi][i]);
+        if constexpr (kSample >= kSampleEnergy)
+          smp->elastic_tangential += Law::spring_energy_wall(p, a, delta) * norm2(s.wall_spring[wi][i]);
         const Vec3 f_t = to_vec3(ft);
         fc += f_t;
         P.torque[i] -= arm * cross(nrm, f_t);
       }
       if constexpr (!kFriction && kSample >= kSampleDissipation)
-        wall_dissipation(p, delta, -dot(du, nrm), fn, nrm, {}, {}, dt, {}, {}, false, smp);
+        wall_dissipation<Law>(p, a, delta, -dot(du, nrm), fn, nrm, {}, {}, dt, {}, {}, false, smp);
       P.force[i] += fc;
       f_wall -= fc[ax];
       if constexpr (kSample >= kSampleStress) {  // x_i − x^c = arm n
@@ -401,6 +423,14 @@ void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
     }
     wall.force = f_wall;
   }
+}
+
+}  // namespace
+
+template <bool kFriction, bool kWriteHistory, int kSample>
+void wall_forces(System& s, double dt, StepCounters& c, ContactSample* smp) {
+  if (s.params.hertz_mindlin()) wall_forces_for<HertzMindlinLaw, kFriction, kWriteHistory, kSample>(s, dt, c, smp);
+  else wall_forces_for<LinearLaw, kFriction, kWriteHistory, kSample>(s, dt, c, smp);
 }
 
 #define GW_INSTANTIATE(F, W, S)                                                          \

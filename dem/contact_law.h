@@ -71,19 +71,27 @@ GW_LANE_INLINE Mask<V> is_sliding(const ContactParams& p, const V& f_n, const Ve
 }
 
 /// The Coulomb limit of the lanes in `slide`: f_t ← μ f_n f_t/|f_t| and the spring at the cone, ξ ←
-/// −(f_t + γ_t v_t,d)/k_t (Luding 2008 §2.2), written into the lanes `slide` of the force `f` and the
-/// spring `s`; the other lanes of f and s are left as they are.
+/// −(f_t + γ_t v_t,d)/K (Luding 2008 §2.2), written into the lanes `slide` of the force `f` and the
+/// spring `s`; the other lanes of f and s are left as they are. `neg_inv_k` = −1/K, the inverse of the
+/// spring's modulus (f_t = −K ξ), `gt` = γ_t.
+template <class V>
+GW_LANE_INLINE void coulomb_limit_with(const ContactParams& p, const V& neg_inv_k, const V& gt, const V& f_n,
+                                       const Vec3Of<V>& vt_d, const SpringTrial<V>& t, const Mask<V>& slide,
+                                       Vec3Of<V>& f, Vec3Of<V>& s) {
+  const V f_max = V(p.mu) * max_of(f_n, V(0.0));
+  const V cap = f_max / sqrt_of(max_of(dot(t.ft, t.ft), V(kForceFloor2)));
+  const Vec3Of<V> fc = cap * t.ft;
+  const Vec3Of<V> sc = {neg_inv_k * (fc.x + gt * vt_d.x), neg_inv_k * (fc.y + gt * vt_d.y),
+                        neg_inv_k * (fc.z + gt * vt_d.z)};
+  f = select(slide, fc, f);
+  s = select(slide, sc, s);
+}
+
+/// coulomb_limit_with() for the linear law (K = k_t, γ_t of the scene).
 template <class V>
 GW_LANE_INLINE void coulomb_limit(const ContactParams& p, const V& f_n, const Vec3Of<V>& vt_d,
                                   const SpringTrial<V>& t, const Mask<V>& slide, Vec3Of<V>& f, Vec3Of<V>& s) {
-  const V f_max = V(p.mu) * max_of(f_n, V(0.0));
-  const V cap = f_max / sqrt_of(max_of(dot(t.ft, t.ft), V(kForceFloor2)));
-  const V neg_inv_kt(-1.0 / p.k_t), gt(p.gamma_t);
-  const Vec3Of<V> fc = cap * t.ft;
-  const Vec3Of<V> sc = {neg_inv_kt * (fc.x + gt * vt_d.x), neg_inv_kt * (fc.y + gt * vt_d.y),
-                        neg_inv_kt * (fc.z + gt * vt_d.z)};
-  f = select(slide, fc, f);
-  s = select(slide, sc, s);
+  coulomb_limit_with(p, V(-1.0 / p.k_t), V(p.gamma_t), f_n, vt_d, t, slide, f, s);
 }
 
 /// The whole tangential law: spring `s` (updated in place) and force `f` on i; returns the sliding mask.
@@ -120,20 +128,74 @@ GW_LANE_INLINE V sliding_loss(double k_t, const Vec3Of<V>& xt, const Vec3Of<V>& 
   return V(0.5 * k_t) * dot(xt - xn, xr + xn);
 }
 
-/// The linear law as one type, the template argument of the force kernels (a second law supplies the
-/// same members).
+/// sliding_loss() with the spring's energy factor as a lane value, h = ½ k_t (½ K / a for Hertz–Mindlin).
+template <class V>
+GW_LANE_INLINE V sliding_loss_h(const V& h, const Vec3Of<V>& xt, const Vec3Of<V>& xr, const Vec3Of<V>& xn) {
+  return h * dot(xt - xn, xr + xn);
+}
+
+/// The linear law as one type, the template argument of the force kernels. A law supplies:
+///   At<V>            what the law needs of one contact beyond (δ, δ̇): nothing here;
+///   at(p, a_i, a_j, δ), at_wall(p, a, δ)   that, for a pair and for a particle on a wall;
+///   normal, elastic_normal, normal_energy   f_n, its elastic part, the stored normal energy;
+///   tangential_trial, coulomb               the tangential law (contact_law.h above);
+///   tangential_damping                      γ_t;
+///   spring_energy(p, a_i, a_j, δ)           h: the tangential spring's energy is h |ξ|², its loss in a
+///   spring_energy_wall(p, a, δ)             step sliding_loss_h(h, …) (δ: the overlap the spring last had).
 struct LinearLaw {
   template <class V>
-  GW_LANE_INLINE static V normal(const ContactParams& p, const V& delta, const V& delta_dot) {
+  struct At {};
+  template <class V>
+  GW_LANE_INLINE static At<V> at(const ContactParams&, const V&, const V&, const V&) { return {}; }
+  template <class V>
+  GW_LANE_INLINE static At<V> at_wall(const ContactParams&, const V&, const V&) { return {}; }
+  template <class V>
+  GW_LANE_INLINE static V normal(const ContactParams& p, const At<V>&, const V& delta, const V& delta_dot) {
     return normal_force(p, delta, delta_dot);
   }
   template <class V>
-  GW_LANE_INLINE static SpringTrial<V> tangential_trial(const ContactParams& p, const Vec3Of<V>& n,
+  GW_LANE_INLINE static V elastic_normal(const ContactParams& p, const At<V>&, const V& delta) {
+    return V(p.k_n) * delta;
+  }
+  template <class V>
+  GW_LANE_INLINE static V normal_energy(const ContactParams& p, const At<V>&, const V& delta) {
+    return V(0.5 * p.k_n) * delta * delta;
+  }
+  template <class V>
+  GW_LANE_INLINE static SpringTrial<V> tangential_trial(const ContactParams& p, const At<V>&, const Vec3Of<V>& n,
                                                         const Vec3Of<V>& vt, const Vec3Of<V>& vt_d, const V& dt,
                                                         const V& sn, const V& rescale, const Vec3Of<V>& s) {
     return spring_force(p, n, vt, vt_d, dt, sn, rescale, s);
   }
+  template <class V>
+  GW_LANE_INLINE static void coulomb(const ContactParams& p, const At<V>&, const V& f_n, const Vec3Of<V>& vt_d,
+                                     const SpringTrial<V>& t, const Mask<V>& slide, Vec3Of<V>& f, Vec3Of<V>& s) {
+    coulomb_limit(p, f_n, vt_d, t, slide, f, s);
+  }
+  template <class V>
+  GW_LANE_INLINE static V spring_energy(const ContactParams& p, const V&, const V&, const V&) {
+    return V(0.5 * p.k_t);
+  }
+  GW_LANE_INLINE static double spring_energy_wall(const ContactParams& p, double, double) { return 0.5 * p.k_t; }
+  template <class V>
+  GW_LANE_INLINE static V tangential_damping(const ContactParams& p, const At<V>&) {
+    return V(p.gamma_t);
+  }
 };
+
+/// The whole tangential law of `Law` for one contact (`law`: Law::at… of it): spring `s` (updated in
+/// place) and force `f` on i; returns the sliding mask. tangential_law() is this for the linear law.
+template <class Law, class V>
+GW_LANE_INLINE Mask<V> law_tangential(const ContactParams& p, const typename Law::template At<V>& law,
+                                      const Vec3Of<V>& n, const Vec3Of<V>& vt, const Vec3Of<V>& vt_d, const V& f_n,
+                                      const V& dt, Vec3Of<V>& s, Vec3Of<V>& f) {
+  const V sn = dot(s, n);
+  const SpringTrial<V> t = Law::tangential_trial(p, law, n, vt, vt_d, dt, sn, spring_rescale(dot(s, s), sn * sn), s);
+  const Mask<V> slide = is_sliding(p, f_n, t.ft);
+  f = t.ft, s = t.xi;
+  if (any_of(slide)) Law::coulomb(p, law, f_n, vt_d, t, slide, f, s);
+  return slide;
+}
 
 /// Result of the tangential law on Vec3.
 struct TangentialResult {

@@ -12,7 +12,24 @@ enum class DashpotTension {
   kClip,   ///< f_n = max(0, k δ + γ_n δ̇): never attractive (Schwager & Pöschel 2007 discuss the change in r)
 };
 
-/// Linear spring–dashpot normal law and Cundall–Strack tangential law parameters.
+/// Which contact law acts (contact_law.h): one per scene, picked at the force kernels' dispatch point.
+enum class ContactLawKind {
+  kLinear,        ///< linear spring–dashpot normal law, Cundall–Strack tangential spring (seed §2.1)
+  kHertzMindlin,  ///< Hertz normal force, Mindlin's no-slip tangential stiffness (HertzMindlinLaw)
+};
+
+/// The Hertz–Mindlin law's material constants, for grains (and walls) of one elastic material.
+struct HertzMindlinParams {
+  double e_star = 0;   ///< E* = E / (2 (1 − ν²)) of two identical grains (Johnson 1985, §4.2) [Pa]
+  double g_star = 0;   ///< G* = G / (2 (2 − ν)), G = E / (2 (1 + ν)) (Johnson 1985, §7.2) [Pa]
+  double damping = 0;  ///< c of the dashpots γ = c sqrt(m* k) (HertzMindlinLaw) [1]
+  double density = 0;  ///< grain density, for the pair's reduced mass m* [kg/m³]
+  double reference_overlap = 0;  ///< the overlap k_n, γ_n, k_t, γ_t of ContactParams are taken at [m]
+};
+
+/// Linear spring–dashpot normal law and Cundall–Strack tangential law parameters. For the Hertz–Mindlin
+/// law k_n, gamma_n, k_t and gamma_t hold the law's linearization at the scene's reference overlap (the
+/// stiffest static contact): what the time step, t_c and r are derived from.
 struct ContactParams {
   double k_n = 0;       ///< normal spring [N/m]
   double gamma_n = 0;   ///< normal dashpot [kg/s]
@@ -20,7 +37,10 @@ struct ContactParams {
   double gamma_t = 0;   ///< tangential dashpot [kg/s]
   double mu = 0;        ///< Coulomb friction coefficient [1]
   DashpotTension tension = DashpotTension::kAllow;
+  ContactLawKind law = ContactLawKind::kLinear;
+  HertzMindlinParams hm;  ///< used with ContactLawKind::kHertzMindlin
 
+  bool hertz_mindlin() const { return law == ContactLawKind::kHertzMindlin; }
   /// A scene needs the tangential law (springs, history, rotations) only if friction can act.
   bool frictional() const { return mu > 0 && k_t > 0; }
 };

@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/contact_law.h"
+#include "dem/contact_eval.h"
 #include "dem/contact_point.h"
 
 namespace gw::dem {
 namespace {
 
-/// Visits every closed contact with its force on i (f = f_n n + f_t) and the contact geometry.
-/// Tangential forces come from the stored springs: f_t = −k_t ξ − γ_t v_t capped at μ f_n (dt = 0).
+/// Visits every closed contact with its force on i (f = f_n n + f_t) and the contact geometry, evaluated
+/// by the scene's law (contact_eval.h). Tangential forces come from the stored springs: f_t = −K ξ − γ_t
+/// v_t capped at μ f_n (dt = 0).
 template <class PairFn, class WallFn>
 void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
   const Particles& P = s.particles;
@@ -26,13 +27,10 @@ void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
       const Vec3 n = (1.0 / r) * l;
       const double delta = sum - r;
       const Vec3 dv = P.velocity[i] - P.velocity[j];
-      const double fn = normal_force(s.params, delta, -dot(dv, n));
-      TangentialResult tr{{}, {}, false};
-      if (fr) {
-        const Vec3 vt = pair_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i], P.radius[j], P.omega[j]);
-        tr = tangential_force(s.params, n, vt, fn, springs[e], 0.0);
-      }
-      on_pair(i, j, e, l, n, delta, fn, tr);
+      const Vec3 vt = fr ? pair_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i], P.radius[j], P.omega[j]) : Vec3{};
+      const ContactEval c = evaluate_pair(s.params, P.radius[i], P.radius[j], delta, -dot(dv, n), n, vt,
+                                          springs.empty() ? Vec3{} : springs[e], fr);
+      on_pair(i, j, e, l, n, delta, c);
     }
   for (std::uint32_t w = 0; w < s.walls.size(); ++w) {
     const Wall& wall = s.walls[w];
@@ -42,13 +40,10 @@ void for_each_contact(const System& s, PairFn&& on_pair, WallFn&& on_wall) {
       if (delta <= 0) continue;
       Vec3 dv = P.velocity[i];
       dv[wall.axis] -= wall.velocity;
-      const double fn = normal_force(s.params, delta, -dot(dv, n));
-      TangentialResult tr{{}, {}, false};
-      if (fr) {
-        tr = tangential_force(s.params, n, wall_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i]), fn,
-                              s.wall_spring[w][i], 0.0);
-      }
-      on_wall(i, w, n, delta, fn, tr);
+      const Vec3 vt = fr ? wall_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i]) : Vec3{};
+      const ContactEval c = evaluate_wall(s.params, P.radius[i], delta, -dot(dv, n), n, vt,
+                                          s.wall_spring.empty() ? Vec3{} : s.wall_spring[w][i], fr);
+      on_wall(i, w, n, delta, c);
     }
   }
 }
@@ -71,16 +66,13 @@ Energies compute_energies(const System& s) {
   for (std::size_t i = 0; i < P.size(); ++i) e.kinetic += 0.5 * P.mass[i] * norm2(P.velocity[i]);
   if (P.has_rotation())
     for (std::size_t i = 0; i < P.size(); ++i) e.rotational += 0.5 * norm2(P.omega[i]) / P.inv_inertia[i];
-  const double kn = s.params.k_n, kt = s.params.k_t;
-  const std::vector<Vec3>& springs = s.pair_spring.list();
-  auto pair = [&](auto, auto, std::uint32_t e_idx, const Vec3&, const Vec3&, double delta, double,
-                  const TangentialResult&) {
-    e.elastic_normal += 0.5 * kn * delta * delta;
-    if (!springs.empty()) e.elastic_tangential += 0.5 * kt * norm2(springs[e_idx]);
+  auto pair = [&](auto, auto, std::uint32_t, const Vec3&, const Vec3&, double, const ContactEval& c) {
+    e.elastic_normal += c.energy_n;
+    e.elastic_tangential += c.energy_t;
   };
-  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3&, double delta, double, const TangentialResult&) {
-    e.elastic_normal += 0.5 * kn * delta * delta;
-    if (!s.wall_spring.empty()) e.elastic_tangential += 0.5 * kt * norm2(s.wall_spring[w][i]);
+  auto wall = [&](std::uint32_t, std::uint32_t, const Vec3&, double, const ContactEval& c) {
+    e.elastic_normal += c.energy_n;
+    e.elastic_tangential += c.energy_t;
   };
   for_each_contact(s, pair, wall);
   return e;
@@ -108,23 +100,21 @@ ContactSample contact_sums(const System& s) {
   out.level = kSampleStress;
   out.reset(s.particles.size());
   const Particles& P = s.particles;
-  const double kn = s.params.k_n, kt = s.params.k_t;
-  const std::vector<Vec3>& springs = s.pair_spring.list();
-  auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t e, const Vec3&, const Vec3& n, double delta,
-                  double fn, const TangentialResult& tr) {
-    const Vec3 f = fn * n + tr.force;  // force on i
+  auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t, const Vec3&, const Vec3& n, double delta,
+                  const ContactEval& c) {
+    const Vec3 f = c.f_n * n + c.t.force;  // force on i
     const double fv[3] = {f.x, f.y, f.z}, nv[3] = {n.x, n.y, n.z};
     add_sym_outer(out.stress, i, fv, nv, pair_lever_arm(P.radius[i], delta));
     add_sym_outer(out.stress, j, fv, nv, pair_lever_arm(P.radius[j], delta));
-    out.elastic_normal += 0.5 * kn * delta * delta;
-    if (!springs.empty()) out.elastic_tangential += 0.5 * kt * norm2(springs[e]);
+    out.elastic_normal += c.energy_n;
+    out.elastic_tangential += c.energy_t;
   };
-  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
-    const Vec3 f = fn * n + tr.force;
+  auto wall = [&](std::uint32_t i, std::uint32_t, const Vec3& n, double delta, const ContactEval& c) {
+    const Vec3 f = c.f_n * n + c.t.force;
     const double fv[3] = {f.x, f.y, f.z}, nv[3] = {n.x, n.y, n.z};
     add_sym_outer(out.stress, i, fv, nv, wall_lever_arm(P.radius[i], delta));
-    out.elastic_normal += 0.5 * kn * delta * delta;
-    if (!s.wall_spring.empty()) out.elastic_tangential += 0.5 * kt * norm2(s.wall_spring[w][i]);
+    out.elastic_normal += c.energy_n;
+    out.elastic_tangential += c.energy_t;
   };
   for_each_contact(s, pair, wall);
   return out;
@@ -215,13 +205,13 @@ SlabAverages slab_averages(const System& s, const Slabs& slabs, const std::vecto
 Fabric extract_fabric(const System& s) {
   Fabric fab;
   auto pair = [&](std::uint32_t i, std::uint32_t j, std::uint32_t, const Vec3& l, const Vec3& n, double delta,
-                  double fn, const TangentialResult& tr) {
-    const bool sliding = s.frictional() && norm(tr.force) >= s.params.mu * fn * (1.0 - 1e-12) && fn > 0;
-    fab.contacts.push_back({i, j, l, n, tr.force, delta, fn, sliding});
+                  const ContactEval& c) {
+    const bool sliding = s.frictional() && norm(c.t.force) >= s.params.mu * c.f_n * (1.0 - 1e-12) && c.f_n > 0;
+    fab.contacts.push_back({i, j, l, n, c.t.force, delta, c.f_n, sliding, c.k_n, c.k_t, c.gamma_n, c.gamma_t});
   };
-  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, double fn, const TangentialResult& tr) {
-    const bool sliding = s.frictional() && norm(tr.force) >= s.params.mu * fn * (1.0 - 1e-12) && fn > 0;
-    fab.wall_contacts.push_back({i, w, n, delta, fn, sliding});
+  auto wall = [&](std::uint32_t i, std::uint32_t w, const Vec3& n, double delta, const ContactEval& c) {
+    const bool sliding = s.frictional() && norm(c.t.force) >= s.params.mu * c.f_n * (1.0 - 1e-12) && c.f_n > 0;
+    fab.wall_contacts.push_back({i, w, n, delta, c.f_n, sliding, c.k_n, c.k_t, c.gamma_n, c.gamma_t});
   };
   for_each_contact(s, pair, wall);
   return fab;

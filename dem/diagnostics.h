@@ -68,6 +68,8 @@ struct FabricContact {
   Vec3 branch, normal, f_t;
   double overlap, f_n;
   bool sliding;
+  double k_n = 0, k_t = 0;          ///< the law's incremental stiffnesses here [N/m] (contact_eval.h)
+  double gamma_n = 0, gamma_t = 0;  ///< its dashpots here [kg/s]
 };
 /// One particle–wall contact.
 struct FabricWallContact {
@@ -75,6 +77,8 @@ struct FabricWallContact {
   Vec3 normal;
   double overlap, f_n;
   bool sliding = false;  ///< at the Coulomb limit (frictional scenes)
+  double k_n = 0, k_t = 0;          ///< the law's incremental stiffnesses here [N/m]
+  double gamma_n = 0, gamma_t = 0;  ///< its dashpots here [kg/s]
 };
 /// The current contact network with forces (read-only evaluation).
 struct Fabric {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "dem/contact_eval.h"
 #include "dem/contact_law.h"
 #include "dem/contact_point.h"
 #include "dem/diagnostics.h"
@@ -76,15 +77,13 @@ Measure measure(const System& s) {
   const std::vector<Vec3>& springs = s.pair_spring.list();
   for_each_pair_contact(s, [&](std::uint32_t i, std::uint32_t j, std::uint32_t e, const Vec3& l, double r, double delta) {
     const Vec3 n = (1.0 / r) * l, dv = P.velocity[i] - P.velocity[j];
-    const double fn = normal_force(s.params, delta, -dot(dv, n));
-    Vec3 f = fn * n;
-    if (fr) {
-      const Vec3 vt = pair_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i], P.radius[j], P.omega[j]);
-      f += tangential_force(s.params, n, vt, fn, springs[e], 0.0).force;
-    }
+    const Vec3 vt = fr ? pair_tangential_velocity(dv, n, delta, P.radius[i], P.omega[i], P.radius[j], P.omega[j]) : Vec3{};
+    const ContactEval c =
+        evaluate_pair(s.params, P.radius[i], P.radius[j], delta, -dot(dv, n), n, vt, fr ? springs[e] : Vec3{}, fr);
+    const Vec3 f = c.f_n * n + c.t.force;
     add_outer(m.stress, f, l, inv_v);  // σ = (1/V) Σ f ⊗ l (Luding 2004, Eq. 8, static part)
-    m.mean_fn += fn;
-    m.mean_elastic += 0.5 * s.params.k_n * delta * delta;
+    m.mean_fn += c.f_n;
+    m.mean_elastic += c.energy_n;
     ++m.n_contacts;
   });
   for (std::size_t w = 0; w < s.walls.size(); ++w) {
@@ -93,7 +92,8 @@ Measure measure(const System& s) {
       const double delta = wall_overlap(wall, P.position[i], P.radius[i]);
       if (delta <= 0) continue;
       const Vec3 n = wall_normal(wall);
-      add_outer(m.stress, s.params.k_n * delta * n, wall_lever_arm(P.radius[i], delta) * n, inv_v);  // centre to contact
+      const double f_el = evaluate_wall(s.params, P.radius[i], delta, 0.0, n, {}, {}, false).f_n;  // elastic part
+      add_outer(m.stress, f_el * n, wall_lever_arm(P.radius[i], delta) * n, inv_v);  // centre to contact
     }
   }
   if (m.n_contacts) m.mean_fn /= double(m.n_contacts), m.mean_elastic /= double(m.n_contacts);
@@ -105,10 +105,12 @@ void affine_stiffness(const System& s, Measure& m) {
   const double inv_v = 1.0 / packing_volume(s);
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) m.c[a][b] = 0;
-  for_each_pair_contact(s, [&](std::uint32_t, std::uint32_t, std::uint32_t, const Vec3& l, double r, double) {
+  const Particles& P = s.particles;
+  for_each_pair_contact(s, [&](std::uint32_t i, std::uint32_t j, std::uint32_t, const Vec3& l, double r, double delta) {
     const Vec3 n = (1.0 / r) * l;
+    const double k_n = evaluate_pair(s.params, P.radius[i], P.radius[j], delta, 0.0, n, {}, {}, false).k_n;
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) m.c[a][b] += inv_v * s.params.k_n * r * r * n[a] * n[a] * n[b] * n[b];
+      for (int b = 0; b < 3; ++b) m.c[a][b] += inv_v * k_n * r * r * n[a] * n[a] * n[b] * n[b];
   });
 }
 

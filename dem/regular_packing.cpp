@@ -1,5 +1,6 @@
 #include "dem/regular_packing.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gw::dem {
@@ -12,9 +13,45 @@ double regular_packing_overlap(double radius, double k_n, double pressure) {
   return 8.0 * radius * radius / (b + std::sqrt(b * b - 16.0 * radius * radius));
 }
 
-void build_regular_packing(const RegularPackingSpec& spec, double k_n, System& s) {
+double regular_packing_overlap_hertz(double radius, double e_star, double pressure) {
+  if (pressure <= 0) return 0.0;
+  const double a = radius, c = (4.0 / 3.0) * e_star * std::sqrt(0.5 * a) * 2.0 * std::sqrt(2.0) / pressure;
+  // g(δ) = c δ^{3/2} − (2a − δ)², increasing on (0, 2a); start from the root with d = 2a.
+  double delta = std::pow(4.0 * a * a / c, 2.0 / 3.0);
+  for (int it = 0; it < 100; ++it) {
+    const double g = c * delta * std::sqrt(delta) - (2 * a - delta) * (2 * a - delta);
+    const double dg = 1.5 * c * std::sqrt(delta) + 2 * (2 * a - delta);
+    const double next = std::clamp(delta - g / dg, 0.5 * delta, 0.5 * (delta + 2 * a));
+    if (std::abs(next - delta) <= 1e-15 * delta) return next;
+    delta = next;
+  }
+  return delta;
+}
+
+RegularOverlaps regular_packing_overlaps(const RegularPackingSpec& spec, const ContactParams& p) {
+  RegularOverlaps o;
   const double a = spec.radius;
-  const double delta = regular_packing_overlap(a, k_n, spec.pressure);
+  if (!p.hertz_mindlin()) {
+    o.pair = regular_packing_overlap(a, p.k_n, spec.pressure);
+    o.wall = 2.0 * std::sqrt(2.0) * o.pair;  // the same k: δ_w k = 2√2 k δ
+    return o;
+  }
+  o.pair = regular_packing_overlap_hertz(a, p.hm.e_star, spec.pressure);
+  // Wall contact, R* = a: (4/3) E* √a δ_w^{3/2} = 2√2 f with f = (4/3) E* √(a/2) δ^{3/2}.
+  o.wall = o.pair * std::pow(2.0 * std::sqrt(2.0) * std::sqrt(0.5), 2.0 / 3.0);
+  return o;
+}
+
+void build_regular_packing(const RegularPackingSpec& spec, double k_n, System& s) {
+  ContactParams p;
+  p.k_n = k_n;
+  build_regular_packing(spec, p, s);
+}
+
+void build_regular_packing(const RegularPackingSpec& spec, const ContactParams& p, System& s) {
+  const double a = spec.radius;
+  const RegularOverlaps overlaps = regular_packing_overlaps(spec, p);
+  const double delta = overlaps.pair;
   const double d = 2.0 * a - delta;           // centre distance of every contact
   const double h = d / std::sqrt(2.0);        // layer height
   s.particles = Particles{};
@@ -30,9 +67,9 @@ void build_regular_packing(const RegularPackingSpec& spec, double k_n, System& s
   s.box.periodic = {true, true, spec.periodic_z};
   s.walls.clear();
   if (!spec.periodic_z) {
-    // A bottom-layer particle is pushed down by its 4 upper contacts with 4 k δ /√2 = 2√2 k δ; the wall
-    // overlap carries the same force: δ_w = 2√2 δ. The wall sits at distance a − δ_w from the layer.
-    const double delta_w = 2.0 * std::sqrt(2.0) * delta;
+    // A bottom-layer particle is pushed down by its 4 upper contacts with 4 f/√2 = 2√2 f; the wall
+    // overlap carries the same force (regular_packing_overlaps). The wall sits at a − δ_w from the layer.
+    const double delta_w = overlaps.wall;
     const double z_bottom = 0.5 * h - (a - delta_w);
     const double z_top = (spec.n_layers - 0.5) * h + (a - delta_w);
     const double area = s.box.length(0) * s.box.length(1);

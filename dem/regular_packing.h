@@ -21,9 +21,22 @@ struct RegularPackingSpec {
 /// so P0 (2a − δ)² = 2√2 k δ, solved for the small root.
 double regular_packing_overlap(double radius, double k_n, double pressure);
 
+/// The same for Hertz contacts (hertz_mindlin_law.h, R* = a/2): P0 (2a − δ)² = 2√2 (4/3) E* √(a/2) δ^{3/2},
+/// solved by Newton's method (the left side falls and the right rises with δ: one root in (0, 2a)).
+double regular_packing_overlap_hertz(double radius, double e_star, double pressure);
+
+/// The overlaps of the regular packing under `spec.pressure` with the contact law of `p`.
+struct RegularOverlaps {
+  double pair = 0;  ///< δ of every pair contact [m]
+  double wall = 0;  ///< δ_w of a wall contact, which carries the 4 upper contacts' 2√2 f (walls only) [m]
+};
+RegularOverlaps regular_packing_overlaps(const RegularPackingSpec& spec, const ContactParams& p);
+
 /// Fills `system.particles` and `system.box` (and, without z periodicity, two fixed z walls named
-/// "bottom" and "top" placed so that the wall contacts carry the same stress P0). `k_n` [N/m] is needed
-/// to compute the equilibrium overlap.
+/// "bottom" and "top" placed so that the wall contacts carry the same stress P0). The contact law `p`
+/// gives the equilibrium overlaps.
+void build_regular_packing(const RegularPackingSpec& spec, const ContactParams& p, System& system);
+/// build_regular_packing() for the linear law of stiffness `k_n` [N/m].
 void build_regular_packing(const RegularPackingSpec& spec, double k_n, System& system);
 
 }  // namespace gw::dem

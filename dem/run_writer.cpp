@@ -22,25 +22,25 @@ void append(std::vector<double>& out, const Vec3& x) { out.insert(out.end(), {x.
 void write_fabric(h5::File& f, const System& s, const std::string& p) {
   const Fabric fab = extract_fabric(s);
   const bool fr = s.frictional();
-  // Walls reuse the pair law (design.md §3): the same stiffnesses and dashpots per contact.
-  const double k_t = fr ? s.params.k_t : 0.0, gamma_t = fr ? s.params.gamma_t : 0.0;
+  // Each contact's incremental stiffnesses and dashpots as the law gives them there (the scene's constants
+  // for the linear law, functions of the overlap for Hertz–Mindlin); walls reuse the pair law (design.md
+  // §3). Without friction the tangential law does not act: k_t = γ_t = 0.
+  const double t_on = fr ? 1.0 : 0.0;
   fabric_h5::Contacts c;
   for (const auto& k : fab.contacts) {
     c.i.push_back(k.i), c.j.push_back(k.j), c.sliding.push_back(k.sliding ? 1 : 0);
     append(c.branch, k.branch), append(c.normal, k.normal), append(c.f_t, k.f_t);
     c.overlap.push_back(k.overlap), c.f_n.push_back(k.f_n);
+    c.k_n.push_back(k.k_n), c.k_t.push_back(t_on * k.k_t), c.gamma_n.push_back(k.gamma_n), c.gamma_t.push_back(t_on * k.gamma_t);
   }
-  const std::size_t n = c.size();
-  c.k_n.assign(n, s.params.k_n), c.k_t.assign(n, k_t), c.gamma_n.assign(n, s.params.gamma_n), c.gamma_t.assign(n, gamma_t);
   fabric_h5::write_contacts(f, c, p);
   fabric_h5::WallContacts w;
   for (const auto& k : fab.wall_contacts) {
     w.particle.push_back(k.particle), w.wall.push_back(k.wall), w.sliding.push_back(k.sliding ? 1 : 0);
     append(w.normal, k.normal);
     w.overlap.push_back(k.overlap), w.f_n.push_back(k.f_n);
+    w.k_n.push_back(k.k_n), w.k_t.push_back(t_on * k.k_t), w.gamma_n.push_back(k.gamma_n), w.gamma_t.push_back(t_on * k.gamma_t);
   }
-  const std::size_t nw = w.size();
-  w.k_n.assign(nw, s.params.k_n), w.k_t.assign(nw, k_t), w.gamma_n.assign(nw, s.params.gamma_n), w.gamma_t.assign(nw, gamma_t);
   fabric_h5::write_wall_contacts(f, w, p);
   f.set_attr(p + fabric_h5::kFabric, fabric_h5::kTime, s.time);
 }

@@ -8,6 +8,8 @@
 #include "common/pulse.h"
 #include "common/step_count.h"
 #include "dem/contact_params.h"
+#include "dem/contact_point.h"
+#include "dem/hertz_restitution.h"
 #include "dem/particle_order.h"
 #include "dem/regular_packing.h"
 #include "dem/snapshots.h"
@@ -25,8 +27,64 @@ std::string fmt_number(double v) {
   return buf;
 }
 
-/// [material]: (k_n, k_t | k_t_ratio, gamma_n, gamma_t, mu) or (t_c, restitution, k_t_ratio, mu).
-ContactParams read_contact(Scene& sc, double reference_mass) {
+/// [material] with law = "hertz_mindlin": youngs_modulus, poisson_ratio, restitution, mu, dashpot_tension.
+/// The linear law's keys are refused; the reference linearization is set once the packing is known
+/// (set_hertz_reference).
+ContactParams read_hertz_mindlin(Scene& sc, double density) {
+  for (const char* key : {"k_n", "k_t", "k_t_ratio", "gamma_n", "gamma_t", "t_c"})
+    if (sc.has(std::string("material.") + key))
+      sc.fail(std::string("material.") + key,
+              "not a key of material.law = \"hertz_mindlin\": its stiffnesses follow from material.youngs_modulus "
+              "and material.poisson_ratio, its dashpots from material.restitution");
+  ContactParams p;
+  p.law = ContactLawKind::kHertzMindlin;
+  const double e = sc.require_double("material.youngs_modulus", kPos, "Pa");
+  const double nu = sc.require_double("material.poisson_ratio", {-1.0, 0.5, true, true}, "1");
+  const double g = e / (2.0 * (1.0 + nu));  // shear modulus
+  p.hm.e_star = e / (2.0 * (1.0 - nu * nu));  // two identical grains (Johnson 1985, §4.2)
+  p.hm.g_star = g / (2.0 * (2.0 - nu));       // (Johnson 1985, §7.2)
+  p.hm.density = density;
+  const std::string tension = sc.get_string("material.dashpot_tension", "allow", {"allow", "clip"});
+  p.tension = tension == "clip" ? DashpotTension::kClip : DashpotTension::kAllow;
+  const double r = sc.require_double("material.restitution", Range::closed(kHertzMinRestitution, 1.0), "1");
+  p.hm.damping = hertz_damping(r, p.tension == DashpotTension::kClip);
+  p.mu = sc.get_double("material.mu", 0.0, Range::closed(0.0, 100.0), "1");
+  p.k_t = 1.0;  // a placeholder > 0 until set_hertz_reference: frictional() asks mu > 0 && k_t > 0
+  return p;
+}
+
+/// The Hertz–Mindlin law's linearization at the reference overlap δ_ref of a pair of the smallest grains
+/// (R* = a/2, m* = m/2), into p.k_n, γ_n, k_t, γ_t: what dt, t_c and r are derived from. δ_ref is the
+/// stiffest static contact of the packing (a wall contact, R* = a, counts as the pair overlap 2 δ_w of the
+/// same k_n), or if larger the overlap of a head-on collision at twice the fastest particle's speed,
+/// δ_max = (15 m* v² / (16 E* √R*))^{2/5} (Johnson 1985, §11.1).
+void set_hertz_reference(Scene& sc, System& s, double max_pair_overlap) {
+  ContactParams& p = s.params;
+  const Particles& P = s.particles;
+  const std::size_t i_min = static_cast<std::size_t>(std::min_element(P.mass.begin(), P.mass.end()) - P.mass.begin());
+  const double r_star = 0.5 * P.radius[i_min], m_star = 0.5 * P.mass[i_min];
+  double delta = max_pair_overlap, v_max = 0;
+  for (const Wall& w : s.walls)
+    for (std::size_t i = 0; i < P.size(); ++i) delta = std::max(delta, 2.0 * wall_overlap(w, P.position[i], P.radius[i]));
+  for (const Vec3& v : P.velocity) v_max = std::max(v_max, norm(v));
+  const double v = 2.0 * v_max;
+  delta = std::max(delta, std::pow(15.0 * m_star * v * v / (16.0 * p.hm.e_star * std::sqrt(r_star)), 0.4));
+  if (!(delta > 0))
+    sc.fail("material.law", "a Hertz-Mindlin packing without overlaps or motion has no contact stiffness (k_n = 2 E* "
+                            "sqrt(R* delta) vanishes at delta = 0): give packing.pressure > 0, overlaps or velocities");
+  p.hm.reference_overlap = delta;
+  const double a_c = std::sqrt(r_star * delta);
+  p.k_n = 2.0 * p.hm.e_star * a_c;
+  p.k_t = 8.0 * p.hm.g_star * a_c;
+  p.gamma_n = p.hm.damping * std::sqrt(m_star * p.k_n);
+  p.gamma_t = p.hm.damping * std::sqrt(m_star * p.k_t);
+}
+
+/// [material]: (k_n, k_t | k_t_ratio, gamma_n, gamma_t, mu) or (t_c, restitution, k_t_ratio, mu), or the
+/// Hertz–Mindlin law's keys (read_hertz_mindlin).
+ContactParams read_contact(Scene& sc, double reference_mass, double density) {
+  if (sc.get_string("material.law", "linear", {"linear", "hertz_mindlin"}) == "hertz_mindlin")
+    return read_hertz_mindlin(sc, density);
   ContactParams p;
   const bool by_time = sc.has("material.t_c");
   const auto k_n = sc.find_double("material.k_n", kPos, "N/m");
@@ -130,7 +188,9 @@ void check_particles(Scene& sc, const System& s, const std::string& type, double
   }
 }
 
-void check_overlaps(Scene& sc, System& s, double max_fraction) {
+/// Refuses initial overlaps beyond `max_fraction` of the smaller radius; returns the largest pair overlap.
+double check_overlaps(Scene& sc, System& s, double max_fraction) {
+  double largest = 0;
   NeighbourList probe(0.0);
   for (auto& x : s.particles.position) x = s.box.wrap(x);
   probe.build(s.particles.position, s.particles.radius, s.box);
@@ -140,11 +200,13 @@ void check_overlaps(Scene& sc, System& s, double max_fraction) {
       const std::uint32_t j = probe.partner()[e];
       const double r = norm(P.position[i] - P.position[j] + probe.shift(probe.shift_code()[e]));
       const double delta = P.radius[i] + P.radius[j] - r;
+      largest = std::max(largest, delta);
       if (delta > max_fraction * std::min(P.radius[i], P.radius[j]))
         sc.fail("packing", "particles " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
                                std::to_string(delta / std::min(P.radius[i], P.radius[j])) +
                                " radii, more than packing.max_initial_overlap = " + std::to_string(max_fraction));
     }
+  return largest;
 }
 
 /// Probe slabs of a packing without layers (random, file or list): `probes.n_slabs` slabs of equal
@@ -223,11 +285,10 @@ void read_regular_packing(Scene& sc, System& s, RunSettings& rs, double a_ref, c
   const double n = double(spec.n_x) * double(spec.n_y) * double(spec.n_layers);
   check_memory(sc.file(), "packing.n_x", n * kBytesPerParticle, limits.memory_bytes,
                fmt_number(n) + " spheres, packing.n_x x n_y x n_layers, x " + fmt_number(kBytesPerParticle) + " B");
-  build_regular_packing(spec, s.params.k_n, s);
+  build_regular_packing(spec, s.params, s);
   read_walls(sc, s);
   rs.pressure = spec.pressure;
-  const double h = (2.0 * spec.radius - regular_packing_overlap(spec.radius, s.params.k_n, spec.pressure)) /
-                   std::sqrt(2.0);  // layer height d/√2
+  const double h = (2.0 * spec.radius - regular_packing_overlaps(spec, s.params).pair) / std::sqrt(2.0);  // layer height d/√2
   rs.slabs.axis = 2;
   rs.slabs.cross_section = s.box.length(0) * s.box.length(1);
   for (int l = 0; l <= spec.n_layers; ++l) rs.slabs.edges.push_back(s.particles.position[0].z + (l - 0.5) * h);
@@ -292,7 +353,13 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
     check_particles(sc, s, type, 0.0);
     ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
   }
-  s.params = read_contact(sc, ref_mass);
+  s.params = read_contact(sc, ref_mass, s.density);
+  if (s.params.hertz_mindlin() && type == "random")
+    sc.fail("material.law", "random packings are prepared with the linear law only (packing.type = \"random\"); "
+                            "use a regular, list or file packing with \"hertz_mindlin\"");
+  if (s.params.hertz_mindlin() && type == "regular" && !(sc.get_double("packing.pressure", 0.0, kNonNeg, "Pa") > 0))
+    sc.fail("packing.pressure", "must be > 0 with material.law = \"hertz_mindlin\": touching Hertz spheres carry no "
+                                "stiffness (k_n = 2 E* sqrt(R* delta) = 0) and no sound");
   if (random) {
     rs.pressure = random->build(sc, s, limits.prepare);
     rs.preparation = random->summary();
@@ -314,7 +381,9 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
     s.list = NeighbourList(skin);
   }
   check_particles(sc, s, type, skin);
-  check_overlaps(sc, s, sc.get_double("packing.max_initial_overlap", 0.05, Range::closed(0.0, 1.0), "radii"));
+  const double overlap =
+      check_overlaps(sc, s, sc.get_double("packing.max_initial_overlap", 0.05, Range::closed(0.0, 1.0), "radii"));
+  if (s.params.hertz_mindlin()) set_hertz_reference(sc, s, overlap);
 
   const double m_ij = 0.5 * ref_mass;
   const double t_c = contact_time(s.params.k_n, s.params.gamma_n, m_ij);

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "dem/contact_eval.h"
 #include "dem/contact_point.h"
 
 namespace gw::dem {
@@ -22,6 +23,7 @@ struct Network {
     std::int64_t j;
     Vec3 n;
     double arm_i, arm_j;
+    double k_n, k_t;  ///< the law's incremental stiffnesses at this contact (contact_eval.h)
   };
   std::vector<Link> links;
   std::vector<double> sm, si;
@@ -40,15 +42,21 @@ struct Network {
         const std::uint32_t j = s.list.partner()[e];
         const Vec3 l = pair_branch(P.position[i], P.position[j], s.list.shift(s.list.shift_code()[e]));
         const double r = norm(l), delta = P.radius[i] + P.radius[j] - r;
-        if (delta > 0)
-          links.push_back({i, j, (1.0 / r) * l, pair_lever_arm(P.radius[i], delta), pair_lever_arm(P.radius[j], delta)});
+        if (delta > 0) {
+          const Vec3 nrm = (1.0 / r) * l;
+          const ContactEval c = evaluate_pair(s.params, P.radius[i], P.radius[j], delta, 0.0, nrm, {}, {}, false);
+          links.push_back({i, j, nrm, pair_lever_arm(P.radius[i], delta), pair_lever_arm(P.radius[j], delta), c.k_n, c.k_t});
+        }
       }
     for (std::size_t w = 0; w < s.walls.size(); ++w) {
       const Wall& wall = s.walls[w];
       const Vec3 nrm = wall_normal(wall);
       for (std::uint32_t i : s.wall_candidates[w]) {
         const double delta = wall_overlap(wall, P.position[i], P.radius[i]);
-        if (delta > 0) links.push_back({i, -1, nrm, wall_lever_arm(P.radius[i], delta), 0.0});
+        if (delta > 0) {
+          const ContactEval c = evaluate_wall(s.params, P.radius[i], delta, 0.0, nrm, {}, {}, false);
+          links.push_back({i, -1, nrm, wall_lever_arm(P.radius[i], delta), 0.0, c.k_n, c.k_t});
+        }
       }
     }
   }
@@ -56,7 +64,7 @@ struct Network {
 
 /// y = M^{-1/2} K M^{-1/2} x for the linearised network; x, y hold 6 values per particle (u, θ).
 template <bool kTangential, int kBlock>
-void apply(const Network& net, double k_n, double k_t, const std::vector<double>& x, std::vector<double>& y) {
+void apply(const Network& net, const std::vector<double>& x, std::vector<double>& y) {
   constexpr bool kT = (kBlock & kTrans) != 0, kR = (kBlock & kRot) != 0;
   std::fill(y.begin(), y.end(), 0.0);
   auto u = [&](std::size_t i) { return Vec3{x[6 * i], x[6 * i + 1], x[6 * i + 2]} * net.sm[i]; };
@@ -77,9 +85,9 @@ void apply(const Network& net, double k_n, double k_t, const std::vector<double>
     }
     if constexpr (kTangential) d -= cross(w, c.n);
     const double dn = dot(d, c.n);
-    Vec3 f = (-k_n * dn) * c.n;  // force on i
+    Vec3 f = (-c.k_n * dn) * c.n;  // force on i
     Vec3 ft{};
-    if constexpr (kTangential) ft = -k_t * (d - dn * c.n);
+    if constexpr (kTangential) ft = -c.k_t * (d - dn * c.n);
     f += ft;
     const Vec3 nxf = cross(c.n, ft);
     add(c.i, f, -c.arm_i * nxf);
@@ -88,12 +96,11 @@ void apply(const Network& net, double k_n, double k_t, const std::vector<double>
 }
 
 /// apply() with its compile-time choices made from the run-time ones.
-void apply(const Network& net, const ContactParams& p, bool tangential, int block, const std::vector<double>& x,
-           std::vector<double>& y) {
-  if (!tangential) apply<false, kTrans>(net, p.k_n, p.k_t, x, y);
-  else if (block == kTrans) apply<true, kTrans>(net, p.k_n, p.k_t, x, y);
-  else if (block == kRot) apply<true, kRot>(net, p.k_n, p.k_t, x, y);
-  else apply<true, kBoth>(net, p.k_n, p.k_t, x, y);
+void apply(const Network& net, bool tangential, int block, const std::vector<double>& x, std::vector<double>& y) {
+  if (!tangential) apply<false, kTrans>(net, x, y);
+  else if (block == kTrans) apply<true, kTrans>(net, x, y);
+  else if (block == kRot) apply<true, kRot>(net, x, y);
+  else apply<true, kBoth>(net, x, y);
 }
 
 /// Largest eigenvalue of a symmetric tridiagonal matrix (diagonal `a`, off-diagonal `b`) by bisection on
@@ -141,7 +148,7 @@ double lanczos_max(const System& s, bool tangential, int block, int max_it, int*
   double b_prev = 0, top_prev = 0;
   const int m = static_cast<int>(std::min<std::size_t>(max_it, dim));
   for (int it = 0; it < m; ++it) {
-    apply(net, s.params, tangential, block, q, w);
+    apply(net, tangential, block, q, w);
     double a = 0;
     for (std::size_t k = 0; k < dim; ++k) a += w[k] * q[k];
     double nb = 0;
@@ -183,14 +190,17 @@ double isolated_pair_max(const System& s, bool tangential, int block) {
   pair.box.lo = {-10 * a, -10 * a, -10 * a};
   pair.box.hi = {10 * a, 10 * a, 10 * a};
   pair.particles.add({0, 0, 0}, a, rho);
-  pair.particles.add({0, 0, 2 * a * (1 - 1e-9)}, a, rho);
+  // Touching (the linear law's stiffness does not depend on the overlap), or for Hertz–Mindlin at the
+  // reference overlap, the stiffest the scene's contacts are expected to reach.
+  const double delta = s.params.hertz_mindlin() ? s.params.hm.reference_overlap : 2 * a * 1e-9;
+  pair.particles.add({0, 0, 2 * a - delta}, a, rho);
   pair.list = NeighbourList(0.1 * a);
   pair.list.build(pair.particles.position, pair.particles.radius, pair.box);
   int it = 0;
   double lam = lanczos_max(pair, tangential, block, 12, &it);
   System wall_sys = pair;
   wall_sys.particles = Particles{};
-  wall_sys.particles.add({0, 0, a * (1 - 1e-9)}, a, rho);
+  wall_sys.particles.add({0, 0, a - (s.params.hertz_mindlin() ? delta : a * 1e-9)}, a, rho);
   Wall w;
   w.axis = 2;
   w.side = -1;
@@ -239,7 +249,7 @@ std::vector<double> network_stiffness_product(const System& s, const std::vector
   std::fill(net.sm.begin(), net.sm.end(), 1.0);  // K x, not M^{-1/2} K M^{-1/2} x
   std::fill(net.si.begin(), net.si.end(), 1.0);
   std::vector<double> y(x.size());
-  apply(net, s.params, s.params.k_t > 0 && s.params.mu > 0, kBoth, x, y);
+  apply(net, s.params.k_t > 0 && s.params.mu > 0, kBoth, x, y);
   return y;
 }
 

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "dem/contact_eval.h"
 #include "dem/contact_forces.h"
 #include "dem/contact_point.h"
 #include "dem/system.h"
@@ -20,10 +21,16 @@ using namespace gw::dem;
 
 inline constexpr double kDt = 1e-7;  // the step of law_forces [s]
 
-/// Four spheres on a bottom wall at z = 0, two of them touching it, three touching each other.
-inline System cluster() {
+/// Four spheres on a bottom wall at z = 0, two of them touching it, three touching each other; with the
+/// linear law, or with `hertz` the Hertz–Mindlin law (E* = 1e9 Pa, G* = 4e8 Pa: k_n ≈ 4e3–6e3 N/m at
+/// these overlaps, the nonlinear force's curvature resolved by the central difference to ~(h/δ)²).
+inline System cluster(bool hertz = false) {
   System s;
   s.params = {1e5, 0.0, 3e4, 0.0, 1e6, DashpotTension::kAllow};  // μ large: every contact sticks
+  if (hertz) {
+    s.params.law = ContactLawKind::kHertzMindlin;
+    s.params.hm = {1e9, 4e8, 0.0, 2000, 1e-5};
+  }
   s.density = 2000;
   s.box.lo = {-0.01, -0.01, -0.01};
   s.box.hi = {0.01, 0.01, 0.01};
@@ -71,7 +78,8 @@ inline std::vector<double> geometric_product(const System& s, const std::vector<
     if (delta <= 0) continue;
     const Vec3 n = (1.0 / r) * l;
     const Vec3 du{q[6 * i] - q[6 * j], q[6 * i + 1] - q[6 * j + 1], q[6 * i + 2] - q[6 * j + 2]};
-    const Vec3 g = (-s.params.k_n * delta / r) * (du - dot(du, n) * n);  // −(f_n/r) Δu_⊥, f_n = k δ
+    const double f_n = evaluate_pair(s.params, P.radius[i], P.radius[j], delta, 0.0, n, {}, {}, false).f_n;
+    const Vec3 g = (-f_n / r) * (du - dot(du, n) * n);  // −(f_n/r) Δu_⊥, f_n the law's static force
     for (int d = 0; d < 3; ++d) y[6 * i + d] += g[d], y[6 * j + d] -= g[d];
   }
   return y;

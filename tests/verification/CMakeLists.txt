@@ -13,5 +13,5 @@ endif()
 gw_add_test(verification_dem LABEL verification
   SOURCES dem/test_collision.cpp dem/test_conservation.cpp dem/test_static_packing.cpp
           dem/test_friction_rotation.cpp dem/test_stability.cpp dem/test_waves.cpp
-          dem/test_preparation.cpp dem/test_dissipation.cpp
+          dem/test_preparation.cpp dem/test_dissipation.cpp dem/test_hertz_mindlin.cpp
   LIBS gw_dem gw_common gw_analysis)

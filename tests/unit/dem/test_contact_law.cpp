@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "dem/contact_law.h"
+#include "dem/hertz_mindlin_law.h"
 #include "dem/engine.h"
 #include "dem/system.h"
 
@@ -212,4 +213,47 @@ TEST_CASE("rigid rotation of a contacting pair rotates the forces and keeps thei
   CHECK(a1[0] == Approx(a0[0]).epsilon(1e-12));
   CHECK(a1[1] == Approx(a0[1]).epsilon(1e-10));
   CHECK(a0[1] > 0);
+}
+
+// Hertz–Mindlin (dem/hertz_mindlin_law.h): the normal force, its stiffness and energy are one family
+// (k_n = dF/dδ and F = dE/dδ, checked by central differences to 1e-8: the h² error at h = 1e-4 δ is
+// 1e-9 relative); the tangential spring is incremental, dF_t = −k_t(a_c) dξ with k_t = 8 G* a_c: a change
+// of the overlap alone keeps the force, and the next displacement meets the new stiffness.
+TEST_CASE("Hertz-Mindlin law: force, stiffness and energy agree; the tangential spring is incremental", "[unit][dem][hertz]") {
+  ContactParams p;
+  p.law = ContactLawKind::kHertzMindlin;
+  p.hm = {3.6e10, 1.5e10, 0.0, 2500, 0.0};
+  p.mu = 0.5;
+  const double a = 1e-4, delta = 2e-8, r_star = 0.5 * a;
+  const auto at = [&](double d) { return HertzMindlinLaw::at(p, a, a, d); };
+  const auto force = [&](double d) { return HertzMindlinLaw::elastic_normal(p, at(d), d); };
+  const auto energy = [&](double d) { return HertzMindlinLaw::normal_energy(p, at(d), d); };
+  CHECK(force(delta) == Approx(4.0 / 3.0 * p.hm.e_star * std::sqrt(r_star) * std::pow(delta, 1.5)).epsilon(1e-14));
+  const double h = 1e-4 * delta;
+  CHECK((force(delta + h) - force(delta - h)) / (2 * h) == Approx(at(delta).k_n).epsilon(1e-8));
+  CHECK((energy(delta + h) - energy(delta - h)) / (2 * h) == Approx(force(delta)).epsilon(1e-8));
+  CHECK(HertzMindlinLaw::normal(p, at(delta), delta, 0.0) == force(delta));
+  CHECK(HertzMindlinLaw::normal(p, at(-1e-9), -1e-9, -1.0) == 0.0);  // open: a_c = 0, no dashpot either
+
+  const Vec3Of<double> n{0.0, 0.0, 1.0}, vt{1e-3, 0.0, 0.0}, zero{0.0, 0.0, 0.0};
+  const double dt = 1e-8, shift = 1e-3 * dt;  // the tangential displacement of one step [m]
+  Vec3Of<double> s = zero, f = zero;
+  const double fn = force(delta);
+  REQUIRE_FALSE(law_tangential<HertzMindlinLaw>(p, at(delta), n, vt, zero, fn, dt, s, f));
+  const double k_t = 8.0 * p.hm.g_star * at(delta).a;
+  CHECK(f.x == Approx(-k_t * shift).epsilon(1e-14));
+  // The spring's energy factor: |f_t|² / (2 k_t) = h |ζ|².
+  CHECK(HertzMindlinLaw::spring_energy(p, a, a, delta) * dot(s, s) == Approx(f.x * f.x / (2 * k_t)).epsilon(1e-12));
+  // Overlap ×4 (a_c ×2), no tangential motion: the force is kept.
+  const double delta2 = 4 * delta, fx = f.x;
+  REQUIRE_FALSE(law_tangential<HertzMindlinLaw>(p, at(delta2), n, zero, zero, force(delta2), dt, s, f));
+  CHECK(f.x == Approx(fx).epsilon(1e-14));
+  // The next step's displacement meets the stiffness at a_c ×2.
+  REQUIRE_FALSE(law_tangential<HertzMindlinLaw>(p, at(delta2), n, vt, zero, force(delta2), dt, s, f));
+  CHECK(f.x - fx == Approx(-2.0 * k_t * shift).epsilon(1e-9));
+  // Coulomb: a large displacement caps |f_t| at μ f_n and leaves the spring on the cone, −8 G* ζ = f_t.
+  const Vec3Of<double> fast{10.0, 0.0, 0.0};
+  REQUIRE(law_tangential<HertzMindlinLaw>(p, at(delta2), n, fast, zero, force(delta2), dt, s, f));
+  CHECK(f.x == Approx(-p.mu * force(delta2)).epsilon(1e-14));
+  CHECK(-8.0 * p.hm.g_star * s.x == Approx(f.x).epsilon(1e-14));
 }

@@ -26,20 +26,25 @@ using namespace gw::test;
 
 TEST_CASE("the stability operator is the numerical derivative of the contact law, arms and springs",
           "[unit][dem][stability]") {
-  System s = cluster();
-  Engine engine(s, kDt);  // the list, the wall candidates, zero springs and the rotational arrays
-  StepCounters c;
-  pair_forces<true, false>(s, kDt, c);
-  wall_forces<true, false>(s, kDt, c);
-  REQUIRE(c.n_wall_contacts == 2);
-  REQUIRE(c.n_contacts >= 2);
-  const std::vector<double> q = random_direction(s.particles.size());
-  const std::vector<double> numeric = law_derivative(s, q, 1e-10);
-  std::vector<double> expected = network_stiffness_product(s, q);
-  const std::vector<double> geo = geometric_product(s, q);
-  for (std::size_t k = 0; k < q.size(); ++k) expected[k] += geo[k];
-  CHECK(worst(numeric, expected, 0) < 1e-7);
-  CHECK(worst(numeric, expected, 1) < 1e-7);
-  // The geometric term is what the operator leaves out, and it is resolved here (not round-off).
-  CHECK(worst(network_stiffness_product(s, q), expected, 0) > 1e-4);
+  for (bool hertz : {false, true}) {
+    INFO((hertz ? "Hertz-Mindlin" : "linear"));
+    // Hertz–Mindlin: k_n = 2 E* a_c and the incremental k_t = 8 G* a_c per contact; the central difference of
+    // the δ^{3/2} force has the error (h/δ)²/8 ≈ 1e-11 besides the round-off above.
+    System s = cluster(hertz);
+    Engine engine(s, kDt);  // the list, the wall candidates, zero springs and the rotational arrays
+    StepCounters c;
+    pair_forces<true, false>(s, kDt, c);
+    wall_forces<true, false>(s, kDt, c);
+    REQUIRE(c.n_wall_contacts == 2);
+    REQUIRE(c.n_contacts >= 2);
+    const std::vector<double> q = random_direction(s.particles.size());
+    const std::vector<double> numeric = law_derivative(s, q, 1e-10);
+    std::vector<double> expected = network_stiffness_product(s, q);
+    const std::vector<double> geo = geometric_product(s, q);
+    for (std::size_t k = 0; k < q.size(); ++k) expected[k] += geo[k];
+    CHECK(worst(numeric, expected, 0) < 1e-7);
+    CHECK(worst(numeric, expected, 1) < 1e-7);
+    // The geometric term is what the operator leaves out, and it is resolved here (not round-off).
+    CHECK(worst(network_stiffness_product(s, q), expected, 0) > 1e-4);
+  }
 }

@@ -146,6 +146,11 @@ void check_local_heap(long long file, const std::string& path, const std::string
   std::uint64_t next = little_endian(h + 8 + z.lengths, z.lengths);
   const std::uint64_t data = little_endian(h + 8 + 2 * z.lengths, z.offsets);
   const std::uint64_t field = 2 * z.lengths;
+  // The data segment lies inside the file (libhdf5 reads the prefix and a contiguous segment as one
+  // image of prefix + size bytes; a size near 2⁶⁴ made it copy a negative length, crash-885a…).
+  unsigned char last = 0;
+  if (size > (std::uint64_t{1} << 40) || data + size < data || (size > 0 && !read_raw(file, data + size - 1, 1, &last)))
+    refuse(path, object, "its group's local heap claims a data segment outside the file");
   for (std::uint64_t blocks = 0; next != kFreeNull; ++blocks) {
     if (blocks > size / field) refuse(path, object, "its group's local heap has a free list that loops");
     if (next > size || size - next < field) refuse(path, object, "its group's local heap has a free block outside the heap");

@@ -215,7 +215,8 @@ GW_LANE_INLINE TangentialResult tangential_force(const ContactParams& p, const V
 /// The spring rotation alone (used by tests): ξ projected on the plane normal to n, length kept.
 GW_LANE_INLINE Vec3 rotate_spring(const Vec3& spring, const Vec3& n) {
   // k_t = 1, no dashpot, no cap; μ = 1e100 (not 1e300) keeps μ² finite.
-  const ContactParams unit{0, 0, 1, 0, 1e100, DashpotTension::kAllow};
+  ContactParams unit;
+  unit.k_t = 1.0, unit.mu = 1e100;
   return -1.0 * tangential_force(unit, n, {}, 1.0, spring, 0.0).force;
 }
 

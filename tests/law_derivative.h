@@ -26,10 +26,10 @@ inline constexpr double kDt = 1e-7;  // the step of law_forces [s]
 /// these overlaps, the nonlinear force's curvature resolved by the central difference to ~(h/δ)²).
 inline System cluster(bool hertz = false) {
   System s;
-  s.params = {1e5, 0.0, 3e4, 0.0, 1e6, DashpotTension::kAllow};  // μ large: every contact sticks
+  s.params.k_n = 1e5, s.params.k_t = 3e4, s.params.mu = 1e6;  // μ large: every contact sticks
   if (hertz) {
     s.params.law = ContactLawKind::kHertzMindlin;
-    s.params.hm = {1e9, 4e8, 0.0, 2000, 1e-5};
+    s.params.hm.e_star = 1e9, s.params.hm.g_star = 4e8, s.params.hm.density = 2000;
   }
   s.density = 2000;
   s.box.lo = {-0.01, -0.01, -0.01};

@@ -370,5 +370,13 @@ TEST_CASE("a group heap whose free list loops or leaves the heap is refused befo
   refused("free block outside the heap");
   corrupt([&](std::vector<char>& b, std::size_t block, std::uint64_t, std::uint64_t size) { put64(b, block + 8, size + 1); });
   refused("free block of a wrong size");
+  // A data segment claiming 2^62 bytes (libhdf5 would copy prefix + size bytes as one image).
+  {
+    std::vector<char> bytes = good;
+    for (std::size_t h : heaps) put64(bytes, h + 8, std::uint64_t{1} << 62);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  refused("data segment outside the file");
   std::remove(path.c_str());
 }

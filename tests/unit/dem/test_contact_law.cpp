@@ -219,10 +219,10 @@ TEST_CASE("rigid rotation of a contacting pair rotates the forces and keeps thei
 // (k_n = dF/dδ and F = dE/dδ, checked by central differences to 1e-8: the h² error at h = 1e-4 δ is
 // 1e-9 relative); the tangential spring is incremental, dF_t = −k_t(a_c) dξ with k_t = 8 G* a_c: a change
 // of the overlap alone keeps the force, and the next displacement meets the new stiffness.
-TEST_CASE("Hertz-Mindlin law: force, stiffness and energy agree; the tangential spring is incremental", "[unit][dem][hertz]") {
+TEST_CASE("Hertz-Mindlin law: force, stiffness and energy agree, and the tangential spring is incremental", "[unit][dem][hertz]") {
   ContactParams p;
   p.law = ContactLawKind::kHertzMindlin;
-  p.hm = {3.6e10, 1.5e10, 0.0, 2500, 0.0};
+  p.hm.e_star = 3.6e10, p.hm.g_star = 1.5e10, p.hm.density = 2500;
   p.mu = 0.5;
   const double a = 1e-4, delta = 2e-8, r_star = 0.5 * a;
   const auto at = [&](double d) { return HertzMindlinLaw::at(p, a, a, d); };

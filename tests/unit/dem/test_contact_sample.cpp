@@ -33,7 +33,7 @@ namespace {
 /// random velocity and spin field of 1e-3 m/s so that springs load and some contacts slide.
 System make_system(double mu, double gamma_t, bool walls) {
   System s;
-  s.params = {1e5, 0.04, 2e4, gamma_t, mu, DashpotTension::kAllow};
+  s.params = {1e5, 0.04, 2e4, gamma_t, mu, DashpotTension::kAllow, ContactLawKind::kLinear, {}};
   RegularPackingSpec spec;
   spec.n_x = 10, spec.n_y = 9, spec.n_layers = 8, spec.pressure = 62e3, spec.periodic_z = !walls;
   build_regular_packing(spec, s.params.k_n, s);

@@ -82,7 +82,7 @@ void reference_pair(const System& s, std::size_t e, double dt, Expected& ex) {
 System make_pairs(double gamma_t, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.9e-3, 1.1e-3), gap(-2e-5, 5e-6);
   System s;
-  s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow};
+  s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow, ContactLawKind::kLinear, {}};
   s.box.hi = {0.1, 0.1, 0.03};
   s.box.periodic = {true, true, true};
   s.list = NeighbourList(0.1e-3);
@@ -149,7 +149,7 @@ double kick_error(const System& s, const std::vector<Vec3>& v0, const std::vecto
 /// a_i ≠ a_j and some contacts open) and springs and velocities as in randomise_state.
 System make_lattice(double gamma_t) {
   System s;
-  s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow};
+  s.params = {1e5, 0.04, 2e4, gamma_t, 0.3, DashpotTension::kAllow, ContactLawKind::kLinear, {}};
   RegularPackingSpec spec;
   spec.n_x = 10, spec.n_y = 9, spec.n_layers = 8, spec.pressure = 62e3, spec.periodic_z = true;
   build_regular_packing(spec, s.params.k_n, s);

@@ -35,6 +35,7 @@
 #include "dem/engine.h"
 #include "dem/perturbation.h"
 #include "dem/regular_packing.h"
+#include "tests/dem_column.h"
 
 namespace an = gw::analysis;
 namespace dem = gw::dem;
@@ -42,35 +43,6 @@ namespace dem = gw::dem;
 namespace {
 
 constexpr int kLayers = 32;
-
-/// The analysis fabric of the DEM's current contact network (k_n, k_t from the contact parameters).
-an::Fabric fabric_of(const dem::System& s) {
-  an::Fabric fab;
-  for (std::size_t p = 0; p < s.particles.size(); ++p) {
-    const gw::Vec3& x = s.particles.position[p];
-    fab.position.emplace_back(x.x, x.y, x.z);
-  }
-  fab.radius = s.particles.radius;
-  fab.mass = s.particles.mass;
-  fab.lo = Eigen::Vector3d(s.box.lo.x, s.box.lo.y, s.box.lo.z);
-  fab.hi = Eigen::Vector3d(s.box.hi.x, s.box.hi.y, s.box.hi.z);
-  fab.periodic = s.box.periodic;
-  for (const dem::FabricContact& c : dem::extract_fabric(s).contacts) {
-    an::Contact k;
-    k.i = c.i;
-    k.j = c.j;
-    k.branch = Eigen::Vector3d(c.branch.x, c.branch.y, c.branch.z);
-    k.normal = Eigen::Vector3d(c.normal.x, c.normal.y, c.normal.z);
-    k.overlap = c.overlap;
-    k.f_n = c.f_n;
-    k.f_t = Eigen::Vector3d(c.f_t.x, c.f_t.y, c.f_t.z);
-    k.k_n = s.params.k_n;
-    k.k_t = s.params.k_t;
-    k.sliding = c.sliding;
-    fab.contacts.push_back(k);
-  }
-  return fab;
-}
 
 /// Relative distance of `omega` to the nearest of `candidates`.
 double nearest(const std::vector<double>& candidates, double omega) {
@@ -107,13 +79,9 @@ ColumnRecord simulate() {
   dem::Engine engine(sys, dt);
   if (engine.kernel_name() != "frictional+periodic") throw std::logic_error("unexpected kernel " + engine.kernel_name());
 
-  dem::Slabs slabs;
-  slabs.axis = 2;
-  const double h = (sys.box.hi.z - sys.box.lo.z) / kLayers;
-  for (int l = 0; l <= kLayers; ++l) slabs.edges.push_back(sys.box.lo.z + l * h);
-  slabs.cross_section = (sys.box.hi.x - sys.box.lo.x) * (sys.box.hi.y - sys.box.lo.y);
+  const dem::Slabs slabs = gw::test::layer_slabs(sys, kLayers);
   const std::vector<gw::Vec3> position0 = sys.particles.position;
-  an::Fabric fab = fabric_of(sys);  // the static network the lattice sees
+  an::Fabric fab = gw::test::analysis_fabric(sys);  // the static network the lattice sees
 
   for (auto [kind, dir, amp] : {std::tuple{dem::LayerPerturbation::Kind::kKick, 2, 1e-5},
                                 std::tuple{dem::LayerPerturbation::Kind::kKick, 0, 1e-5},
@@ -126,21 +94,8 @@ ColumnRecord simulate() {
     dem::apply_perturbation(sys, slabs, pert);
   }
 
-  an::ProbeSeries probes;
-  for (int l = 0; l < kLayers; ++l) probes.z.push_back(slabs.centre(static_cast<std::size_t>(l)));
-  probes.thickness.assign(kLayers, h);
-  const int n_samples = 2000, stride = 5;  // record 2 ms ≈ 7 periods of the slowest mode (S, n = 1)
-  for (int i = 0; i < n_samples; ++i) {
-    const dem::SlabAverages avg = dem::slab_averages(sys, slabs, position0);
-    probes.time.push_back(sys.time);
-    for (int l = 0; l < kLayers; ++l)
-      for (int a = 0; a < 3; ++a) {
-        probes.displacement.push_back(avg.displacement[static_cast<std::size_t>(l)][a]);
-        probes.velocity.push_back(avg.velocity[static_cast<std::size_t>(l)][a]);
-        probes.angular_velocity.push_back(avg.angular_velocity[static_cast<std::size_t>(l)][a]);
-      }
-    engine.run(stride);
-  }
+  // Record 2 ms ≈ 7 periods of the slowest mode (S, n = 1).
+  const an::ProbeSeries probes = gw::test::record_layers(engine, slabs, position0, 2000, 5);
   return {fab, probes, dt, sys.counters.n_sliding};
 }
 

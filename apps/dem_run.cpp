@@ -93,6 +93,7 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
                 rs.name.c_str(), sys.particles.size(), t_c, r, st.omega_max, st.omega_translation,
                 st.omega_rotation, st.dt_critical, rs.dt, t_c / rs.dt);
   if (o.restart.empty()) check_stability(o, rs, st, t_c);
+  rs.dt_critical = st.dt_critical;  // the run rechecks a Hertz–Mindlin packing's dt against it
   else if (!o.quiet)
     std::printf("restarting from %s after step %lld of %lld\n", o.restart.c_str(),
                 static_cast<long long>(so_far.steps_done), static_cast<long long>(rs.n_steps));

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "dem/contact_eval.h"
+#include "dem/contact_point.h"
 #include "dem/engine.h"
 #include "dem/perturbation.h"
 
@@ -72,6 +74,47 @@ bool blown_up(const System& s, const RunSettings& rs, std::int64_t k, double e, 
   return true;
 }
 
+/// The Hertz–Mindlin law stiffens with the overlap (k_n = 2 E* √(R* δ)): at a check the largest
+/// ω² ~ k_n / m* over the contacts is compared with the one dt_critical was estimated for (the reference
+/// pair of contact_params.h), and the limit scaled by √(ω²_ref / ω²_max). Sets res.blew_up and the message
+/// when dt is above it (a run that would go unstable stops with its output kept, unless allowed).
+bool stiffened_beyond_dt(const System& s, const RunSettings& rs, std::int64_t k, RunResult& res) {
+  if (!s.params.hertz_mindlin() || rs.dt_critical <= 0 || rs.allow_unstable_dt) return false;
+  const Particles& P = s.particles;
+  const double m_ref = 0.5 * *std::min_element(P.mass.begin(), P.mass.end());
+  const double w2_ref = s.params.k_n / m_ref;
+  double w2 = 0, delta_at = 0;
+  const auto& start = s.list.row_start();
+  for (std::uint32_t i = 0; i < P.size(); ++i)
+    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
+      const std::uint32_t j = s.list.partner()[e];
+      const Vec3 l = pair_branch(P.position[i], P.position[j], s.list.shift(s.list.shift_code()[e]));
+      const double delta = P.radius[i] + P.radius[j] - norm(l);
+      if (delta <= 0) continue;
+      const double k_n = evaluate_pair(s.params, P.radius[i], P.radius[j], delta, 0.0, {}, {}, {}, false).k_n;
+      const double w = k_n * (P.inv_mass[i] + P.inv_mass[j]);  // k / m*
+      if (w > w2) w2 = w, delta_at = delta;
+    }
+  for (std::size_t wi = 0; wi < s.walls.size(); ++wi)
+    for (std::uint32_t i : s.wall_candidates[wi]) {
+      const double delta = wall_overlap(s.walls[wi], P.position[i], P.radius[i]);
+      if (delta <= 0) continue;
+      const double w = evaluate_wall(s.params, P.radius[i], delta, 0.0, {}, {}, {}, false).k_n * P.inv_mass[i];
+      if (w > w2) w2 = w, delta_at = delta;
+    }
+  if (w2 <= w2_ref) return false;
+  const double limit = rs.dt_critical * std::sqrt(w2_ref / w2);
+  if (rs.dt <= limit) return false;
+  std::ostringstream m;
+  m << "the Hertz-Mindlin packing stiffened at step " << k << " (t = " << s.time << " s): its stiffest contact "
+    << "(overlap " << delta_at << " m) is " << std::sqrt(w2 / w2_ref) << " x faster than the one dt was checked for, "
+    << "so the stable dt is now " << limit << " s < dt = " << rs.dt
+    << " s; lower time.dt, or set time.allow_unstable_dt = true to go on";
+  res.blew_up = true;
+  res.message = m.str();
+  return true;
+}
+
 /// Sizes of the whole series, so that a long record is not copied as it grows.
 void reserve_series(const System& s, const RunSettings& rs, RunRecord& r) {
   if (rs.probe_every <= 0) return;
@@ -131,6 +174,7 @@ void time_loop(Engine& engine, const RunSettings& rs, RunRecord& r, RunResult& r
     res.n_rebuilds = rebuilds_before + (s.list.n_builds() - builds_before);
     const Energies e_k = check || energy ? energies_from_sample(s, sample) : Energies{};
     if (check && blown_up(s, rs, k, e_k.total(), e_scale, res)) break;
+    if (check && stiffened_beyond_dt(s, rs, k, res)) break;
     if (energy) sample_energy(s, e_k, r);
     if (probe) sample_probes(s, rs, r, &sample, &slab_hint);
     if (snapshot) record_snapshot(s, r.position0, sample, r.snapshots);

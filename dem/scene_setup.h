@@ -20,6 +20,9 @@ struct RunSettings {
   double dt = 0;                    ///< [s]
   std::int64_t n_steps = 0;
   bool allow_unstable_dt = false;
+  /// The stable time step of the initial contact network (stability.h), set by the caller that estimated
+  /// it; with Hertz–Mindlin contacts the run rechecks dt against it as the packing stiffens (0: no recheck).
+  double dt_critical = 0;
   std::int64_t energy_every = 100;  ///< steps between energy samples (0: off)
   std::int64_t probe_every = 0;     ///< steps between probe samples (0: off)
   std::int64_t snapshot_every = 0;  ///< steps between per-particle snapshots (0: off; dem/snapshots.h)

@@ -17,7 +17,9 @@
 #include "dem/diagnostics.h"
 #include "dem/engine.h"
 #include "dem/hertz_restitution.h"
+#include "dem/run_driver.h"
 #include "dem/scene_setup.h"
+#include "dem/stability.h"
 
 using namespace gw;
 using namespace gw::dem;
@@ -224,4 +226,33 @@ TEST_CASE("Hertz-Mindlin scenes refuse the linear law's keys and a pressureless 
   std::string no_nu = material(0.5);
   no_nu.replace(no_nu.find("poisson_ratio = 0.2"), 19, "poisson_ratio = 0.5");
   CHECK(error(no_nu + fcc(p)).find("material.poisson_ratio") != std::string::npos);
+}
+
+// The stable dt of a Hertz–Mindlin packing falls as it is compressed (ω ∝ k_n^{1/2} ∝ δ^{1/4}): a column at
+// 1 kPa run at 0.8 of its initial limit, squeezed slowly by a heavy top wall at 100 kPa (the limit falls
+// by up to 100^{1/12} = 1.47), is stopped (blow-up, output kept) once its stiffest contact needs a
+// smaller dt, checked every 10 steps, before the integrator has gone unstable; the same run with the top
+// wall fixed goes to its end.
+TEST_CASE("Hertz-Mindlin: dt is rechecked as the packing stiffens", "[dem][hertz]") {
+  for (bool squeeze : {false, true}) {
+    std::string text = "[scene]\nname = \"squeezed\"\n" + material(0.5, 0.5) +
+                       "[packing]\ntype = \"regular\"\nradius = 1e-4\nn_x = 4\nn_y = 4\nn_layers = 6\npressure = 1e3\n"
+                       "[boundary]\nz = \"walls\"\n[time]\nn_steps = 4000\n";
+    if (squeeze) text += "[walls.top]\nkind = \"stress\"\nstress = 1e5\nmass = 1e-4\n";
+    Scene sc = Scene::from_string(text, "squeeze.toml");
+    System s;
+    RunSettings rs;
+    setup_from_scene(sc, s, rs);
+    { Engine prepare(s, rs.dt); }
+    const StabilityReport st = estimate_stability(s);
+    rs.dt = 0.8 * st.dt_critical;
+    rs.dt_critical = st.dt_critical;
+    rs.check_every = 10;
+    RunRecord rec;
+    const RunResult res = run_simulation(s, rs, rec, RunHooks{});
+    INFO((squeeze ? "squeezed: " : "fixed: ") << res.message);
+    CHECK(res.blew_up == squeeze);
+    if (squeeze) CHECK(res.message.find("stiffened") != std::string::npos);
+    if (squeeze) CHECK(res.steps_done < rs.n_steps);
+  }
 }

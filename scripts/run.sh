@@ -77,6 +77,17 @@ tone_burst() {
   "$bin/wave_report" "$out/tone_burst.h5" --stiffness "$out/tone_burst.stiffness.h5" \
     --continuum "$out/tone_burst.continuum.h5" -o "$out/report/tone_burst" >/dev/null
 }
+# Sound against pressure in Hertz–Mindlin glass beads (data/scenes/hertz_fcc_pressure.toml): the periodic
+# fcc column swept over four decades of pressure, P and S; the report fits the speeds' exponents (1/6).
+hertz_fcc() {
+  local pressures=packing.pressure=1e3,1e4,1e5,1e6
+  "$bin/dem_run" "$scenes/hertz_fcc_pressure.toml" -o "$out/hertz_fcc_P.h5" --summary "$out/hertz_fcc_P.json" -q \
+    --sweep "$pressures"
+  "$bin/dem_run" "$scenes/hertz_fcc_pressure.toml" -o "$out/hertz_fcc_S.h5" --summary "$out/hertz_fcc_S.json" -q \
+    --sweep "$pressures" --set 'perturbation.direction="x"'
+  "$bin/wave_report" "$out/hertz_fcc_P.h5" -o "$out/report/hertz_fcc_P" >/dev/null
+  "$bin/wave_report" "$out/hertz_fcc_S.h5" -o "$out/report/hertz_fcc_S" >/dev/null
+}
 # The same kick in a random polydisperse column: DEM long waves at the relaxed tensor's speeds, short
 # waves scattered. P and S share one packing: the P run prepares it (compression and FIRE) and writes it
 # to packing.reuse, the S run, after it, reads it back (the same inputs; a run that prepared and one that
@@ -92,7 +103,7 @@ random_PS() {
 }
 
 # The job pool: at most jobs_max groups at a time, the longest first.
-groups=(random_PS fig4_band_limited fig3_friction fig4_P fig4_S tone_burst rotational fig2_walls)
+groups=(random_PS fig4_band_limited fig3_friction fig4_P fig4_S tone_burst hertz_fcc rotational fig2_walls)
 pids=()
 for g in "${groups[@]}"; do
   while (($(jobs -rp | wc -l) >= jobs_max)); do wait -n || true; done
@@ -103,10 +114,11 @@ failed=0
 for p in "${pids[@]}"; do wait "$p" || failed=1; done
 
 echo "main job: stage times ($jobs_max chains at a time, each stage's own wall time)"
-stages=(fig2_walls fig3_friction fig4_P fig4_S rotational fig4_band_limited tone_burst random_P random_S)
+stages=(fig2_walls fig3_friction fig4_P fig4_S rotational fig4_band_limited tone_burst hertz_fcc random_P random_S)
 for s in "${stages[@]}"; do
   label=$s
   [ "$s" = fig3_friction ] && label="fig3_friction (5 runs)"
+  [ "$s" = hertz_fcc ] && label="hertz_fcc (P and S, 4 pressures)"
   if [ -f "$logs/$s.time" ]; then
     read -r secs rc <"$logs/$s.time"
     if [ "$rc" = 0 ]; then
@@ -125,6 +137,6 @@ done
 t1=$(date +%s.%N)
 /usr/bin/python3 "$here/scripts/speeds_table.py" "$out"/fig2_walls.json "$out"/fig3_friction.json \
   "$out"/fig4_P.json "$out"/fig4_S.json "$out"/fig4_band_limited.json "$out"/rotational.json "$out"/tone_burst.json \
-  "$out"/random_P.json "$out"/random_S.json
+  "$out"/random_P.json "$out"/random_S.json "$out"/hertz_fcc_P.json "$out"/hertz_fcc_S.json
 printf 'whole chain in %.1f s; run files and JSON summaries in %s\n' "$(echo "$t1 - $t0" | bc)" "$out"
 printf 'report: %s/report/index.html (opens offline in a browser)\n' "$out"

@@ -30,7 +30,8 @@ Rows3 spring_force(const std::array<double, 3>& n, double k_n, double k_t, const
 
 }  // namespace
 
-ContactHessian::ContactHessian(const Fabric& fab, bool normal_only, const std::vector<std::int32_t>& order)
+ContactHessian::ContactHessian(const Fabric& fab, bool normal_only, const std::vector<std::int32_t>& order,
+                               bool prestress)
     : n_particles_(fab.n_particles()) {
   contacts_.reserve(fab.n_contacts());
   for (const Contact& k : fab.contacts) {
@@ -43,6 +44,7 @@ ContactHessian::ContactHessian(const Fabric& fab, bool normal_only, const std::v
     c.alpha_j = pair_lever_arm(fab.radius[static_cast<std::size_t>(k.j)], k.overlap);
     c.k_n = k.k_n;
     c.k_t = (normal_only || k.sliding) ? 0.0 : k.k_t;
+    if (prestress) c.k_g = -k.f_n / k.branch.norm();  // δf = −(f_n/ℓ) P d: a repulsive force turning with l
     contacts_.push_back(c);
   }
   // Pair springs in the order of their first particle: the loop then walks memory nearly linearly.
@@ -76,6 +78,11 @@ void ContactHessian::apply(const DofColumns& x, DofColumns& y) const {
     yi.bottomRows<3>() -= c.alpha_i * g;
     yj.topRows<3>() -= f;
     yj.bottomRows<3>() -= c.alpha_j * g;
+    if (c.k_g != 0) {  // k_g (δ − n⊗n)(u_i − u_j) on the translations only
+      const Rows3 t = spring_force(c.n, 0.0, c.k_g, xi.topRows<3>() - xj.topRows<3>());
+      yi.topRows<3>() += t;
+      yj.topRows<3>() -= t;
+    }
   }
   for (const HessianWall& h : walls_) {
     DofBlock& yp = y[static_cast<std::size_t>(h.p)];
@@ -100,13 +107,20 @@ Eigen::Matrix3d contact_spring(const std::array<double, 3>& n, double k_n, doubl
   return k_n * v * v.transpose() + k_t * (Eigen::Matrix3d::Identity() - v * v.transpose());
 }
 
+Matrix6 geometric_block(const std::array<double, 3>& n, double k_g) {
+  Matrix6 g = Matrix6::Zero();
+  g.topLeftCorner<3, 3>() = contact_spring(n, 0.0, k_g);  // k_g (δ − n⊗n)
+  return g;
+}
+
 std::vector<Matrix6> ContactHessian::diagonal_blocks() const {
   std::vector<Matrix6> d(n_particles_, Matrix6::Zero());
   for (const HessianContact& c : contacts_) {
     const Eigen::Matrix3d k = contact_spring(c.n, c.k_n, c.k_t);
     const Eigen::Matrix<double, 3, 6> bi = contact_map(c.n, c.alpha_i, 1.0), bj = contact_map(c.n, c.alpha_j, -1.0);
-    d[static_cast<std::size_t>(c.i)] += bi.transpose() * k * bi;
-    d[static_cast<std::size_t>(c.j)] += bj.transpose() * k * bj;
+    const Matrix6 g = geometric_block(c.n, c.k_g);
+    d[static_cast<std::size_t>(c.i)] += bi.transpose() * k * bi + g;
+    d[static_cast<std::size_t>(c.j)] += bj.transpose() * k * bj + g;
   }
   for (const HessianWall& h : walls_) {
     const Eigen::Matrix<double, 3, 6> b = contact_map(h.n, h.arm, 1.0);
@@ -126,10 +140,11 @@ Eigen::SparseMatrix<double> ContactHessian::assemble() const {
   for (const HessianContact& c : contacts_) {
     const Eigen::Matrix3d k = contact_spring(c.n, c.k_n, c.k_t);
     const Eigen::Matrix<double, 3, 6> bi = contact_map(c.n, c.alpha_i, 1.0), bj = contact_map(c.n, c.alpha_j, -1.0);
-    add_block(c.i, c.i, bi.transpose() * k * bi);
-    add_block(c.i, c.j, bi.transpose() * k * bj);
-    add_block(c.j, c.i, bj.transpose() * k * bi);
-    add_block(c.j, c.j, bj.transpose() * k * bj);
+    const Matrix6 g = geometric_block(c.n, c.k_g);
+    add_block(c.i, c.i, bi.transpose() * k * bi + g);
+    add_block(c.i, c.j, bi.transpose() * k * bj - g);
+    add_block(c.j, c.i, bj.transpose() * k * bi - g);
+    add_block(c.j, c.j, bj.transpose() * k * bj + g);
   }
   for (const HessianWall& h : walls_) {
     const Eigen::Matrix<double, 3, 6> b = contact_map(h.n, h.arm, 1.0);

@@ -8,6 +8,10 @@
 ///   f = k_t Δ + (k_n − k_t) n (n·Δ)                 (K_c Δ, K_c = k_n n⊗n + k_t (δ − n⊗n))
 ///   Y_i += (f, −α_i n × f),  Y_j += (−f, −α_j n × f) (B_cᵀ f)
 /// and per wall contact (an infinite-mass partner) Δ = u_p + (a − δ) n × θ_p, Y_p += (f, −(a − δ) n × f).
+/// With the prestress (geometric) stiffness on request, a pair contact adds on the centres' relative
+/// displacement d = u_i − u_j the force g = k_g (δ − n⊗n) d, k_g = −f_n/ℓ: Y_i += (g, 0), Y_j += (−g, 0)
+/// (the linearized turn of the central force f_n n with the branch, lattice_dynamics.h; a flat wall's
+/// normal does not turn, so wall contacts have none).
 /// A contact stores 2 indices and 7 numbers (64 bytes) against the 2 × 36 off-diagonal and 2 × 36 diagonal
 /// entries (≈ 1.7 kB with indices) it adds to an assembled H, and the product costs ≈ 45 flops per
 /// contact and column instead of 288: the operator is streamed once per CG iteration for all six columns.
@@ -38,6 +42,7 @@ struct HessianContact {
   double alpha_j = 0;              ///< arm from the centre of j, a_j − δ/2 [m]
   double k_n = 0;                  ///< normal stiffness [N/m]
   double k_t = 0;                  ///< tangential stiffness (0 when sliding or normal_only) [N/m]
+  double k_g = 0;                  ///< geometric stiffness −f_n/ℓ with the prestress, else 0 [N/m]
 };
 
 /// A particle–wall spring of the operator.
@@ -52,8 +57,10 @@ struct HessianWall {
 /// Matrix-free H of a fabric, particles renumbered by `order` (order[old] = new).
 class ContactHessian {
  public:
-  /// Springs of `fabric` (pair and wall contacts); `normal_only` drops every tangential spring.
-  ContactHessian(const Fabric& fabric, bool normal_only, const std::vector<std::int32_t>& order);
+  /// Springs of `fabric` (pair and wall contacts); `normal_only` drops every tangential spring,
+  /// `prestress` adds the geometric stiffness of the loaded pair contacts (file comment).
+  ContactHessian(const Fabric& fabric, bool normal_only, const std::vector<std::int32_t>& order,
+                 bool prestress = false);
 
   /// y = H x for the six columns (y is resized).
   void apply(const DofColumns& x, DofColumns& y) const;
@@ -81,6 +88,10 @@ Eigen::Matrix<double, 3, 6> contact_map(const std::array<double, 3>& n, double a
 
 /// K_c = k_n n⊗n + k_t (δ − n⊗n) [N/m].
 Eigen::Matrix3d contact_spring(const std::array<double, 3>& n, double k_n, double k_t);
+
+/// The 6×6 blocks (i i, i j; j i = i jᵀ, j j = i i) that the geometric stiffness k_g (δ − n⊗n) of a pair
+/// contact adds to H: ±k_g (δ − n⊗n) in the translation rows and columns, zero elsewhere [N/m].
+Matrix6 geometric_block(const std::array<double, 3>& n, double k_g);
 
 /// A cache-friendly particle order: particles sorted by the cell (edge ≈ 2 mean diameters) of a
 /// z-major grid over the box, order[old] = new. Neighbours in space get nearby indices, so the contact

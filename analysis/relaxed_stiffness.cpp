@@ -56,7 +56,7 @@ void add_end(Assembly& as, std::int32_t p, const Eigen::Matrix<double, 3, 6>& b,
 }
 
 Assembly assemble(const Fabric& fab, const VolumeSelection& sel, const std::vector<std::int32_t>& order,
-                  bool normal_only) {
+                  bool normal_only, bool prestress) {
   Assembly as;
   as.xi.assign(fab.n_particles(), DofBlock::Zero());
   as.xi_weighted = as.xi;
@@ -72,6 +72,15 @@ Assembly assemble(const Fabric& fab, const VolumeSelection& sel, const std::vect
     add_end(as, order[static_cast<std::size_t>(k.i)], contact_map(n, a_i, 1.0), kc, l, w);
     add_end(as, order[static_cast<std::size_t>(k.j)], contact_map(n, a_j, -1.0), kc, l, w);
     as.uniform = as.uniform && w == 1.0;
+    if (!prestress) continue;
+    const double f_over_l = k.f_n / k.branch.norm();
+    // C^f: Lᵀ (f_n/ℓ) n⊗n L (the Mandel form of (1/V) f_n ℓ n n n n, since n·E_I·l = ℓ (n⊗n)_I); the
+    // geometric spring k_g P = −(f_n/ℓ) P on d = u_i − u_j + ε·l couples the translations to ε (header).
+    as.a_weighted += w * f_over_l * l.transpose() * contact_spring(n, 1.0, 0.0) * l;
+    const Eigen::Matrix3d kg = contact_spring(n, 0.0, -f_over_l);
+    const Eigen::Matrix<double, 3, 6> u_map = contact_map(n, 0.0, 1.0);  // B_u: the translation of i
+    add_end(as, order[static_cast<std::size_t>(k.i)], u_map, kg, l, w);
+    add_end(as, order[static_cast<std::size_t>(k.j)], -u_map, kg, l, w);
   }
   for (std::size_t c = 0; c < fab.wall_contacts.size(); ++c) {
     // The wall follows the affine strain and does not relax: Δ = ε·l + u_p + (a − δ) n×θ_p, l = (a − δ) n.
@@ -326,9 +335,10 @@ RelaxedStiffness relaxed_stiffness(const Fabric& fab, const AveragingVolume& vol
   if (fab.contacts.empty()) throw InputError("", "fabric", "the packing has no contacts");
   const VolumeSelection sel = select_volume(fab, vol);
   const std::vector<std::int32_t> order = spatial_order(fab);
-  const ContactHessian h(fab, opt.normal_only, order);
-  const Assembly as = assemble(fab, sel, order, opt.normal_only);
+  const ContactHessian h(fab, opt.normal_only, order, opt.prestress);
+  const Assembly as = assemble(fab, sel, order, opt.normal_only, opt.prestress);
   RelaxedStiffness out;
+  if (opt.prestress) out.initial_stress = initial_stress(fab, sel);
   out.volume = sel.volume;
   out.rho_bulk = sel.mass / sel.volume;  // ρ_bulk = Σ m / V
   const std::vector<Matrix6> blocks = h.diagonal_blocks();

@@ -17,8 +17,16 @@
 /// is an upper bound. Ξ lies in the range of H (each term is B_cᵀ K_c^{1/2} times a matrix), so the
 /// zero modes of H (rigid translations, rigid rotations of a non-periodic packing, floppy modes) do not
 /// enter. Exact zero rows (rattlers without contacts, rotations without tangential stiffness) are removed
-/// before solving. The prestress (geometric) stiffness f_n/ℓ of the loaded contacts is neglected, an
-/// O(δ/ℓ) effect. Periodic packings need nothing special: l is the minimum-image branch and q is one
+/// before solving. The prestress (geometric) stiffness of the loaded contacts, an O(δ/ℓ) effect, is
+/// neglected by default. On request (RelaxOptions::prestress) each pair contact adds k_g P on the centres'
+/// relative displacement d = u_i − u_j + ε·l, k_g = −f_n/ℓ (stiffness_tensor.h): H gains Σ B_uᵀ k_g P B_u
+/// (B_u q = u_i − u_j), Ξ gains Σ B_uᵀ k_g P L, and A the C^f term, so that `affine` and `relaxed` are the
+/// Green–Lagrange tensors C^η and the wave tensor is C^η + δ_ik σ⁰_jl (wave_tensor()). The skew part W of
+/// the displacement gradient needs no relaxation of its own: the rotations θ = ω absorb it in Δ, and its
+/// geometric load on particle p, −ω × Σ_c f_n n_c (normals towards p), vanishes when the normal forces
+/// balance on every particle (a static frictionless packing; with friction the neglected geometric terms of
+/// f_t are of the same size). H with the geometric part stays positive semidefinite for a stable packing;
+/// CG needs it. Periodic packings need nothing special: l is the minimum-image branch and q is one
 /// value per particle, so the fluctuation is periodic by construction.
 ///
 /// For a slab the stress response is averaged over the slab with the contact weights w_c of
@@ -86,12 +94,14 @@ struct RelaxOptions {
   double tolerance = 1e-10;               ///< ε of kConjugateGradient: error of C ≤ ε · max_c C_affine,cc (Mandel; header) [1]
   RigidClusterOptions preconditioner;     ///< clusters and smoother of kConjugateGradient
   bool pin_walls = true;                  ///< pin the wall particles along walls without tangential springs (header)
+  bool prestress = false;                 ///< add the geometric stiffness of the loaded pair contacts (header)
 };
 
 /// Affine and relaxed tensors and the solver diagnostics.
 struct RelaxedStiffness {
   Tensor4 affine;            ///< C_affine from A/V (equals affine_stiffness().total) [Pa]
-  Tensor4 relaxed;           ///< C_relaxed [Pa]
+  Tensor4 relaxed;           ///< C_relaxed (C^η with the prestress) [Pa]
+  Eigen::Matrix3d initial_stress = Eigen::Matrix3d::Zero();  ///< σ⁰ with the prestress (stiffness_tensor.h), else 0 [Pa]
   Matrix6 correction;        ///< Mandel matrix of (1/V) Ξᵀ H⁺ Ξ (positive semidefinite for the box) [Pa]
   double volume = 0;         ///< averaging volume [m³]
   double rho_bulk = 0;       ///< Σ m / V [kg/m³]

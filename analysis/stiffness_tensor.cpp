@@ -141,8 +141,43 @@ AffineStiffness affine_sum(const Fabric& fab, const AveragingVolume& vol, bool n
 
 }  // namespace
 
-AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, bool normal_only) {
-  return affine_sum(fab, vol, normal_only, [](const auto& c) { return std::pair<double, double>(c.k_n, c.k_t); });
+AffineStiffness affine_stiffness(const Fabric& fab, const AveragingVolume& vol, bool normal_only, bool prestress) {
+  AffineStiffness out =
+      affine_sum(fab, vol, normal_only, [](const auto& c) { return std::pair<double, double>(c.k_n, c.k_t); });
+  if (!prestress) return out;
+  const VolumeSelection sel = select_volume(fab, vol);
+  out.prestress = prestress_tensor(fab, sel);
+  out.total += out.prestress;  // C^η = C^n + C^t + C^f (header)
+  out.initial_stress = initial_stress(fab, sel);
+  return out;
+}
+
+Eigen::Matrix3d initial_stress(const Fabric& fab, const VolumeSelection& sel) {
+  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  for (std::size_t c = 0; c < fab.n_contacts(); ++c) {
+    const Contact& k = fab.contacts[c];
+    s -= sel.weight[c] * k.f_n * k.branch.norm() * k.normal * k.normal.transpose();  // σ⁰ = −(1/V) Σ w f_n ℓ n⊗n
+  }
+  return s / sel.volume;
+}
+
+Tensor4 prestress_tensor(const Fabric& fab, const VolumeSelection& sel) {
+  Tensor4 cf, unused;
+  for (std::size_t c = 0; c < fab.n_contacts(); ++c) {
+    const Contact& k = fab.contacts[c];
+    if (sel.weight[c] <= 0) continue;
+    // C^f_ijkl = (w/V) f_n ℓ n_i n_j n_k n_l: add_contact's normal part with f_n/ℓ in place of k_n (header)
+    add_contact(k.normal, k.branch.squaredNorm() * sel.weight[c] / sel.volume * k.f_n / k.branch.norm(), 0.0, cf, unused);
+  }
+  return cf;
+}
+
+Tensor4 wave_tensor(const Tensor4& c, const Eigen::Matrix3d& s) {
+  Tensor4 a = c;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int l = 0; l < 3; ++l) a(i, j, i, l) += s(j, l);  // A_ijkl = C_ijkl + δ_ik σ⁰_jl (Wallace 1970)
+  return a;
 }
 
 AffineStiffness affine_viscosity(const Fabric& fab, const AveragingVolume& vol, bool normal_only) {

@@ -15,6 +15,27 @@
 /// then also major-symmetric. Sliding contacts (Coulomb limit) carry no tangential stiffness.
 /// Stress is taken tension positive here; with the granular compression-positive convention of
 /// docs/hdf5_schema.md both stress and strain change sign and C is the same tensor.
+///
+/// Prestress (on request). A pair contact carrying the repulsive force f_n n, n turning with the branch,
+/// answers a relative displacement d = u_i − u_j of the centres (and Δ at the contact point) with
+///   δf = k_n (n·Δ) n + k_t P Δ − (f_n/ℓ) P d,   P = δ − n⊗n,
+/// the last term from δn = P d / ℓ (the geometric stiffness k_g = −f_n/ℓ of lattice_dynamics.h; Alexander
+/// 1998, Phys. Rep. 296, 65). Under a displacement gradient F = ∇u (d = F·l; the particles rotating with
+/// the material, θ = the axial vector of F's skew part, so Δ = ε·l) the energy density is ½ F_ij A_ijkl F_kl,
+///   A_ijkl = C_ijkl + (1/V) Σ w (−f_n/ℓ) P_ik l_j l_l = C^η_ijkl + δ_ik σ⁰_jl,
+///   C^η_ijkl = C^n_ijkl + C^t_ijkl + C^f_ijkl,   C^f_ijkl = (w/V) f_n ℓ n_i n_j n_k n_l,
+///   σ⁰_jl = −(1/V) Σ w f_n ℓ n_j n_l                                   (tension positive)
+/// (split with P_ik = δ_ik − n_i n_k). C^η has the minor and major symmetries: it is the second
+/// derivative of the energy per volume with respect to the Green–Lagrange strain at the loaded state,
+/// (1/V) Σ [V''(ℓ) − V'(ℓ)/ℓ] l l l l with V' = −f_n, V'' = k_n. A is major- but not minor-symmetric:
+/// it is the tensor of the wave equation on a prestressed medium, ρ ü_i = A_ijkl u_k,jl, whose
+/// Christoffel matrix Γ_ik = A_ijkl n_j n_l = C^η_ijkl n_j n_l + δ_ik (n·σ⁰·n) gives the long-wave speeds of
+/// lattice_dynamics.h with LatticeOptions::prestress (Wallace 1970, Solid State Phys. 25, 301: the
+/// coefficients C + δσ of small-amplitude waves in a stressed crystal). With prestress, `total` is C^η
+/// (stored and rotated like any elastic tensor) and `initial_stress` σ⁰; wave_tensor() forms A. Only the
+/// pair contacts' normal forces enter (as in lattice_dynamics.h): a flat wall's normal does not turn, and
+/// the tangential forces' geometric terms are neglected, so σ⁰ equals the static stress of fabric_stress()
+/// (with the opposite sign) only when f_t = 0 and the volume is the box.
 #include <string>
 #include <vector>
 
@@ -62,7 +83,9 @@ VolumeSelection select_volume(const Fabric& fabric, const AveragingVolume& vol);
 struct AffineStiffness {
   Tensor4 normal;      ///< Σ over contacts of the normal-spring part [Pa]
   Tensor4 tangential;  ///< the tangential-spring part (zero with normal_only) [Pa]
-  Tensor4 total;       ///< normal + tangential [Pa]
+  Tensor4 total;       ///< normal + tangential (+ prestress) [Pa]
+  Tensor4 prestress;   ///< C^f of the header with the prestress, else zero [Pa]
+  Eigen::Matrix3d initial_stress = Eigen::Matrix3d::Zero();  ///< σ⁰ (tension positive) with the prestress, else 0 [Pa]
   double volume = 0;   ///< averaging volume V [m³]
   double rho_bulk = 0; ///< bulk density Σ m / V [kg/m³]
   std::size_t n_contacts = 0;  ///< contacts that contributed
@@ -70,8 +93,21 @@ struct AffineStiffness {
 };
 
 /// Affine stiffness of the fabric over `vol`; `normal_only` drops the tangential springs (the seed's
-/// comparison). Throws gw::InputError for a fabric without contacts or an empty volume.
-AffineStiffness affine_stiffness(const Fabric& fabric, const AveragingVolume& vol, bool normal_only = false);
+/// comparison), `prestress` adds C^f and σ⁰ (header). Throws gw::InputError for a fabric without
+/// contacts or an empty volume.
+AffineStiffness affine_stiffness(const Fabric& fabric, const AveragingVolume& vol, bool normal_only = false,
+                                 bool prestress = false);
+
+/// σ⁰ = −(1/V) Σ_c w_c f_n ℓ n⊗n over the pair contacts of `sel` (header; tension positive) [Pa].
+Eigen::Matrix3d initial_stress(const Fabric& fabric, const VolumeSelection& sel);
+
+/// C^f = (1/V) Σ_c w_c f_n ℓ n⊗n⊗n⊗n over the pair contacts of `sel` (header) [Pa].
+Tensor4 prestress_tensor(const Fabric& fabric, const VolumeSelection& sel);
+
+/// The wave-equation tensor A_ijkl = C_ijkl + δ_ik σ⁰_jl of a prestressed medium (header): its Christoffel
+/// matrix A_ijkl n_j n_l gives the small-amplitude wave speeds. Major- but not minor-symmetric, so its
+/// Voigt and Mandel forms are not meaningful; pass it to christoffel() only [Pa].
+Tensor4 wave_tensor(const Tensor4& c, const Eigen::Matrix3d& initial_stress);
 
 /// The affine (uniform strain-rate) viscosity tensor η of the contact dashpots over `vol`, in the same
 /// way as the stiffness with γ in place of k: every particle follows u̇_p = ε̇·x_p without rotating, the

@@ -19,6 +19,7 @@ add_library(gw_analysis STATIC
   damped_waves.cpp
   attenuation.cpp
   effective_medium.cpp
+  hertz_fcc.cpp
   wall_burst.cpp
   dispersion.cpp
   probe_series.cpp

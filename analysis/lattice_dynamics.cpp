@@ -236,4 +236,12 @@ std::array<double, 3> long_wave_speeds(const LatticeCell& cell, const Eigen::Vec
   return v;
 }
 
+std::array<double, 3> long_wave_limit(const LatticeCell& cell, const Eigen::Vector3d& direction, double k_small) {
+  const std::array<double, 3> v1 = long_wave_speeds(cell, direction, k_small);
+  const std::array<double, 3> v2 = long_wave_speeds(cell, direction, 0.5 * k_small);
+  std::array<double, 3> v{};
+  for (std::size_t b = 0; b < 3; ++b) v[b] = (4.0 * v2[b] - v1[b]) / 3.0;  // Richardson: the (kℓ)² term cancels
+  return v;
+}
+
 }  // namespace gw::analysis

@@ -141,4 +141,9 @@ std::vector<double> frequencies_seen_by(const std::vector<BlochMode>& modes, int
 /// no other zero modes (no rattlers; with k_t = 0 the free rotations are zero modes and come first).
 std::array<double, 3> long_wave_speeds(const LatticeCell& cell, const Eigen::Vector3d& direction, double k_small);
 
+/// The long-wave speeds extrapolated to k → 0: Richardson on long_wave_speeds() at k_small and k_small/2,
+/// v0 = (4 v(k/2) − v(k))/3, which removes the O((kℓ)²) term (ω² is even in k), leaving O((kℓ)⁴) and the
+/// eigenvalue round-off ε‖D‖/ω² ∝ (kℓ)⁻² amplified by 5/3; k ℓ = 4e-3 gives ~1e-10 relative [m/s].
+std::array<double, 3> long_wave_limit(const LatticeCell& cell, const Eigen::Vector3d& direction, double k_small);
+
 }  // namespace gw::analysis

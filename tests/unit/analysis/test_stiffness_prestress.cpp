@@ -63,10 +63,7 @@ void balance_normal_forces(Fabric& fab) {
 
 /// Long-wave slopes of `cell` along `dir`, fastest first, Richardson-extrapolated (file comment).
 std::array<double, 3> lattice_speeds(const LatticeCell& cell, const Eigen::Vector3d& dir, double ell) {
-  const std::array<double, 3> v1 = long_wave_speeds(cell, dir, 4e-3 / ell), v2 = long_wave_speeds(cell, dir, 2e-3 / ell);
-  std::array<double, 3> v{};
-  for (std::size_t b = 0; b < 3; ++b) v[b] = (4 * v2[b] - v1[b]) / 3;
-  return v;
+  return long_wave_limit(cell, dir, 4e-3 / ell);
 }
 
 /// Largest |v_tensor / v_lattice − 1| over the three waves along `dir`.

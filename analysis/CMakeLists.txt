@@ -20,6 +20,7 @@ add_library(gw_analysis STATIC
   attenuation.cpp
   effective_medium.cpp
   hertz_fcc.cpp
+  power_law_fit.cpp
   wall_burst.cpp
   dispersion.cpp
   probe_series.cpp

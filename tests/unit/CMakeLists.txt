@@ -13,6 +13,7 @@ gw_add_test(unit_analysis LABEL unit
           analysis/test_probe_pairs.cpp analysis/test_speed_table.cpp analysis/test_group_velocity.cpp
           analysis/test_damped_waves.cpp analysis/test_attenuation.cpp analysis/test_effective_medium.cpp
           analysis/test_stiffness_prestress.cpp analysis/test_hertz_fcc.cpp
+          analysis/test_power_law_fit.cpp
   LIBS gw_analysis)
 gw_add_test(unit_dem LABEL unit
   SOURCES dem/test_contact_law.cpp dem/test_neighbour_list.cpp dem/test_scene_errors.cpp dem/test_perturbation.cpp

@@ -61,15 +61,18 @@ void column_of(const Fabric& fab, Eigen::Vector3d& lo, Eigen::Vector3d& hi, std:
     throw InputError("", "walls", "the walls' positions at t = 0 enclose no column (lower wall above the upper one?)");
 }
 
-StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& volume, bool normal_only) {
+StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& volume, bool normal_only,
+                                  bool prestress) {
   StiffnessResult r;
   r.volume = volume;
   r.normal_only = normal_only;
+  r.prestress = prestress;
   r.n_particles = fabric.n_particles();
-  r.affine = affine_stiffness(fabric, volume, normal_only);
+  r.affine = affine_stiffness(fabric, volume, normal_only, prestress);
   r.viscosity = affine_viscosity(fabric, volume, normal_only);
   RelaxOptions opt;
   opt.normal_only = normal_only;
+  opt.prestress = prestress;
   r.relaxed = relaxed_stiffness(fabric, volume, opt);
   r.directions = quarter_sphere_directions(7, 4);
   r.box_lo = fabric.lo;
@@ -110,10 +113,17 @@ void write_stiffness(h5::File& f, const StiffnessResult& r) {
   f.write(sh::kDirections, dirs, {r.directions.size(), 3}, "1");
   const Eigen::Vector3d& s = r.scene_direction;
   f.write(sh::kSceneDirection, std::vector<double>{s[0], s[1], s[2]}, {3}, "1");
-  const Tensor4* speeds[] = {&r.affine.total, &r.relaxed.relaxed};  // in the order of sh::kSpeedTensors
+  f.set_attr(sh::kStiffness, sh::kPrestress, r.prestress ? 1.0 : 0.0);
+  const Eigen::Matrix3d& sigma0 = r.affine.initial_stress;  // zero without the prestress
+  std::vector<double> s0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s0.push_back(sigma0(i, j));
+  f.write(sh::kInitialStress, s0, {3, 3}, "Pa");
+  // the wave tensors C + δ_ik σ⁰_jl (= C without the prestress), in the order of sh::kSpeedTensors
+  const Tensor4 speeds[] = {wave_tensor(r.affine.total, sigma0), wave_tensor(r.relaxed.relaxed, r.relaxed.initial_stress)};
   for (std::size_t k = 0; k < 2; ++k) {
-    write_speeds(f, sh::speeds_group(sh::kSpeedTensors[k], false), *speeds[k], r.affine.rho_bulk, r.directions);
-    write_speeds(f, sh::speeds_group(sh::kSpeedTensors[k], true), *speeds[k], r.affine.rho_bulk, {s});
+    write_speeds(f, sh::speeds_group(sh::kSpeedTensors[k], false), speeds[k], r.affine.rho_bulk, r.directions);
+    write_speeds(f, sh::speeds_group(sh::kSpeedTensors[k], true), speeds[k], r.affine.rho_bulk, {s});
   }
 }
 

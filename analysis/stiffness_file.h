@@ -22,6 +22,7 @@ struct StiffnessResult {
   RelaxedStiffness relaxed;           ///< relaxed tensor and solver diagnostics
   AveragingVolume volume;             ///< the averaging volume used
   bool normal_only = false;           ///< tangential springs dropped
+  bool prestress = false;             ///< geometric terms included (C^η, σ⁰; stiffness_tensor.h)
   std::size_t n_particles = 0;        ///< particles in the fabric
   Eigen::Vector3d scene_direction = Eigen::Vector3d::UnitZ();  ///< the scene's propagation axis
   std::vector<Eigen::Vector3d> directions;  ///< directions of the speed table
@@ -41,11 +42,15 @@ void column_of(const Fabric& fabric, Eigen::Vector3d& lo, Eigen::Vector3d& hi, s
 /// Computes the affine and relaxed tensors and the affine viscosity of `fabric` over `volume` (see
 /// affine_stiffness(), relaxed_stiffness() and affine_viscosity()), the quarter-sphere speed table
 /// directions (7 polar × 4 azimuthal angles), copies the fabric's box and sets the column (column_of()).
-StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& volume, bool normal_only);
+/// `prestress` adds the geometric terms to both tensors (stiffness_tensor.h).
+StiffnessResult compute_stiffness(const Fabric& fabric, const AveragingVolume& volume, bool normal_only,
+                                  bool prestress = false);
 
 /// Writes the /box, /column, /stiffness, /viscosity and /christoffel groups of stiffness.h5 (provenance is
 /// the caller's); /box repeats the run's box (attrs lo, hi, periodic as in run.h5) and /column the column
-/// of column_of(), so that continuum_wave needs no run.h5.
+/// of column_of(), so that continuum_wave needs no run.h5. With the prestress the tensors are C^η, the
+/// initial stress σ⁰ is written beside them and the Christoffel speeds are those of the wave tensor
+/// C^η + δ_ik σ⁰_jl (wave_tensor()).
 void write_stiffness(h5::File& file, const StiffnessResult& result);
 
 }  // namespace gw::analysis

@@ -5,6 +5,7 @@
 // t = 0 for a wall-bounded run) atomically (temporary name, then rename), prints a summary and
 // optionally writes it as JSON (apps/stiffness_summary.h).
 // Volume: `auto` = `walls` when the run has wall contacts, else `box` (analysis/stiffness_tensor.h).
+// --prestress adds the geometric terms of the loaded contacts (analysis/stiffness_tensor.h, docs/stiffness.md).
 // Exit codes: 2 input error, 3 I/O error, 4 numerical failure.
 #include <charconv>
 #include <cstdio>
@@ -33,7 +34,7 @@ using namespace gw::analysis;
 
 struct Options {
   std::string input, output = "stiffness.h5", volume = "auto", summary;
-  bool normal_only = false;
+  bool normal_only = false, prestress = false;
   std::vector<std::string> speeds;  ///< dem_run summary JSON files
   double v_p = 0, v_s = 0;          ///< measured speeds from the command line [m/s]
 };
@@ -75,7 +76,7 @@ int run(const Options& o) {
   {
     gw::h5::File in(o.input, gw::h5::File::Mode::kRead);
     const AveragingVolume vol = parse_volume(o.volume, in, fabric, kind);
-    r = compute_stiffness(fabric, vol, o.normal_only);
+    r = compute_stiffness(fabric, vol, o.normal_only, o.prestress);
     stress = fabric_stress(fabric, vol);
     r.scene_direction = scene_axis(in);
     scene_file = in.get_attr_string_or("/", "scene_file", "");
@@ -117,6 +118,10 @@ int main(int argc, char** argv) {
                  "stress is the run's P0) | layers:i..j (slab of /probes/layers i..j, pair contacts weighted by "
                  "their branch share; interior layers avoid the walls)");
   app.add_flag("--normal-only", o.normal_only, "drop the tangential springs (the seed's comparison)");
+  app.add_flag("--prestress", o.prestress,
+               "add the geometric stiffness -f_n/l of the loaded contacts: C becomes the Green-Lagrange tensor C^eta, "
+               "the initial stress sigma0 is written, and the speeds are those of C^eta + delta_ik sigma0_jl (the "
+               "prestressed lattice's long waves; analysis/stiffness_tensor.h)");
   app.add_option("--summary", o.summary, "write the summary as JSON to this file");
   app.add_option("--speeds", o.speeds,
                  "dem_run --summary JSON file(s) with measured wave_speeds (repeatable: e.g. the P run and the S run); "

@@ -66,6 +66,7 @@ nlohmann::json summary_json(const StiffnessResult& r, const Eigen::Matrix3d& str
   const Tensor4& ca = r.affine.total;
   const Tensor4& cn = r.affine.normal;
   const double rho = r.affine.rho_bulk;
+  const Eigen::Matrix3d& s0 = r.affine.initial_stress;  // σ⁰ with the prestress, else 0: the speeds of C + δ_ik σ⁰_jl
   // The seed's comparison (§3): C_zzzz / C_zzxx from the normal contributions only, against (v_P/v_S)².
   nlohmann::json seed = {{"Czzzz_over_Czzxx_normal", cn(2, 2, 2, 2) / cn(2, 2, 0, 0)}};
   if (measured.v_p > 0 && measured.v_s > 0) {
@@ -96,8 +97,10 @@ nlohmann::json summary_json(const StiffnessResult& r, const Eigen::Matrix3d& str
       {"cg_iterations", r.relaxed.iterations},
       {"solver_residual", r.relaxed.residual},
       {"scene_direction", {r.scene_direction[0], r.scene_direction[1], r.scene_direction[2]}},
-      {"speeds", {{"affine", speeds_json(ca, rho, r.scene_direction)},
-                  {"relaxed", speeds_json(r.relaxed.relaxed, rho, r.scene_direction)}}},
+      {"prestress", r.prestress},
+      {"initial_stress_voigt", {s0(0, 0), s0(1, 1), s0(2, 2), s0(1, 2), s0(0, 2), s0(0, 1)}},
+      {"speeds", {{"affine", speeds_json(wave_tensor(ca, s0), rho, r.scene_direction)},
+                  {"relaxed", speeds_json(wave_tensor(r.relaxed.relaxed, s0), rho, r.scene_direction)}}},
       {"seed_comparison", seed},
       {"symmetry_affine", symmetry_json(ca)},
       {"symmetry_relaxed", symmetry_json(r.relaxed.relaxed)}};
@@ -121,6 +124,11 @@ void print_summary(const nlohmann::json& j) {
       std::printf("\n");
     }
   }
+  if (j["prestress"].get<bool>())
+    std::printf("prestress: C is the Green-Lagrange tensor C^eta; speeds of C^eta + delta_ik sigma0_jl, sigma0 (tension "
+                "positive) xx yy zz = %.6g %.6g %.6g Pa\n",
+                j["initial_stress_voigt"][0].get<double>(), j["initial_stress_voigt"][1].get<double>(),
+                j["initial_stress_voigt"][2].get<double>());
   for (const char* kind : {"affine", "relaxed"}) {
     const auto& s = j["speeds"][kind];
     std::printf("speeds along the scene axis (%s): P %.4g, S1 %.4g, S2 %.4g m/s\n", kind, s["P"].get<double>(),

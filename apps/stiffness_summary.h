@@ -28,7 +28,8 @@ MeasuredSpeeds read_measured_speeds(const std::vector<std::string>& files, char 
 /// The summary: C_voigt_affine, C_voigt_relaxed (and the normal part), the affine dashpot viscosity
 /// eta_voigt_affine [Pa s], the continuum column, rho_bulk, volume, the stress of
 /// the fabric over the volume (check against the run's P0), speeds (P, S1, S2 along the scene direction for
-/// both tensors), symmetry distances, solver diagnostics and the seed's comparison of C_zzzz/C_zzxx
+/// both tensors; with the prestress those of the wave tensor C^η + δ_ik σ⁰_jl, and σ⁰ as initial_stress_voigt),
+/// symmetry distances, solver diagnostics and the seed's comparison of C_zzzz/C_zzxx
 /// (normal contributions only) with (v_P/v_S)² when speeds are given; `has_walls` adds a note on the
 /// relaxed tensor of wall-bounded runs.
 nlohmann::json summary_json(const analysis::StiffnessResult& r, const Eigen::Matrix3d& stress,

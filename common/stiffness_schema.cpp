@@ -69,4 +69,23 @@ std::array<double, 3> read_scene_direction(const h5::File& f) {
   return {{d[0], d[1], d[2]}};
 }
 
+std::optional<std::array<double, 9>> read_initial_stress(const h5::File& f) {
+  if (!f.has_attr(kStiffness, kPrestress)) return std::nullopt;
+  const double flag = f.get_attr_double(kStiffness, kPrestress);
+  if (flag == 0.0) return std::nullopt;
+  if (flag != 1.0)
+    throw InputError(f.path(), std::string(kStiffness) + "." + kPrestress, "expected 0 or 1, found " + std::to_string(flag));
+  const std::vector<double> v = h5::read_finite(f, kInitialStress, {3, 3});
+  double largest = 0;
+  for (double x : v) largest = std::max(largest, std::abs(x));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j)
+      if (std::abs(v[static_cast<std::size_t>(3 * i + j)] - v[static_cast<std::size_t>(3 * j + i)]) > 1e-12 * largest)
+        throw InputError(f.path(), kInitialStress, "not symmetric: entry (" + std::to_string(i) + ", " + std::to_string(j) +
+                                                       ") differs from (" + std::to_string(j) + ", " + std::to_string(i) + ")");
+  std::array<double, 9> out{};
+  std::copy(v.begin(), v.end(), out.begin());
+  return out;
+}
+
 }  // namespace gw::stiffness_h5

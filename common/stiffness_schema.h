@@ -29,6 +29,7 @@ inline constexpr char kVolume[] = "volume";            ///< averaging volume [m�
 inline constexpr char kVolumeKind[] = "volume_kind";   ///< "box", "walls" or "slab"
 inline constexpr char kZRange[] = "z_range";           ///< slab [z_lo, z_hi) [m]
 inline constexpr char kNormalOnly[] = "normal_only";   ///< 0/1
+inline constexpr char kPrestress[] = "prestress";       ///< 0/1: C holds C^η and the speeds the wave tensor's (analysis/stiffness_tensor.h)
 inline constexpr char kNParticles[] = "n_particles";
 inline constexpr char kNContacts[] = "n_contacts";
 inline constexpr char kNDof[] = "n_dof";
@@ -41,6 +42,7 @@ inline constexpr char kRelDistCubic[] = "rel_dist_cubic";                ///< on
 
 // Datasets.
 inline constexpr char kCorrectionMandel[] = "stiffness/correction_mandel";  ///< 6x6 [Pa]
+inline constexpr char kInitialStress[] = "stiffness/initial_stress";  ///< 3x3 σ⁰, tension positive (zero without prestress) [Pa]
 inline constexpr char kDirections[] = "christoffel/directions";             ///< n_d x 3 [1]
 inline constexpr char kSceneDirection[] = "christoffel/scene_direction";    ///< 3 [1]
 inline constexpr char kEigenvalues[] = "eigenvalues";  ///< in each tensor group: 6 Mandel eigenvalues
@@ -90,5 +92,11 @@ struct Box {
 std::optional<Box> read_column(const h5::File& f);
 /// kSceneDirection: 3 finite entries of unit length (to 1e-6); +z when the file has none.
 std::array<double, 3> read_scene_direction(const h5::File& f);
+
+/// The initial stress σ⁰ (row-major 3x3, tension positive) [Pa] of a file written with the prestress
+/// (/stiffness attr kPrestress = 1), none for kPrestress = 0 or a file without the attribute (written
+/// before it existed, no prestress). kPrestress must be 0 or 1, kInitialStress 3x3, finite and symmetric
+/// (to 1e-12 of its largest entry: it is a sum of n⊗n).
+std::optional<std::array<double, 9>> read_initial_stress(const h5::File& f);
 
 }  // namespace gw::stiffness_h5

@@ -2,6 +2,10 @@
 // comparison with --vp/--vs) and the exit codes for bad input (2: input error, 3: I/O error).
 // The fabric is the analysis lattice builder's regular packing (touching spheres, k = 1e5 N/m, a = 1 mm,
 // normal springs): c_n = √2 k/(2a) = 7.0711e7 Pa, C_zzzz/C_zzxx = 2 exactly; tolerances are round-off.
+// --prestress on the fabric of analysis/hertz_fcc.h (glass at 1 MPa): the file's initial stress is −P I and
+// its speeds along z are the closed form's wave speeds, round-off (1e-12 for the affine, whose sums are the
+// closed form's in another order; 1e-10 for the relaxed, the CG tolerance; nothing relaxes in FCC), while
+// the default run keeps the plain speeds, which differ by 1e-4 (P) and 3e-4 (S).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -12,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/fabric.h"
+#include "analysis/hertz_fcc.h"
 #include "common/h5_file.h"
 #include "tool_run.h"
 
@@ -55,6 +60,39 @@ TEST_CASE("stiffness_from_fabric: summary of a run, default volume and the seed'
   std::remove("app_periodic.h5");
   std::remove("app_stiffness.h5");
   std::remove("app_summary.json");
+}
+
+TEST_CASE("stiffness_from_fabric --prestress: the initial stress and the wave tensor's speeds", "[cross_model][app]") {
+  an::ElasticGrain glass;
+  glass.youngs_modulus = 70e9;
+  glass.poisson_ratio = 0.2;
+  const an::HertzFcc hz = an::hertz_fcc(glass, 2500, 1e-4, 1e6);
+  write_run_file("app_hertz.h5", an::hertz_fcc_fabric(hz, 3));
+  for (bool prestress : {false, true}) {
+    const std::string args = std::string("app_hertz.h5 -o app_hertz_c.h5 --summary app_hertz.json") +
+                             (prestress ? " --prestress" : "");
+    REQUIRE(run(args) == 0);
+    nlohmann::json j;
+    std::ifstream("app_hertz.json") >> j;
+    const an::AxisSpeeds& v = prestress ? hz.z_prestress : hz.z_plain;
+    INFO("prestress " << prestress);
+    CHECK(j["prestress"].get<bool>() == prestress);
+    CHECK_THAT(j["speeds"]["affine"]["P"].get<double>(), WithinRel(v.p, 1e-12));
+    CHECK_THAT(j["speeds"]["affine"]["S1"].get<double>(), WithinRel(v.s, 1e-12));
+    CHECK_THAT(j["speeds"]["relaxed"]["P"].get<double>(), WithinRel(v.p, 1e-10));
+    CHECK_THAT(j["speeds"]["relaxed"]["S2"].get<double>(), WithinRel(v.s, 1e-10));
+    gw::h5::File out("app_hertz_c.h5", gw::h5::File::Mode::kRead);
+    CHECK(out.get_attr_double("stiffness", "prestress") == (prestress ? 1.0 : 0.0));
+    const std::vector<double> s0 = out.read_double("stiffness/initial_stress");
+    REQUIRE(s0.size() == 9);
+    for (int k = 0; k < 9; ++k) CHECK(s0[k] == Approx(prestress && k % 4 == 0 ? -1e6 : 0.0).margin(1e-6));
+    const std::vector<double> scene = out.read_double("christoffel/scene_relaxed/speed");
+    CHECK_THAT(scene.at(0), WithinRel(v.p, 1e-10));
+  }
+  CHECK(std::abs(hz.z_prestress.s / hz.z_plain.s - 1) > 1e-4);  // the two runs differ by far more than the tolerances
+  std::remove("app_hertz.h5");
+  std::remove("app_hertz_c.h5");
+  std::remove("app_hertz.json");
 }
 
 TEST_CASE("stiffness_from_fabric: clear errors and exit codes for bad input", "[cross_model][app]") {

@@ -94,3 +94,45 @@ TEST_CASE("stiffness.h5: wrong shapes, non-finite and out-of-range values name t
   require_error([](const gw::h5::File& f) { sh::read_scene_direction(f); }, sh::kSceneDirection, "unit vector");
   std::remove(kPath.c_str());
 }
+
+TEST_CASE("stiffness.h5: the initial stress of a prestressed file", "[common][stiffness_h5]") {
+  const std::vector<double> sigma{-3.0, 0.5, 0.0, 0.5, -2.0, 0.1, 0.0, 0.1, -1.0};
+  write_file();  // no prestress attribute: a file from before it existed
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    CHECK_FALSE(sh::read_initial_stress(f));
+  }
+  write_file([](gw::h5::File& f) { f.set_attr(sh::kStiffness, sh::kPrestress, 0.0); });
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    CHECK_FALSE(sh::read_initial_stress(f));
+  }
+  write_file([&](gw::h5::File& f) {
+    f.set_attr(sh::kStiffness, sh::kPrestress, 1.0);
+    f.write(sh::kInitialStress, sigma, {3, 3}, "Pa");
+  });
+  {
+    const gw::h5::File f(kPath, gw::h5::File::Mode::kRead);
+    const auto s = sh::read_initial_stress(f);
+    REQUIRE(s);
+    for (std::size_t k = 0; k < 9; ++k) CHECK((*s)[k] == sigma[k]);
+  }
+  const auto read = [](const gw::h5::File& f) { sh::read_initial_stress(f); };
+  write_file([](gw::h5::File& f) { f.set_attr(sh::kStiffness, sh::kPrestress, 2.0); });
+  require_error(read, "stiffness.prestress", "expected 0 or 1");
+  write_file([](gw::h5::File& f) { f.set_attr(sh::kStiffness, sh::kPrestress, 1.0); });
+  require_error(read, sh::kInitialStress, "dataset missing");
+  write_file([&](gw::h5::File& f) {
+    f.set_attr(sh::kStiffness, sh::kPrestress, 1.0);
+    f.write(sh::kInitialStress, std::vector<double>(6, 1.0), {2, 3}, "Pa");
+  });
+  require_error(read, sh::kInitialStress, "expected 3 x 3, found 2 x 3");
+  write_file([&](gw::h5::File& f) {
+    std::vector<double> bad = sigma;
+    bad[1] = 0.6;
+    f.set_attr(sh::kStiffness, sh::kPrestress, 1.0);
+    f.write(sh::kInitialStress, bad, {3, 3}, "Pa");
+  });
+  require_error(read, sh::kInitialStress, "not symmetric");
+  std::remove(kPath.c_str());
+}

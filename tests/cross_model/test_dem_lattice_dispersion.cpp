@@ -228,3 +228,25 @@ TEST_CASE("DEM long-wave speeds equal the relaxed Christoffel speeds within 1 %"
   CHECK(std::abs(s.speed / v_s - 1) < 1e-2);
   WARN("long-wave DEM vs relaxed Christoffel: P " << p.speed / v_p - 1 << ", S " << s.speed / v_s - 1);
 }
+
+// The same DEM long-wave speeds against the prestressed relaxed tensor (RelaxOptions::prestress, the wave
+// tensor C^η + δ_ik σ⁰_jl of analysis/stiffness_tensor.h): the tensor then carries the geometric stiffness
+// that the DEM's forces have, and the two agree to what is left of the DEM fit (Richardson O((k1 h)⁴) ≈ 2e-7,
+// Verlet 1e-9, the fabric's tangential forces from the kick ≪ μ f_n; the S fit, whose branch couples to the
+// rotations, keeps more: measured P −3.1e-6, S 1.2e-5). Tolerances 2e-5 (P) and 5e-5 (S), a ninth and a
+// tenth of the prestress effect (P 1.9e-4, S 5.4e-4, the test above): without the term the check fails.
+TEST_CASE("DEM long-wave speeds equal the prestressed relaxed Christoffel speeds", "[cross_model][dispersion]") {
+  const ColumnRecord& rec = column_record();
+  an::RelaxOptions opt;
+  opt.prestress = true;
+  const an::RelaxedStiffness c = an::relaxed_stiffness(rec.fabric, {}, opt);
+  const an::ChristoffelWaves w = an::christoffel(an::wave_tensor(c.relaxed, c.initial_stress), c.rho_bulk,
+                                                 Eigen::Vector3d::UnitZ());
+  const an::LongWaveFit p = an::long_wave_speed(an::layer_signals(rec.probes, an::ProbeField::kDisplacement, 2), 1);
+  const an::LongWaveFit s = an::long_wave_speed(an::layer_signals(rec.probes, an::ProbeField::kDisplacement, 0), 2);
+  const double dp = p.speed / w.waves[0].speed - 1, ds = s.speed / w.waves[1].speed - 1;
+  INFO("DEM vs prestressed relaxed Christoffel: P " << dp << ", S " << ds);
+  CHECK(std::abs(dp) < 2e-5);
+  CHECK(std::abs(ds) < 5e-5);
+  WARN("long-wave DEM vs prestressed relaxed Christoffel: P " << dp << ", S " << ds);
+}

@@ -3,13 +3,13 @@
 // linearization of the DEM forces.
 //
 // The packings carry a large overlap, δ/a = 0.05 (δ/ℓ ≈ 0.026), so that the geometric stiffness f_n/ℓ moves
-// the speeds by about 1 %: the checks below are 10⁴–10⁶ times tighter than that effect, and each test also
+// the speeds by 3–8 %: the checks below are ~10⁶ times tighter than that effect, and each test also
 // requires that the tensor without the prestress misses the lattice by more than 100× its tolerance.
 //
 // Lattice slopes: ω/k at k ℓ = 4e-3 and 2e-3, Richardson-extrapolated, v0 = (4 v(k/2) − v(k))/3 (ω/k =
 // v0 (1 + c (kℓ)² + O((kℓ)⁴)); ω² is even in k), leaving O((kℓ)⁴) ≈ 1e-10 with c of order 1; eigenvalue
 // round-off ε‖D‖/ω² ≈ 1e-16 × 40/(kℓ)² ≈ 1e-9 in ω², 5e-10 in ω, × 5/3 through the extrapolation.
-// Hence 1e-8 relative (a tenth of a percent of a percent: 10⁶ below the prestress effect).
+// Hence 1e-8 relative, 10⁶ below the prestress effect.
 // Relaxed tensor: LDLᵀ with η = 1e-12 (error ≈ 1e-12 relative) and CG at ε = 1e-12 (|ΔC| ≤ 1e-12 of C_max):
 // far inside 1e-8.
 #include <catch2/catch.hpp>

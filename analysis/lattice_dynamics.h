@@ -9,7 +9,8 @@
 ///   Δ_b = u_i − u_j' + α_i n×θ_i + α_j n×θ_j'                      (Suiker, Metrikine & de Borst 2001, IJSS 38, 1563)
 /// stretched by K_b = k_n n⊗n + k_t (I − n⊗n) (k_t = 0 for sliding contacts). The prestress (geometric)
 /// stiffness −f_n/ℓ (I − n⊗n), an O(δ/ℓ) effect, is neglected by default as in relaxed_stiffness.h, and
-/// added on request (LatticeOptions::prestress): then Φ is the exact linearization of the DEM's forces
+/// added on request (LatticeOptions::prestress; the tensors' counterpart is RelaxOptions::prestress, whose
+/// wave tensor gives this lattice's long-wave slopes): then Φ is the exact linearization of the DEM's forces
 /// (tests/cross_model: DEM and lattice frequencies agree to ~1e-6 with it, ~5e-4 without).
 ///
 /// Bloch waves (Born & Huang 1954, §25; Kittel, Introduction to Solid State Physics, ch. 4). With the
@@ -64,7 +65,7 @@ struct LatticeOptions {
   bool normal_only = false;  ///< drop the tangential springs (k_t = 0)
   /// Add the geometric stiffness of the loaded contacts, −(f_n/ℓ)(I − n⊗n) on the centres' relative
   /// displacement u_i − u_j' (a repulsive central force turning with the branch vector; e.g. Alexander
-  /// 1998, Phys. Rep. 296, 65). Off by default, like the relaxed tensor, which neglects it.
+  /// 1998, Phys. Rep. 296, 65). Off by default, like the tensors (whose RelaxOptions::prestress adds it).
   bool prestress = false;
 };
 

@@ -23,6 +23,10 @@ StiffnessSummary read_stiffness_summary(const h5::File& f) {
     s.voigt[name] = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(v.data());
   }
   if (s.voigt.count("affine") == 0) throw InputError(f.path(), sh::voigt_name("affine"), "dataset missing");
+  if (const auto s0 = sh::read_initial_stress(f)) {
+    s.prestress = true;
+    s.initial_stress = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s0->data());
+  }
   const std::array<double, 3> d = sh::read_scene_direction(f);
   s.scene_direction = Eigen::Vector3d(d[0], d[1], d[2]);
   for (const char* name : sh::kSpeedTensors) {

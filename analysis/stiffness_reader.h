@@ -25,11 +25,14 @@ struct StiffnessSummary {
   Eigen::Vector3d scene_direction = Eigen::Vector3d::UnitZ();  ///< the propagation axis [1]
   double rho_bulk = 0;  ///< Σ m / V [kg/m³]
   double volume = 0;    ///< averaging volume [m³]
+  bool prestress = false;  ///< written with --prestress: C is C^η, the speeds are the wave tensor's (docs/stiffness.md)
+  Eigen::Matrix3d initial_stress = Eigen::Matrix3d::Zero();  ///< σ⁰ with the prestress, tension positive [Pa]
 };
 
 /// Reads `path` (common/stiffness_schema.h). Throws gw::InputError naming the file and the dataset when
 /// the file has no /stiffness group, no affine Voigt tensor, or a value of the wrong shape, not finite or
-/// out of range (rho_bulk and volume > 0, a unit scene direction), gw::IoError when it cannot be read.
+/// out of range (rho_bulk and volume > 0, a unit scene direction, the prestress flag 0/1 with a symmetric
+/// 3×3 initial stress), gw::IoError when it cannot be read.
 StiffnessSummary read_stiffness_summary(const std::string& path);
 /// read_stiffness_summary() of an open file (e.g. an in-memory image); messages name f.path().
 StiffnessSummary read_stiffness_summary(const h5::File& f);

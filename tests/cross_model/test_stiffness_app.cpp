@@ -17,6 +17,7 @@
 
 #include "analysis/fabric.h"
 #include "analysis/hertz_fcc.h"
+#include "analysis/stiffness_reader.h"
 #include "common/h5_file.h"
 #include "tool_run.h"
 
@@ -88,6 +89,9 @@ TEST_CASE("stiffness_from_fabric --prestress: the initial stress and the wave te
     for (int k = 0; k < 9; ++k) CHECK(s0[k] == Approx(prestress && k % 4 == 0 ? -1e6 : 0.0).margin(1e-6));
     const std::vector<double> scene = out.read_double("christoffel/scene_relaxed/speed");
     CHECK_THAT(scene.at(0), WithinRel(v.p, 1e-10));
+    const an::StiffnessSummary summary = an::read_stiffness_summary(out);  // the report's reader
+    CHECK(summary.prestress == prestress);
+    CHECK((summary.initial_stress + (prestress ? 1e6 : 0.0) * Eigen::Matrix3d::Identity()).norm() < 1e-6);
   }
   CHECK(std::abs(hz.z_prestress.s / hz.z_plain.s - 1) > 1e-4);  // the two runs differ by far more than the tolerances
   std::remove("app_hertz.h5");

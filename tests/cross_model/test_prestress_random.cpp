@@ -13,6 +13,9 @@
 // Measured: ≤ 8e-9, with and without the prestress on both sides. Eigenvalue round-off is ε‖D‖/ω² ≈ 4e-9
 // at kℓ = 1e-3, and the FIRE imbalance (8e-5 of the mean force) enters multiplied by the prestress effect.
 // Tolerance 1e-7, 10⁴ below the prestress effect (P −1.1e-3, S −3.1e-3), which is checked as well.
+// Normal springs only (the frictionless law the packing was prepared with): the prestress is then no
+// small correction near isostaticity, S drops from 26.7 to 15.4 m/s along z (−43 %). Measured ≤ 1.2e-7:
+// the slow S modes raise the round-off ε‖D‖/ω² by (v_P/v_S)² ≈ 60, to ≈ 3e-7. Tolerance 1e-6.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -54,6 +57,33 @@ std::array<double, 3> acoustic_speeds(const an::LatticeCell& cell, const Eigen::
   return v;
 }
 
+/// The relaxed wave-tensor speeds (density `rho`) against the lattice's acoustic speeds along z and
+/// (1, 2, 3), with and without the prestress on both sides; the prestress must soften every z wave.
+void check_against_lattice(const an::Fabric& fab, double rho, bool normal_only, double tol) {
+  std::array<std::array<double, 3>, 2> lattice_z{};
+  for (bool prestress : {false, true}) {
+    an::LatticeOptions lopt;
+    lopt.prestress = prestress;
+    lopt.normal_only = normal_only;
+    const an::LatticeCell cell = an::lattice_cell(fab, lopt);
+    an::RelaxOptions ropt;
+    ropt.prestress = prestress;
+    ropt.normal_only = normal_only;
+    const an::RelaxedStiffness r = an::relaxed_stiffness(fab, {}, ropt);
+    for (const Eigen::Vector3d& dir : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 2, 3).normalized()}) {
+      const std::array<double, 3> v = acoustic_speeds(cell, dir, 2e-3);
+      if (dir.z() == 1) lattice_z[prestress ? 1 : 0] = v;
+      const an::ChristoffelWaves w = an::christoffel(an::wave_tensor(r.relaxed, r.initial_stress), rho, dir);
+      for (std::size_t b = 0; b < 3; ++b) {
+        INFO("normal only " << normal_only << ", prestress " << prestress << ", direction " << dir.transpose()
+                            << ", wave " << b << ": lattice " << v[b] << " m/s, tensor " << w.waves[b].speed << " m/s");
+        CHECK(std::abs(w.waves[b].speed / v[b] - 1) < tol);
+      }
+    }
+  }
+  for (std::size_t b = 0; b < 3; ++b) CHECK(lattice_z[0][b] / lattice_z[1][b] - 1 > 1e-4);  // the prestress softens
+}
+
 }  // namespace
 
 TEST_CASE("DEM-prepared random packing: prestressed relaxed speeds equal the prestressed lattice's", "[cross_model][prestress]") {
@@ -68,26 +98,8 @@ TEST_CASE("DEM-prepared random packing: prestressed relaxed speeds equal the pre
   for (std::size_t p = 0; p < fab.n_particles(); ++p)
     if (n_contacts[p] > 0) moving_mass += fab.mass[p];
   const double rho = moving_mass / fab.box_volume();
-  std::array<std::array<double, 3>, 2> lattice_z{};
-  for (bool prestress : {false, true}) {
-    an::LatticeOptions lopt;
-    lopt.prestress = prestress;
-    const an::LatticeCell cell = an::lattice_cell(fab, lopt);
-    an::RelaxOptions ropt;
-    ropt.prestress = prestress;
-    const an::RelaxedStiffness r = an::relaxed_stiffness(fab, {}, ropt);
-    for (const Eigen::Vector3d& dir : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 2, 3).normalized()}) {
-      const std::array<double, 3> v = acoustic_speeds(cell, dir, 2e-3);
-      if (dir.z() == 1) lattice_z[prestress ? 1 : 0] = v;
-      const an::ChristoffelWaves w = an::christoffel(an::wave_tensor(r.relaxed, r.initial_stress), rho, dir);
-      for (std::size_t b = 0; b < 3; ++b) {
-        INFO("prestress " << prestress << ", direction " << dir.transpose() << ", wave " << b << ": lattice " << v[b]
-                          << " m/s, tensor " << w.waves[b].speed << " m/s");
-        CHECK(std::abs(w.waves[b].speed / v[b] - 1) < 1e-7);
-      }
-    }
-  }
-  for (std::size_t b = 0; b < 3; ++b) CHECK(lattice_z[0][b] / lattice_z[1][b] - 1 > 1e-4);  // the prestress softens
+  check_against_lattice(fab, rho, false, 1e-7);
+  check_against_lattice(fab, rho, true, 1e-6);
   std::remove(run.c_str());
   std::remove(saved.c_str());
   std::remove("prestress_random.log");

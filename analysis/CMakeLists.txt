@@ -19,6 +19,8 @@ add_library(gw_analysis STATIC
   damped_waves.cpp
   attenuation.cpp
   effective_medium.cpp
+  hertz_fcc.cpp
+  power_law_fit.cpp
   wall_burst.cpp
   dispersion.cpp
   probe_series.cpp

@@ -9,7 +9,8 @@
 ///   Δ_b = u_i − u_j' + α_i n×θ_i + α_j n×θ_j'                      (Suiker, Metrikine & de Borst 2001, IJSS 38, 1563)
 /// stretched by K_b = k_n n⊗n + k_t (I − n⊗n) (k_t = 0 for sliding contacts). The prestress (geometric)
 /// stiffness −f_n/ℓ (I − n⊗n), an O(δ/ℓ) effect, is neglected by default as in relaxed_stiffness.h, and
-/// added on request (LatticeOptions::prestress): then Φ is the exact linearization of the DEM's forces
+/// added on request (LatticeOptions::prestress; the tensors' counterpart is RelaxOptions::prestress, whose
+/// wave tensor gives this lattice's long-wave slopes): then Φ is the exact linearization of the DEM's forces
 /// (tests/cross_model: DEM and lattice frequencies agree to ~1e-6 with it, ~5e-4 without).
 ///
 /// Bloch waves (Born & Huang 1954, §25; Kittel, Introduction to Solid State Physics, ch. 4). With the
@@ -64,7 +65,7 @@ struct LatticeOptions {
   bool normal_only = false;  ///< drop the tangential springs (k_t = 0)
   /// Add the geometric stiffness of the loaded contacts, −(f_n/ℓ)(I − n⊗n) on the centres' relative
   /// displacement u_i − u_j' (a repulsive central force turning with the branch vector; e.g. Alexander
-  /// 1998, Phys. Rep. 296, 65). Off by default, like the relaxed tensor, which neglects it.
+  /// 1998, Phys. Rep. 296, 65). Off by default, like the tensors (whose RelaxOptions::prestress adds it).
   bool prestress = false;
 };
 
@@ -140,5 +141,10 @@ std::vector<double> frequencies_seen_by(const std::vector<BlochMode>& modes, int
 /// error O((k ℓ)²) (lattice dispersion, e.g. ω = v k (1 − (kℓ)²/24 + …) for the chain). The cell must have
 /// no other zero modes (no rattlers; with k_t = 0 the free rotations are zero modes and come first).
 std::array<double, 3> long_wave_speeds(const LatticeCell& cell, const Eigen::Vector3d& direction, double k_small);
+
+/// The long-wave speeds extrapolated to k → 0: Richardson on long_wave_speeds() at k_small and k_small/2,
+/// v0 = (4 v(k/2) − v(k))/3, which removes the O((kℓ)²) term (ω² is even in k), leaving O((kℓ)⁴) and the
+/// eigenvalue round-off ε‖D‖/ω² ∝ (kℓ)⁻² amplified by 5/3; k ℓ = 4e-3 gives ~1e-10 relative [m/s].
+std::array<double, 3> long_wave_limit(const LatticeCell& cell, const Eigen::Vector3d& direction, double k_small);
 
 }  // namespace gw::analysis

@@ -92,8 +92,8 @@ nlohmann::json run_one(const Options& o, const std::vector<std::string>& sets, g
                 "rotations %.4e), stable dt < %.4e s, dt = %.4e s (t_c/%.1f)\n",
                 rs.name.c_str(), sys.particles.size(), t_c, r, st.omega_max, st.omega_translation,
                 st.omega_rotation, st.dt_critical, rs.dt, t_c / rs.dt);
-  if (o.restart.empty()) check_stability(o, rs, st, t_c);
   rs.dt_critical = st.dt_critical;  // the run rechecks a Hertz–Mindlin packing's dt against it
+  if (o.restart.empty()) check_stability(o, rs, st, t_c);
   else if (!o.quiet)
     std::printf("restarting from %s after step %lld of %lld\n", o.restart.c_str(),
                 static_cast<long long>(so_far.steps_done), static_cast<long long>(rs.n_steps));

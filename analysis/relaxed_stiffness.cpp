@@ -186,8 +186,15 @@ class ErrorEstimate {
 };
 
 /// Pseudo-inverse of a symmetric positive semidefinite 6×6 matrix (eigenvalues ≤ 1e-13 of the largest: 0).
+/// Throws gw::NumericalError for an eigenvalue below −1e-10 of the largest: PᵀHP of an indefinite H (a
+/// packing that the prestress makes unstable), whose directions of negative curvature the cut would
+/// otherwise drop silently (round-off of a semidefinite H stays near −1e-16).
 Matrix6 pseudo_inverse(const Matrix6& a) {
   const Eigen::SelfAdjointEigenSolver<Matrix6> es(a);
+  if (es.eigenvalues().minCoeff() < -1e-10 * std::abs(es.eigenvalues().maxCoeff()))
+    throw NumericalError("relaxed stiffness: the Hessian has negative curvature (eigenvalue ratio " +
+                         std::to_string(es.eigenvalues().minCoeff() / std::abs(es.eigenvalues().maxCoeff())) +
+                         "): with the prestress the packing is unstable at fixed strain, the relaxed tensor is undefined");
   const double cut = 1e-13 * std::max(es.eigenvalues().maxCoeff(), 0.0);
   const Vector6 inv = es.eigenvalues().unaryExpr([cut](double e) { return e > cut ? 1.0 / e : 0.0; });
   return es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
@@ -321,6 +328,10 @@ Matrix6 correction_ldlt(const ContactHessian& h, const Assembly& as, const DofCo
   for (Eigen::Index d = 0; d < n_kept; ++d) hr.coeffRef(d, d) *= 1.0 + opt.regularization;  // H + η diag(H)
   const Eigen::SimplicialLDLT<SparseMatrix> ldlt(hr);
   if (ldlt.info() != Eigen::Success) throw NumericalError("relaxed stiffness: LDLT factorization of H failed");
+  // An indefinite H (the prestress making the packing unstable, see pseudo_inverse()) has a negative pivot.
+  if (ldlt.vectorD().minCoeff() < -1e-10 * ldlt.vectorD().cwiseAbs().maxCoeff())
+    throw NumericalError("relaxed stiffness: the Hessian has a negative pivot: with the prestress the packing is "
+                         "unstable at fixed strain, the relaxed tensor is undefined");
   const Eigen::MatrixXd br = kept_rows(b, kept);
   const Eigen::MatrixXd x = ldlt.solve(br);
   const Eigen::MatrixXd res = br - hr * x;

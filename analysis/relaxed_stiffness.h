@@ -26,7 +26,9 @@
 /// geometric load on particle p, −ω × Σ_c f_n n_c (normals towards p), vanishes when the normal forces
 /// balance on every particle (a static frictionless packing; with friction the neglected geometric terms of
 /// f_t are of the same size). H with the geometric part stays positive semidefinite for a stable packing;
-/// CG needs it. Periodic packings need nothing special: l is the minimum-image branch and q is one
+/// an indefinite one (the prestress beating the springs: the packing is unstable at fixed strain) is
+/// refused with gw::NumericalError, by CG on a search block of negative curvature and by LDLᵀ on a negative
+/// pivot. Periodic packings need nothing special: l is the minimum-image branch and q is one
 /// value per particle, so the fluctuation is periodic by construction.
 ///
 /// For a slab the stress response is averaged over the slab with the contact weights w_c of
@@ -116,7 +118,7 @@ struct RelaxedStiffness {
 };
 
 /// Relaxed stiffness of `fabric` over `vol`. Throws gw::InputError for a fabric without contacts or an
-/// empty volume, gw::NumericalError when the factorization fails or CG does not converge.
+/// empty volume, gw::NumericalError when the factorization fails, CG does not converge or H is indefinite.
 RelaxedStiffness relaxed_stiffness(const Fabric& fabric, const AveragingVolume& vol, const RelaxOptions& opt = {});
 
 }  // namespace gw::analysis

@@ -25,6 +25,7 @@
 #include "analysis/lattice_dynamics.h"
 #include "analysis/relaxed_stiffness.h"
 #include "analysis/stiffness_tensor.h"
+#include "common/errors.h"
 
 using namespace gw::analysis;
 
@@ -186,4 +187,24 @@ TEST_CASE("prestress: unbalanced normal forces leave the skew-gradient coupling 
   WARN("unbalanced jittered packing: wave-tensor vs lattice speeds differ by " << miss);
   CHECK(miss > 1e-7);
   CHECK(miss < 1e-3);
+}
+
+TEST_CASE("prestress: a packing the geometric stiffness makes unstable is refused, not relaxed", "[stiffness][prestress]") {
+  // Simple cubic, jittered, δ/a = 0.05, weak tangential springs k_t = 0.005 k_n: a particle's transverse
+  // stiffness, of order k_t, is beaten by the prestress −Σ f_n/ℓ ≈ −4 × 0.026 k_n, so the prestressed H is
+  // indefinite; without the prestress it is positive semidefinite and both solvers succeed.
+  LatticeSpec spec;
+  spec.k_t = 0.005 * spec.k_n;
+  Fabric fab = simple_cubic_fabric(spec);
+  const double d = 2 * spec.radius;
+  for (double& a : fab.radius) a = d / 1.95;
+  fab = jittered_fabric(fab, 0.005 * d, 1.02 * d, 3);
+  REQUIRE(fab.n_contacts() == 3 * fab.n_particles());
+  for (RelaxSolver solver : {RelaxSolver::kLdlt, RelaxSolver::kConjugateGradient}) {
+    RelaxOptions opt;
+    opt.solver = solver;
+    CHECK_NOTHROW(relaxed_stiffness(fab, {}, opt));
+    opt.prestress = true;
+    CHECK_THROWS_AS(relaxed_stiffness(fab, {}, opt), gw::NumericalError);
+  }
 }

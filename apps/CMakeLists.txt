@@ -7,7 +7,7 @@ if(GW_WITH_CONTINUUM)
   add_executable(continuum_wave continuum_wave.cpp)
   target_link_libraries(continuum_wave PRIVATE gw_continuum gw_common CLI11::CLI11 nlohmann_json::nlohmann_json gw_flags)
 endif()
-add_executable(wave_report wave_report.cpp report_sections.cpp report_dispersion.cpp report_attenuation.cpp report_space_time.cpp)
+add_executable(wave_report wave_report.cpp report_sections.cpp report_scaling.cpp report_dispersion.cpp report_attenuation.cpp report_space_time.cpp)
 target_link_libraries(wave_report PRIVATE gw_analysis gw_common CLI11::CLI11 nlohmann_json::nlohmann_json gw_flags)
 # The plotting layer (matplotlib) lives next to the executable, where wave_report looks for it.
 configure_file(wave_report_plot.py ${CMAKE_CURRENT_BINARY_DIR}/wave_report_plot.py COPYONLY)

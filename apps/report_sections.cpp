@@ -12,6 +12,7 @@
 #include "common/continuum_schema.h"
 #include "common/dataset_reads.h"
 #include "common/errors.h"
+#include "common/fabric_schema.h"
 #include "common/h5_file.h"
 #include "common/scene.h"
 
@@ -242,7 +243,7 @@ json spectra_section(const std::vector<const ModelProbes*>& models) {
   return out.empty() ? json() : out;
 }
 
-json sweep_section(const std::string& path, std::vector<an::SpeedRow>* rows) {
+json sweep_section(const std::string& path, std::vector<an::SpeedRow>* rows, std::vector<SweepRun>* runs) {
   const gw::h5::File f(path, gw::h5::File::Mode::kRead);
   if (!f.has_attr("sweep", "key")) return json();
   const std::string key = f.get_attr_string("sweep", "key");
@@ -251,19 +252,30 @@ json sweep_section(const std::string& path, std::vector<an::SpeedRow>* rows) {
     char group[32];
     std::snprintf(group, sizeof group, "sweep/%03d", k);
     if (!f.exists(group)) break;
-    const std::string value = f.get_attr_string(group, "sweep_value");
+    SweepRun run;
+    run.value = f.get_attr_string(group, "sweep_value");
     const ModelProbes m = read_model(path, "DEM", group);
-    for (an::SpeedRow r : an::measured_speed_rows(m.pairs, m.spec, m.probes.axis, "DEM")) {
-      r.source = "DEM (" + key + " = " + value + ")";
+    run.rows = an::measured_speed_rows(m.pairs, m.spec, m.probes.axis, "DEM");
+    for (an::SpeedRow r : run.rows) {
+      r.source = "DEM (" + key + " = " + run.value + ")";
       rows->push_back(r);
     }
+    const std::string prefix = std::string(group) + "/";
+    const gw::fabric_h5::Box box = gw::fabric_h5::read_box(f, prefix);
+    if (box.periodic[0] && box.periodic[1] && box.periodic[2]) {
+      double mass = 0;
+      for (double x : f.read_double(prefix + gw::fabric_h5::kMass)) mass += x;
+      run.rho_bulk = mass / ((box.hi[0] - box.lo[0]) * (box.hi[1] - box.lo[1]) * (box.hi[2] - box.lo[2]));
+    }
+    runs->push_back(std::move(run));
     const an::WallSeries& w = m.probes.walls;
     if (w.n_w() != 2) continue;
     std::vector<double> v = minus_first(w.stress_of(1 - w.driven()));
     for (double& x : v) x /= static_stress(m);
     const std::size_t s = stride_for(m.probes.n_t());
-    series.push_back({{"label", key + " = " + value}, {"time", thin(m.probes.time, s)}, {"values", thin(v, s)}});
+    series.push_back({{"label", key + " = " + run.value}, {"time", thin(m.probes.time, s)}, {"values", thin(v, s)}});
   }
+  if (series.empty()) return json();  // no walls: nothing to draw
   return {{"key", key}, {"ylabel", "receiver wall stress change / P0"}, {"series", series}};
 }
 

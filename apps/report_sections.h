@@ -41,8 +41,23 @@ ModelProbes read_model(const std::string& path, const std::string& label, const 
 /// Wall stresses Δσ_n / P0 of every wall and model over time (seed Fig. 2).
 nlohmann::json wall_section(const std::vector<const ModelProbes*>& models);
 
-/// The receiver wall's Δσ_n / P0 of every run of a sweep (seed Fig. 3) and the DEM speeds per value.
-nlohmann::json sweep_section(const std::string& path, std::vector<gw::analysis::SpeedRow>* rows);
+/// One run of a sweep: its swept value, its DEM speeds, and its bulk density Σ m / V (periodic box; 0 else).
+struct SweepRun {
+  std::string value;                          ///< the swept key's value, as the file records it
+  std::vector<gw::analysis::SpeedRow> rows;   ///< measured DEM speeds
+  double rho_bulk = 0;                        ///< [kg/m³]
+};
+
+/// The receiver wall's Δσ_n / P0 of every run of a sweep (seed Fig. 3; null without two walls); appends the
+/// DEM speeds per value to `rows` and each run to `runs`.
+nlohmann::json sweep_section(const std::string& path, std::vector<gw::analysis::SpeedRow>* rows,
+                             std::vector<SweepRun>* runs);
+
+/// Speeds against a numeric swept value (e.g. packing.pressure) for each wave and estimator, with the
+/// power-law exponent of each (analysis/power_law_fit.h), and the moduli ρ v² (P-wave modulus from P,
+/// shear modulus from S) with theirs; null unless every value is a number > 0 and two values carry a
+/// speed of the same wave and estimator.
+nlohmann::json scaling_section(const std::string& key, const std::vector<SweepRun>& runs);
 
 /// The band a DEM and its continuum are compared in (layer signals of a periodic column started by a
 /// layer perturbation), from what the continuum file knows, and the continuum's own speed bound.

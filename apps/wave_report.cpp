@@ -108,7 +108,9 @@ json build_report(const Options& o) {
   std::optional<an::StiffnessSummary> stiffness;
   if (!o.stiffness.empty()) stiffness = an::read_stiffness_summary(o.stiffness);
   if (sweep) {
-    r["sweep"] = report::sweep_section(o.run, &rows);
+    std::vector<report::SweepRun> runs;
+    r["sweep"] = report::sweep_section(o.run, &rows, &runs);
+    r["scaling"] = report::scaling_section(f.get_attr_string("sweep", "key"), runs);
     r["scene"] = report::read_model(o.run, "DEM", "sweep/000").scene_name;
   } else {
     report::ModelProbes dem = report::read_model(o.run, "DEM");

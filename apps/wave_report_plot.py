@@ -57,6 +57,55 @@ def time_figure(section, path, title):
     finish(fig, ax, path, title)
 
 
+def scaling_axes(ax, curves, key, ylabel):
+    # Estimators of one wave often agree to a fraction of a percent: distinct open markers of decreasing
+    # size keep each one visible on top of the others.
+    markers = "osD^v<>"
+    for n, c in enumerate(curves):
+        x, y = c["x"], c["y"]
+        err = [e if e is not None else 0.0 for e in c["error"]]
+        err_txt = f" ± {c['exponent_error']:.1e}" if c.get("exponent_error") is not None else ""
+        line = ax.errorbar(x, y, yerr=err, fmt=markers[n % len(markers)], ms=9 - 1.5 * (n % 4), mfc="none",
+                           capsize=2, label=f"{c['label']}: exponent {c['exponent']:.4f}{err_txt}")
+        lo, hi = min(x), max(x)
+        xs = [lo * (hi / lo) ** (k / 40) for k in range(41)]
+        ax.plot(xs, [c["prefactor"] * v ** c["exponent"] for v in xs], "-", lw=0.8, color=line[0].get_color())
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(key)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+
+
+def scaling_figure(section, path, title):
+    panels = [("speeds", "wave speed [m/s]")] + ([("moduli", "modulus rho v^2 [Pa]")] if section["moduli"] else [])
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.5 * len(panels), 4.6), squeeze=False)
+    for ax, (name, ylabel) in zip(axes[0], panels):
+        scaling_axes(ax, section[name], section["key"], ylabel)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def scaling_caption(section):
+    return (f"Speeds and moduli against {section['key']} (log-log), with the fitted power-law exponents "
+            "(least squares of the logarithms; Hertzian contacts give 1/6 for speeds and 1/3 for moduli)")
+
+
+def scaling_table(section):
+    out = ["<table><tr><th>quantity</th><th>curve</th><th>exponent</th><th>&plusmn;</th>"
+           "<th>rms log residual</th></tr>"]
+    for name in ("speeds", "moduli"):
+        for c in section[name]:
+            out.append(f"<tr><td class=\"l\">{esc(c['quantity'])}</td><td class=\"l\">{esc(c['label'])}</td>"
+                       f"<td>{fmt(c['exponent'], 5)}</td><td>{fmt(c.get('exponent_error'), 2)}</td>"
+                       f"<td>{fmt(c.get('rms_log_residual'), 2)}</td></tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
 def energy_figure(section, path, title):
     # The balance is a residual a few orders below the dissipation: on its own axes, or it would sit on zero.
     fig, (a0, a1) = plt.subplots(1, 2, figsize=(12, 4.2))
@@ -289,6 +338,7 @@ def report(folder):
          lambda d: "Wall stresses at the agitation and receiver walls"),
         ("sweep", time_figure, lambda d: f"{scene}: receiver wall, sweep over {d['key']} (seed Fig. 3)",
          lambda d: f"Receiver wall stress for each {d['key']}"),
+        ("scaling", scaling_figure, lambda d: f"{scene}: against {d['key']}", scaling_caption),
         ("layers", layers_figure, lambda d: f"{scene}: layers at z0 and z1 (seed Fig. 4)",
          band_caption),
         ("spectra", spectra_figure, lambda d: f"{scene}: spectra at the two probes",
@@ -313,6 +363,8 @@ def report(folder):
         "<h2>Wave speeds</h2>", speeds_table(r["speeds"])]
     for png, caption in figures:
         body.append(f"<h2>{esc(caption)}</h2><img src=\"{png}\" alt=\"{esc(caption)}\">")
+        if png == "scaling.png":
+            body.append(scaling_table(r["scaling"]))
     if r.get("stiffness"):
         st = r["stiffness"]
         body.append(f"<h2>Stiffness tensor (Voigt)</h2><p>rho_bulk = {fmt(st['rho_bulk'], 6)} kg/m&sup3;, "

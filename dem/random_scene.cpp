@@ -104,6 +104,8 @@ std::string preparation_inputs(const std::vector<double>& radii, std::uint64_t s
   const ContactParams& c = s.params;
   out += line("material (density, k_n, k_t, gamma_n, gamma_t, tension clip)",
               {s.density, c.k_n, c.k_t, c.gamma_n, c.gamma_t, double(c.tension == DashpotTension::kClip)});
+  if (c.hertz_mindlin())
+    out += line("hertz_mindlin (E*, G*, damping)", {c.hm.e_star, c.hm.g_star, c.hm.damping});
   out += line("neighbour skin (run, preparation)", {s.list.skin(), p.skin});
   out += line("preparation (fire, walls, pressure, volume_fraction, stress_ratio, mu, dt, strain_rate)",
               {double(p.method == PreparationSpec::Method::kFire), double(p.walls), p.pressure, p.volume_fraction,

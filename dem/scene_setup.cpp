@@ -53,6 +53,17 @@ ContactParams read_hertz_mindlin(Scene& sc, double density) {
   return p;
 }
 
+/// k_n = 2 E* a_c, k_t = 8 G* a_c (a_c = √(R* δ)) and the dashpots c √(m* k) of the Hertz–Mindlin law at
+/// overlap δ for the pair (R*, m*), into p (the reference linearization) and p.hm.reference_overlap.
+void hertz_linearization(ContactParams& p, double r_star, double m_star, double delta) {
+  p.hm.reference_overlap = delta;
+  const double a_c = std::sqrt(r_star * delta);
+  p.k_n = 2.0 * p.hm.e_star * a_c;
+  p.k_t = 8.0 * p.hm.g_star * a_c;
+  p.gamma_n = p.hm.damping * std::sqrt(m_star * p.k_n);
+  p.gamma_t = p.hm.damping * std::sqrt(m_star * p.k_t);
+}
+
 /// The Hertz–Mindlin law's linearization at the reference overlap δ_ref of a pair of the smallest grains
 /// (R* = a/2, m* = m/2), into p.k_n, γ_n, k_t, γ_t: what dt, t_c and r are derived from. δ_ref is the
 /// stiffest static contact of the packing (a wall contact, R* = a, counts as the pair overlap 2 δ_w of the
@@ -69,15 +80,29 @@ void set_hertz_reference(Scene& sc, System& s, double max_pair_overlap) {
   for (const Vec3& v : P.velocity) v_max = std::max(v_max, norm(v));
   const double v = 2.0 * v_max;
   delta = std::max(delta, std::pow(15.0 * m_star * v * v / (16.0 * p.hm.e_star * std::sqrt(r_star)), 0.4));
+  if (!(delta > 0) && p.hm.reference_overlap > 0) return;  // a random packing not prepared (the validation pass)
   if (!(delta > 0))
     sc.fail("material.law", "a Hertz-Mindlin packing without overlaps or motion has no contact stiffness (k_n = 2 E* "
                             "sqrt(R* delta) vanishes at delta = 0): give packing.pressure > 0, overlaps or velocities");
-  p.hm.reference_overlap = delta;
-  const double a_c = std::sqrt(r_star * delta);
-  p.k_n = 2.0 * p.hm.e_star * a_c;
-  p.k_t = 8.0 * p.hm.g_star * a_c;
-  p.gamma_n = p.hm.damping * std::sqrt(m_star * p.k_n);
-  p.gamma_t = p.hm.damping * std::sqrt(m_star * p.k_t);
+  hertz_linearization(p, r_star, m_star, delta);
+}
+
+/// Before a random packing is prepared with the Hertz–Mindlin law, its reference (the preparation's
+/// time step and the compression's step bounds) is taken at the mean contact force the target pressure
+/// gives, f = 4π ā² P / (Z φ) (analysis/effective_medium.h; Z = 6, φ = 0.64, a frictionless random
+/// packing near jamming), for a pair of the smallest grains; set_hertz_reference() retakes it from the
+/// prepared packing.
+void set_hertz_preparation_reference(Scene& sc, ContactParams& p, const std::vector<double>& radii, double density) {
+  const auto pressure = sc.find_double("packing.preparation.pressure", kPos, "Pa");
+  if (!pressure)
+    sc.fail("packing.preparation.pressure", "a random packing with material.law = \"hertz_mindlin\" is prepared to a "
+                                            "pressure (Pa, > 0): its contact stiffness depends on it");
+  double a_mean = 0;
+  for (double a : radii) a_mean += a / double(radii.size());
+  const double a_min = *std::min_element(radii.begin(), radii.end());
+  const double f = 4.0 * M_PI * a_mean * a_mean * *pressure / (6.0 * 0.64);
+  const double r_star = 0.5 * a_min, m_star = 0.5 * density * (4.0 / 3.0) * M_PI * a_min * a_min * a_min;
+  hertz_linearization(p, r_star, m_star, std::pow(3.0 * f / (4.0 * p.hm.e_star * std::sqrt(r_star)), 2.0 / 3.0));
 }
 
 /// [material]: (k_n, k_t | k_t_ratio, gamma_n, gamma_t, mu) or (t_c, restitution, k_t_ratio, mu), or the
@@ -354,9 +379,7 @@ void setup_from_scene(Scene& sc, System& s, RunSettings& rs, const SetupLimits& 
     ref_mass = *std::min_element(s.particles.mass.begin(), s.particles.mass.end());
   }
   s.params = read_contact(sc, ref_mass, s.density);
-  if (s.params.hertz_mindlin() && type == "random")
-    sc.fail("material.law", "random packings are prepared with the linear law only (packing.type = \"random\"); "
-                            "use a regular, list or file packing with \"hertz_mindlin\"");
+  if (s.params.hertz_mindlin() && random) set_hertz_preparation_reference(sc, s.params, random->radii(), s.density);
   if (s.params.hertz_mindlin() && type == "regular" && !(sc.get_double("packing.pressure", 0.0, kNonNeg, "Pa") > 0))
     sc.fail("packing.pressure", "must be > 0 with material.law = \"hertz_mindlin\": touching Hertz spheres carry no "
                                 "stiffness (k_n = 2 E* sqrt(R* delta) = 0) and no sound");

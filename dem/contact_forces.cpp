@@ -209,11 +209,17 @@ void batch_sample(const ContactParams& p, double dt, std::size_t m_pad, const Ba
     power = power + q;
     if constexpr (kFriction) {
       const Vec3Of<V> xt = load3<V>(b.sx, b.sy, b.sz, k), now = load3<V>(b.ox, b.oy, b.oz, k);
-      const Vec3Of<V> xr = xt - V(dt) * load3<V>(b.tx, b.ty, b.tz, k);  // ξ_r = ξ' − v_t dt
+      const Vec3Of<V> xr = xt - Law::spring_step(law, V(dt)) * load3<V>(b.tx, b.ty, b.tz, k);  // ξ_r = ξ' − v_t dt
       // The spring's energy factor at the overlap it had: this step's, or for a contact that just
       // opened (δ stored as 0) the last step's, δ − δ̇ dt.
       const V h = Law::spring_energy(p, ai, aj, max_of(delta, V(-dt) * ddot));
       loss = loss + sliding_loss_h(h, xt, xr, now);
+      if constexpr (Law::kVaryingSpring) {
+        // The energy factor's own change over the step (overlap δ − δ̇ dt before it) acting on the
+        // rotated old spring: energy that appears without work (hertz_mindlin_law.h).
+        const V h_prev = Law::spring_energy(p, ai, aj, delta - V(dt) * ddot);
+        loss = loss - on * (h - h_prev) * dot(xr, xr);
+      }
     }
     if constexpr (kSample >= kSampleEnergy) {
       e_n = e_n + Law::normal_energy(p, law, delta);
@@ -362,8 +368,11 @@ template <class Law>
   const double sn = dot(old, n);
   const SpringTrial<double> t =
       Law::tangential_trial(p, law, of(n), of(vt), of(ut), dt, sn, spring_rescale(norm2(old), sn * sn), of(old));
-  const Vec3Of<double> xr = t.xi - dt * of(vt);  // ξ_r = ξ' − v_t dt
-  smp->sliding_loss += sliding_loss_h(Law::spring_energy_wall(p, a, delta), t.xi, xr, of(now));
+  const Vec3Of<double> xr = t.xi - Law::spring_step(law, dt) * of(vt);  // ξ_r = ξ' − v_t dt
+  const double h = Law::spring_energy_wall(p, a, delta);
+  smp->sliding_loss += sliding_loss_h(h, t.xi, xr, of(now));
+  if constexpr (Law::kVaryingSpring)  // the factor's change alone (the pair kernel's batch_sample)
+    smp->sliding_loss -= (h - Law::spring_energy_wall(p, a, delta - delta_dot * dt)) * dot(xr, xr);
 }
 
 /// wall_forces() with the law `Law`.

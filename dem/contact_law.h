@@ -177,6 +177,13 @@ struct LinearLaw {
     return V(0.5 * p.k_t);
   }
   GW_LANE_INLINE static double spring_energy_wall(const ContactParams& p, double, double) { return 0.5 * p.k_t; }
+  /// The spring's advance per unit tangential velocity in a step of `dt`: ξ' = ξ_r + (this) v_t.
+  template <class V>
+  GW_LANE_INLINE static V spring_step(const At<V>&, const V& dt) {
+    return dt;
+  }
+  /// Whether the spring's energy factor h changes with the overlap (the balance then books that change).
+  static constexpr bool kVaryingSpring = false;
   template <class V>
   GW_LANE_INLINE static V tangential_damping(const ContactParams& p, const At<V>&) {
     return V(p.gamma_t);

@@ -15,8 +15,9 @@
 /// of contact_law.h the stored history is ζ = ∫ a_c dξ_t [m²], advanced by a_c v_t dt and rotated with the
 /// tangent plane as ξ is, with f_t = −8 G* ζ − γ_t v_t; the Coulomb limit sets ζ = −(f_t + γ_t v_t)/(8 G*).
 /// The spring then holds the energy |f_t|²/(2 k_t) = (4 G*/a_c) |ζ|² it would give back unloading at
-/// the current stiffness; with a varying a_c the incremental law has no potential, so the energy balance
-/// of a Hertz–Mindlin run closes only up to that work (the normal part is exact).
+/// the current stiffness; with a varying a_c the incremental law has no potential: a change of a_c alone
+/// changes that energy by Δ(4 G*/a_c) |ζ|² without work, which the energy balance books with the sliding
+/// loss (contact_forces.cpp), so that E + D − W stays constant.
 ///
 /// Dashpots: γ_n = c √(m* k_n), γ_t = c √(m* k_t), m* = m_i m_j/(m_i + m_j) (m_i on a wall), the
 /// viscoelastic form of Tsuji, Tanaka & Ishida 1992 (Powder Technol. 71:239), whose damping grows as
@@ -104,6 +105,12 @@ struct HertzMindlinLaw {
     const V a = sqrt_of(a_i * a_j / (a_i + a_j) * max_of(delta, V(0.0)));
     return V(4.0 * p.hm.g_star) / max_of(a, V(1e-30));
   }
+  /// ζ' = ζ_r + a_c v_t dt.
+  template <class V>
+  GW_LANE_INLINE static V spring_step(const At<V>& c, const V& dt) {
+    return c.a * dt;
+  }
+  static constexpr bool kVaryingSpring = true;
   /// spring_energy() of a grain of radius `a` on a wall.
   GW_LANE_INLINE static double spring_energy_wall(const ContactParams& p, double a, double delta) {
     return 4.0 * p.hm.g_star / std::max(std::sqrt(a * std::max(delta, 0.0)), 1e-30);

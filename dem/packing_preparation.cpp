@@ -300,6 +300,17 @@ void compress(Prep& pr) {
       // Once a contact network carries stress, steps stay below half the strain of the target overlap,
       // δ0 / 2a with δ0 ≈ P0 (2a)² / (2√2 k) (the FCC estimate of regular_packing.h).
       if (p > 1e-3 * sp.pressure) eps = std::min(eps, 0.5 * sp.pressure * 2.0 * a_mean / (2.0 * std::sqrt(2.0) * pr.s.params.k_n));
+      if (pr.s.params.hertz_mindlin()) {
+        // Hertz contacts stiffen with the overlap (F ∝ δ^{3/2}): a packing jammed by one large step
+        // overshoots its pressure by orders of magnitude and FIRE's steps, sized for the target, become
+        // unstable (300 glass beads to 10 kPa reached 2 GPa). Near random close packing (φ ≈ 0.64) a
+        // step closes at most half of the remaining gap in φ, and once a contact carries stress no more
+        // than half the target's overlap strain δ0/(2ā) (δ0: the Hertz overlap at the mean force, a
+        // quarter of the reference overlap taken at 8 times it, scene_setup.cpp).
+        const double eps_overlap = 0.5 * (0.25 * pr.s.params.hm.reference_overlap) / (2.0 * a_mean);
+        const double phi = phi_solid / packing_volume(pr.s);
+        eps = std::min(eps, p > 0 ? eps_overlap : std::max(eps_overlap, 0.5 * (0.64 - phi) / (3.0 * 0.64)));
+      }
     } else {
       const double phi = phi_solid / packing_volume(pr.s);
       if (phi >= sp.volume_fraction * (1 - 1e-12)) return;

@@ -88,10 +88,13 @@ void set_hertz_reference(Scene& sc, System& s, double max_pair_overlap) {
 }
 
 /// Before a random packing is prepared with the Hertz–Mindlin law, its reference (the preparation's
-/// time step and the compression's step bounds) is taken at the mean contact force the target pressure
-/// gives, f = 4π ā² P / (Z φ) (analysis/effective_medium.h; Z = 6, φ = 0.64, a frictionless random
-/// packing near jamming), for a pair of the smallest grains; set_hertz_reference() retakes it from the
-/// prepared packing.
+/// time step and the compression's step bounds) is taken at 8 times the mean contact force the target
+/// pressure gives, f = 4π ā² P / (Z φ) (analysis/effective_medium.h; Z = 6, φ = 0.64, a frictionless
+/// random packing near jamming), for a pair of the smallest grains: the largest forces of a random packing
+/// reach several times the mean (an exponential tail, Radjai et al. 1996, PRL 77:274), its transients
+/// during the preparation more, and FIRE's steps grow to 10 × the MD step (dem/fire.h), which the
+/// stiffest contact must still allow (at the mean force itself FIRE went unstable: 300 glass beads at
+/// 100 kPa overshot to 2 GPa). set_hertz_reference() retakes the reference from the prepared packing.
 void set_hertz_preparation_reference(Scene& sc, ContactParams& p, const std::vector<double>& radii, double density) {
   const auto pressure = sc.find_double("packing.preparation.pressure", kPos, "Pa");
   if (!pressure)
@@ -100,7 +103,7 @@ void set_hertz_preparation_reference(Scene& sc, ContactParams& p, const std::vec
   double a_mean = 0;
   for (double a : radii) a_mean += a / double(radii.size());
   const double a_min = *std::min_element(radii.begin(), radii.end());
-  const double f = 4.0 * M_PI * a_mean * a_mean * *pressure / (6.0 * 0.64);
+  const double f = 8.0 * 4.0 * M_PI * a_mean * a_mean * *pressure / (6.0 * 0.64);
   const double r_star = 0.5 * a_min, m_star = 0.5 * density * (4.0 / 3.0) * M_PI * a_min * a_min * a_min;
   hertz_linearization(p, r_star, m_star, std::pow(3.0 * f / (4.0 * p.hm.e_star * std::sqrt(r_star)), 2.0 / 3.0));
 }

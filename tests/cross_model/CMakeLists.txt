@@ -60,7 +60,7 @@ else()
 endif()
 # The prestressed relaxed tensor of a dem_run-prepared random packing against its lattice dynamics.
 gw_add_test(cross_model_prestress LABEL cross_model
-  SOURCES test_prestress_random.cpp
+  SOURCES test_prestress_random.cpp test_hertz_random.cpp
   LIBS gw_analysis gw_common)
 add_dependencies(cross_model_prestress dem_run)
 target_compile_definitions(cross_model_prestress PRIVATE GW_DEM_RUN_EXE="$<TARGET_FILE:dem_run>")
